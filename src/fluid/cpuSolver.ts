@@ -1,0 +1,391 @@
+import { CellSort, GridGeometry, gather } from './grid';
+import { SphKernels } from './kernels';
+import type { FluidParams } from './params';
+import type { Box } from './vec';
+
+/** Everything a solver needs to start: the same input for the CPU and the GPU solver. */
+export interface FluidSetup {
+  domain: Box;
+  params: FluidParams;
+  /** vec4 per particle (x, y, z, unused). */
+  positions: Float32Array;
+  /** vec4 per particle; zero when absent. */
+  velocities?: Float32Array;
+  /** vec4 per boundary particle (x, y, z, Ψ), e.g. from createBoundaryParticles. */
+  boundary: Float32Array;
+}
+
+/** Thrown when a value goes non-finite: the state is kept as it was before the bad step. */
+export class FluidUnstableError extends Error {
+  constructor(
+    readonly step: number,
+    readonly nonFiniteValues: number,
+  ) {
+    super(`fluid went unstable at step ${step}: ${nonFiniteValues} non-finite values`);
+    this.name = 'FluidUnstableError';
+  }
+}
+
+/** Fraction of the normal velocity kept when the safety net pushes a particle back inside the domain. */
+const SAFETY_NET_RESTITUTION = 0.3;
+
+/**
+ * Weakly compressible SPH after Müller, Charypar & Gross 2003, in SI units, on the CPU.
+ * The reference the GPU solver is checked against. One step:
+ *   1. counting sort by grid cell and reorder (positions, velocities, ids);
+ *   2. density ρ_i = Σ_j m W_poly6 + Σ_b Ψ_b W_poly6, pressure p_i = k(ρ_i − ρ0) (clamped ≥ 0 by default);
+ *   3. accelerations: the symmetric pressure term −Σ m_j (p_i/ρ_i² + p_j/ρ_j²) ∇W_spiky, Müller's
+ *      viscosity Laplacian, gravity, and Akinci boundary pressure mirrored as p_b = p_i, ρ_b = ρ0.
+ *      (Müller's own form −(1/ρ_i) Σ m_j (p_i+p_j)/(2ρ_j) ∇W is also symmetric, but for a linear
+ *      pressure field it yields only ½∇p: a tank at rest then reads twice ρ0·g·depth, as we measured);
+ *   4. time step (fixed or CFL-adaptive), symplectic Euler, the domain box as a safety net.
+ * Layout: structure of arrays, vectors as vec4 (the GPU's alignment).
+ */
+export class CpuSolver {
+  readonly params: FluidParams;
+  readonly domain: Box;
+  readonly kernels: SphKernels;
+  readonly grid: GridGeometry;
+  readonly count: number;
+  readonly boundaryCount: number;
+
+  positions: Float32Array;
+  velocities: Float32Array;
+  readonly accelerations: Float32Array;
+  readonly densities: Float32Array;
+  readonly pressures: Float32Array;
+  /** Original index of the particle now in each slot (slots are reordered every step). */
+  ids: Uint32Array;
+  /** Boundary particles sorted by cell, vec4 (x, y, z, Ψ). */
+  readonly boundary: Float32Array;
+  readonly boundaryCellStarts: Uint32Array;
+
+  time = 0;
+  stepCount = 0;
+  lastTimeStep = 0;
+  /** Particle-steps the safety net had to catch outside the domain: the boundary failed there. */
+  escaped = 0;
+  nonFinite = 0;
+  /** Accumulated wall time (ms) of the neighbour search (sort + reorder) and of everything else. */
+  readonly timings = { neighbourSearchMs: 0, restMs: 0 };
+
+  private readonly fluidSort: CellSort;
+  private scratchVec4a: Float32Array;
+  private scratchVec4b: Float32Array;
+  private scratchIds: Uint32Array;
+  private readonly rows = new Int32Array(18);
+  private maxAcceleration = 0;
+  private maxSpeed = 0;
+  /** True once densities/accelerations correspond to the current positions. */
+  private forcesCurrent = false;
+
+  constructor(setup: FluidSetup) {
+    this.params = setup.params;
+    this.domain = setup.domain;
+    this.kernels = new SphKernels(setup.params.smoothingRadius);
+    this.grid = new GridGeometry(setup.domain.min, setup.domain.max, setup.params.smoothingRadius);
+    const n = setup.positions.length / 4;
+    this.count = n;
+    this.positions = Float32Array.from(setup.positions);
+    this.velocities = setup.velocities ? Float32Array.from(setup.velocities) : new Float32Array(4 * n);
+    this.accelerations = new Float32Array(4 * n);
+    this.densities = new Float32Array(n);
+    this.pressures = new Float32Array(n);
+    this.ids = Uint32Array.from({ length: n }, (_, i) => i);
+    this.scratchVec4a = new Float32Array(4 * n);
+    this.scratchVec4b = new Float32Array(4 * n);
+    this.scratchIds = new Uint32Array(n);
+    this.fluidSort = new CellSort(this.grid, n);
+
+    this.boundaryCount = setup.boundary.length / 4;
+    const boundarySort = new CellSort(this.grid, this.boundaryCount);
+    boundarySort.sort(setup.boundary, this.boundaryCount);
+    this.boundary = new Float32Array(setup.boundary.length);
+    gather(setup.boundary, this.boundary, boundarySort.order, this.boundaryCount, 4);
+    this.boundaryCellStarts = Uint32Array.from(boundarySort.cellStarts);
+  }
+
+  /** Speed of sound c = √k. */
+  get speedOfSound(): number {
+    return Math.sqrt(this.params.stiffness);
+  }
+
+  /** Fluid cell starts of the last sort: cell c holds slots [starts[c], starts[c+1]). */
+  get cellStarts(): Uint32Array {
+    return this.fluidSort.cellStarts;
+  }
+
+  /** Counting sort by cell, then every per-particle array reordered so neighbours are adjacent in memory. */
+  sortParticles(): void {
+    const t0 = performance.now();
+    const n = this.count;
+    this.fluidSort.sort(this.positions, n);
+    const order = this.fluidSort.order;
+    gather(this.positions, this.scratchVec4a, order, n, 4);
+    gather(this.velocities, this.scratchVec4b, order, n, 4);
+    gather(this.ids, this.scratchIds, order, n, 1);
+    [this.positions, this.scratchVec4a] = [this.scratchVec4a, this.positions];
+    [this.velocities, this.scratchVec4b] = [this.scratchVec4b, this.velocities];
+    [this.ids, this.scratchIds] = [this.scratchIds, this.ids];
+    this.timings.neighbourSearchMs += performance.now() - t0;
+  }
+
+  /** ρ and p of every particle; needs sortParticles() first. */
+  computeDensities(): void {
+    const { positions: pos, densities, pressures, boundary, boundaryCellStarts: bStarts, rows, grid } = this;
+    const starts = this.fluidSort.cellStarts;
+    const { h2, poly6Coefficient } = this.kernels;
+    const { particleMass: m, restDensity: rho0, stiffness: k, clampNegativePressure } = this.params;
+    for (let i = 0; i < this.count; i++) {
+      const xi = pos[4 * i];
+      const yi = pos[4 * i + 1];
+      const zi = pos[4 * i + 2];
+      const rowCount = grid.neighbourRows(
+        grid.axisCell(xi, 0),
+        grid.axisCell(yi, 1),
+        grid.axisCell(zi, 2),
+        rows,
+      );
+      let fluidSum = 0;
+      let boundarySum = 0;
+      for (let r = 0; r < rowCount; r++) {
+        const first = rows[2 * r];
+        const last = rows[2 * r + 1] + 1;
+        for (let j = starts[first], end = starts[last]; j < end; j++) {
+          const dx = xi - pos[4 * j];
+          const dy = yi - pos[4 * j + 1];
+          const dz = zi - pos[4 * j + 2];
+          const q = h2 - (dx * dx + dy * dy + dz * dz);
+          if (q > 0) fluidSum += q * q * q;
+        }
+        for (let b = bStarts[first], end = bStarts[last]; b < end; b++) {
+          const dx = xi - boundary[4 * b];
+          const dy = yi - boundary[4 * b + 1];
+          const dz = zi - boundary[4 * b + 2];
+          const q = h2 - (dx * dx + dy * dy + dz * dz);
+          if (q > 0) boundarySum += boundary[4 * b + 3] * q * q * q;
+        }
+      }
+      const rho = poly6Coefficient * (m * fluidSum + boundarySum);
+      densities[i] = rho;
+      const p = k * (rho - rho0);
+      pressures[i] = clampNegativePressure && p < 0 ? 0 : p;
+    }
+  }
+
+  /** Accelerations from pressure, viscosity, boundaries and gravity; needs computeDensities() first. */
+  computeAccelerations(): void {
+    const { positions: pos, velocities: vel, accelerations: acc, densities: rho, pressures: p } = this;
+    const { boundary, boundaryCellStarts: bStarts, rows, grid } = this;
+    const starts = this.fluidSort.cellStarts;
+    const { h, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
+    const { particleMass: m, restDensity: rho0, viscosity: mu, gravity } = this.params;
+    let maxA2 = 0;
+    let maxV2 = 0;
+    for (let i = 0; i < this.count; i++) {
+      const xi = pos[4 * i];
+      const yi = pos[4 * i + 1];
+      const zi = pos[4 * i + 2];
+      const vxi = vel[4 * i];
+      const vyi = vel[4 * i + 1];
+      const vzi = vel[4 * i + 2];
+      const pi = p[i];
+      const rhoi = rho[i];
+      const piOverRho2 = pi / (rhoi * rhoi);
+      const rowCount = grid.neighbourRows(
+        grid.axisCell(xi, 0),
+        grid.axisCell(yi, 1),
+        grid.axisCell(zi, 2),
+        rows,
+      );
+      // Sums without the common factors, applied once at the end.
+      let px = 0;
+      let py = 0;
+      let pz = 0;
+      let vx = 0;
+      let vy = 0;
+      let vz = 0;
+      let bx = 0;
+      let by = 0;
+      let bz = 0;
+      for (let r = 0; r < rowCount; r++) {
+        const first = rows[2 * r];
+        const last = rows[2 * r + 1] + 1;
+        for (let j = starts[first], end = starts[last]; j < end; j++) {
+          const dx = xi - pos[4 * j];
+          const dy = yi - pos[4 * j + 1];
+          const dz = zi - pos[4 * j + 2];
+          const r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= h * h || r2 === 0) continue;
+          const dist = Math.sqrt(r2);
+          const q = h - dist;
+          const invRhoj = 1 / rho[j];
+          // (p_i/ρ_i² + p_j/ρ_j²) · ∇W_spiky, ∇W = spikyC (h−r)² r⃗/r.
+          const pressureScale = ((piOverRho2 + p[j] * invRhoj * invRhoj) * q * q) / dist;
+          px += pressureScale * dx;
+          py += pressureScale * dy;
+          pz += pressureScale * dz;
+          const viscScale = q * invRhoj;
+          vx += viscScale * (vel[4 * j] - vxi);
+          vy += viscScale * (vel[4 * j + 1] - vyi);
+          vz += viscScale * (vel[4 * j + 2] - vzi);
+        }
+        for (let b = bStarts[first], end = bStarts[last]; b < end; b++) {
+          const dx = xi - boundary[4 * b];
+          const dy = yi - boundary[4 * b + 1];
+          const dz = zi - boundary[4 * b + 2];
+          const r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= h * h || r2 === 0) continue;
+          const dist = Math.sqrt(r2);
+          const q = h - dist;
+          const scale = (boundary[4 * b + 3] * q * q) / dist;
+          bx += scale * dx;
+          by += scale * dy;
+          bz += scale * dz;
+        }
+      }
+      const invRhoi = 1 / rhoi;
+      // a = −m·spikyC·Σ(...) + (μ/ρ_i)·m·viscC·Σ(...) − (p_i/ρ_i² + p_i/ρ0²)·spikyC·ΣΨ(...) + g
+      const pressureFactor = -m * spikyC;
+      const viscosityFactor = mu * invRhoi * m * viscC;
+      const boundaryFactor = -(piOverRho2 + pi / (rho0 * rho0)) * spikyC;
+      const ax = pressureFactor * px + viscosityFactor * vx + boundaryFactor * bx + gravity[0];
+      const ay = pressureFactor * py + viscosityFactor * vy + boundaryFactor * by + gravity[1];
+      const az = pressureFactor * pz + viscosityFactor * vz + boundaryFactor * bz + gravity[2];
+      acc[4 * i] = ax;
+      acc[4 * i + 1] = ay;
+      acc[4 * i + 2] = az;
+      const a2 = ax * ax + ay * ay + az * az;
+      if (a2 > maxA2) maxA2 = a2;
+      const v2 = vxi * vxi + vyi * vyi + vzi * vzi;
+      if (v2 > maxV2) maxV2 = v2;
+    }
+    this.maxAcceleration = Math.sqrt(maxA2);
+    this.maxSpeed = Math.sqrt(maxV2);
+  }
+
+  /** Sort, densities and accelerations for the current positions (what step() does before integrating). */
+  updateForces(): void {
+    this.sortParticles();
+    const t0 = performance.now();
+    this.computeDensities();
+    this.computeAccelerations();
+    this.timings.restMs += performance.now() - t0;
+    this.forcesCurrent = true;
+  }
+
+  /**
+   * The largest stable step for the current state: acoustic CFL λ·h/(c + v_max),
+   * the force limit 0.25·√(h/a_max) and the viscous limit 0.125·ρ0·h²/μ, capped at maxTimeStep.
+   * Valid after updateForces().
+   */
+  stableTimeStep(): number {
+    const { smoothingRadius: h, cflFactor, restDensity, viscosity, maxTimeStep } = this.params;
+    let dt = Math.min(maxTimeStep, (cflFactor * h) / (this.speedOfSound + this.maxSpeed));
+    if (this.maxAcceleration > 0) dt = Math.min(dt, 0.25 * Math.sqrt(h / this.maxAcceleration));
+    if (viscosity > 0) dt = Math.min(dt, (0.125 * restDensity * h * h) / viscosity);
+    return dt;
+  }
+
+  /**
+   * One step. `dt` absent: the fixed timeStep if set, else the stable adaptive step,
+   * never longer than `limit`. Returns the dt used.
+   */
+  step(dt?: number, limit = Infinity): number {
+    if (!this.forcesCurrent) this.updateForces();
+    const t0 = performance.now();
+    const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
+    this.integrate(chosen);
+    this.timings.restMs += performance.now() - t0;
+    this.forcesCurrent = false;
+    this.time += chosen;
+    this.stepCount++;
+    this.lastTimeStep = chosen;
+    return chosen;
+  }
+
+  /** Advances by `duration` seconds in sub-steps; returns how many steps it took. */
+  advance(duration: number): number {
+    let remaining = duration;
+    let steps = 0;
+    while (remaining > duration * 1e-9) {
+      if (!this.forcesCurrent) this.updateForces();
+      let dt = this.params.timeStep ?? this.stableTimeStep();
+      // Split the end evenly rather than leave a sliver of a step.
+      if (dt >= remaining) dt = remaining;
+      else if (dt * 1.5 > remaining) dt = remaining / 2;
+      this.step(dt);
+      remaining -= dt;
+      steps++;
+    }
+    return steps;
+  }
+
+  /** Symplectic Euler (v += a·dt, then x += v·dt), with the domain box as a damped safety net. */
+  private integrate(dt: number): void {
+    const { positions: pos, velocities: vel, accelerations: acc } = this;
+    const { min, max } = this.domain;
+    const n = this.count;
+    let nonFinite = 0;
+    for (let i = 0; i < n; i++) {
+      for (let a = 0; a < 3; a++) {
+        const v = vel[4 * i + a] + acc[4 * i + a] * dt;
+        const x = pos[4 * i + a] + v * dt;
+        if (!Number.isFinite(x) || !Number.isFinite(v)) nonFinite++;
+      }
+    }
+    if (nonFinite > 0) {
+      this.nonFinite += nonFinite;
+      throw new FluidUnstableError(this.stepCount, nonFinite);
+    }
+    for (let i = 0; i < n; i++) {
+      let outside = false;
+      for (let a = 0; a < 3; a++) {
+        let v = vel[4 * i + a] + acc[4 * i + a] * dt;
+        let x = pos[4 * i + a] + v * dt;
+        if (x < min[a]) {
+          x = min[a];
+          v = v < 0 ? -v * SAFETY_NET_RESTITUTION : v;
+          outside = true;
+        } else if (x > max[a]) {
+          x = max[a];
+          v = v > 0 ? -v * SAFETY_NET_RESTITUTION : v;
+          outside = true;
+        }
+        vel[4 * i + a] = v;
+        pos[4 * i + a] = x;
+      }
+      if (outside) this.escaped++;
+    }
+  }
+
+  /**
+   * Neighbours of each slot within h (fluid only, itself included), from the grid.
+   * For tests and diagnostics; valid after updateForces().
+   */
+  neighbourCounts(): Uint32Array {
+    const counts = new Uint32Array(this.count);
+    const { positions: pos, rows, grid } = this;
+    const starts = this.fluidSort.cellStarts;
+    const h2 = this.kernels.h2;
+    for (let i = 0; i < this.count; i++) {
+      const rowCount = grid.neighbourRows(
+        grid.axisCell(pos[4 * i], 0),
+        grid.axisCell(pos[4 * i + 1], 1),
+        grid.axisCell(pos[4 * i + 2], 2),
+        rows,
+      );
+      let c = 0;
+      for (let r = 0; r < rowCount; r++) {
+        for (let j = starts[rows[2 * r]], end = starts[rows[2 * r + 1] + 1]; j < end; j++) {
+          const dx = pos[4 * i] - pos[4 * j];
+          const dy = pos[4 * i + 1] - pos[4 * j + 1];
+          const dz = pos[4 * i + 2] - pos[4 * j + 2];
+          if (dx * dx + dy * dy + dz * dz < h2) c++;
+        }
+      }
+      counts[i] = c;
+    }
+    return counts;
+  }
+}

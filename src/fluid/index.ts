@@ -1,0 +1,13 @@
+/**
+ * The fluid engine: SPH in SI units, a CPU reference solver, the scene format.
+ * Imports nothing from Babylon (lint-enforced), so it runs in Node and in any page.
+ */
+export { SphKernels } from './kernels';
+export * from './params';
+export { GridGeometry, CellSort, gather } from './grid';
+export { sampleBoxSurface, createBoundaryParticles } from './boundary';
+export { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
+export * from './diagnostics';
+export * from './scene';
+export * from './run';
+export type { Vec3, Box } from './vec';
