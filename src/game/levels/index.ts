@@ -1,0 +1,2 @@
+export * from './levelSchema';
+export * from './parseLevel';

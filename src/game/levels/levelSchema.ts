@@ -1,0 +1,194 @@
+import { z } from 'zod';
+import { BALL_MATERIAL_NAMES } from '../rules/materials';
+
+/**
+ * The level file format (docs/levels.md). Units are metres, seconds and
+ * kilograms; +y is up. Every object is strict, so a misspelt key is an error
+ * rather than a silently ignored value.
+ */
+export const LEVEL_SCHEMA_VERSION = 1;
+
+const finite = z.number().finite();
+const positive = z.number().finite().positive();
+export const vec3 = z.tuple([finite, finite, finite]);
+const size3 = z.tuple([positive, positive, positive]);
+const color = z.tuple([z.number().min(0).max(1), z.number().min(0).max(1), z.number().min(0).max(1)]);
+const id = z.string().regex(/^[a-z0-9][a-z0-9-]*$/, 'expected a lower-case id like "cp-1"');
+const material = z.enum(BALL_MATERIAL_NAMES as [string, ...string[]]) as z.ZodType<
+  'wood' | 'rock' | 'paper' | 'rubber'
+>;
+/** Optional surface look of solid geometry. */
+const surface = z.enum(['stone', 'wood', 'grass', 'metal']).default('stone');
+
+const box = z.strictObject({
+  type: z.literal('box'),
+  id: id.optional(),
+  position: vec3,
+  size: size3,
+  /** Rotation about y, degrees. */
+  rotationY: finite.default(0),
+  surface,
+});
+
+/** A tilted slab whose top surface runs along the centre line from `from` to `to`. */
+const ramp = z.strictObject({
+  type: z.literal('ramp'),
+  from: vec3,
+  to: vec3,
+  width: positive,
+  thickness: positive.default(0.4),
+  surface,
+});
+
+const cylinder = z.strictObject({
+  type: z.literal('cylinder'),
+  position: vec3,
+  radius: positive,
+  height: positive,
+  surface,
+});
+
+/** A thin round beam from `from` to `to` (Ballance's rails). */
+const rail = z.strictObject({
+  type: z.literal('rail'),
+  from: vec3,
+  to: vec3,
+  radius: positive.default(0.12),
+  surface: surface.default('metal'),
+});
+
+/** Planks from `from` to `to`; they collapse once a ball heavier than `maxLoad` kg is on them. */
+const bridge = z.strictObject({
+  type: z.literal('bridge'),
+  id,
+  from: vec3,
+  to: vec3,
+  width: positive,
+  planks: z.number().int().min(1).max(64),
+  maxLoad: positive,
+});
+
+const trigger = z.strictObject({
+  position: vec3,
+  size: size3,
+  /** 'ball': the ball entering opens it (optionally only when heavy enough); 'block': a pushed box. */
+  by: z.enum(['ball', 'block']),
+  minMass: positive.optional(),
+  blockId: id.optional(),
+});
+
+/** A slab that slides down into the floor once its trigger fires. */
+const gate = z.strictObject({
+  type: z.literal('gate'),
+  id,
+  position: vec3,
+  size: size3,
+  trigger,
+});
+
+/** A platform moving back and forth between `from` and `to` (smoothly, `period` s per round trip). */
+const movingPlatform = z.strictObject({
+  type: z.literal('movingPlatform'),
+  id,
+  from: vec3,
+  to: vec3,
+  size: size3,
+  period: positive,
+  surface,
+});
+
+const pushBox = z.strictObject({
+  type: z.literal('pushBox'),
+  id,
+  position: vec3,
+  size: size3,
+  mass: positive,
+  friction: z.number().min(0).max(2).default(0.6),
+});
+
+const switcher = z.strictObject({
+  type: z.literal('switcher'),
+  position: vec3,
+  material,
+  radius: positive.default(0.8),
+});
+
+const checkpoint = z.strictObject({
+  type: z.literal('checkpoint'),
+  id,
+  position: vec3,
+  radius: positive.default(1.2),
+});
+
+const extraLife = z.strictObject({
+  type: z.literal('extraLife'),
+  id,
+  position: vec3,
+  radius: positive.default(0.5),
+});
+
+/** Placeholder water: a box whose top is the surface. Touching it counts as "in water". */
+const water = z.strictObject({
+  type: z.literal('water'),
+  position: vec3,
+  size: size3,
+});
+
+/** Placeholder geyser: a vertical column pushing the ball up at `acceleration` m/s² (beats gravity above 9.81). */
+const geyser = z.strictObject({
+  type: z.literal('geyser'),
+  position: vec3,
+  radius: positive,
+  height: positive,
+  acceleration: positive,
+});
+
+const decoration = z.strictObject({
+  type: z.literal('decoration'),
+  kind: z.enum(['tree', 'bush', 'rock', 'pillar']),
+  position: vec3,
+  scale: positive.default(1),
+  color: color.optional(),
+});
+
+export const levelElementSchema = z.discriminatedUnion('type', [
+  box,
+  ramp,
+  cylinder,
+  rail,
+  bridge,
+  gate,
+  movingPlatform,
+  pushBox,
+  switcher,
+  checkpoint,
+  extraLife,
+  water,
+  geyser,
+  decoration,
+]);
+
+export const levelSchema = z.strictObject({
+  schemaVersion: z.literal(LEVEL_SCHEMA_VERSION),
+  id,
+  name: z.string().min(1),
+  /** Hour of the day 0..24, for the sky and sun (the game spans one day). */
+  timeOfDay: z.number().min(0).max(24),
+  spawn: z.strictObject({
+    position: vec3,
+    material: material.default('wood'),
+    /** Initial view heading in quarter turns. */
+    heading: z.number().int().min(0).max(3).default(0),
+  }),
+  goal: z.strictObject({ position: vec3, size: size3 }),
+  /** Below this y the ball is lost. */
+  killHeight: finite,
+  /** Seconds; gold ≤ silver ≤ bronze. */
+  medals: z.strictObject({ gold: positive, silver: positive, bronze: positive }),
+  elements: z.array(levelElementSchema),
+});
+
+export type LevelData = z.output<typeof levelSchema>;
+export type LevelElement = z.output<typeof levelElementSchema>;
+export type LevelElementType = LevelElement['type'];
+export type ElementOf<T extends LevelElementType> = Extract<LevelElement, { type: T }>;

@@ -1,0 +1,88 @@
+import { levelSchema, type LevelData } from './levelSchema';
+
+/** A level that does not load: names the file, the JSON path and the reason. */
+export class LevelError extends Error {
+  constructor(
+    readonly file: string,
+    readonly path: string,
+    readonly reason: string,
+  ) {
+    super(`${file}: ${path}: ${reason}`);
+    this.name = 'LevelError';
+  }
+}
+
+/** Formats a path as JSON-ish text: `elements[3].size[1]`; the empty path is `(root)`. */
+export function formatJsonPath(path: readonly PropertyKey[]): string {
+  let out = '';
+  for (const key of path) {
+    if (typeof key === 'number') out += `[${key}]`;
+    else out += out.length === 0 ? String(key) : `.${String(key)}`;
+  }
+  return out.length === 0 ? '(root)' : out;
+}
+
+/**
+ * Parses and validates one level. `json` is the file's text or an already
+ * parsed value. Throws a LevelError for the first problem found: structural
+ * problems first (zod), then the cross-references between elements.
+ */
+export function parseLevel(json: unknown, fileName: string): LevelData {
+  let value = json;
+  if (typeof json === 'string') {
+    try {
+      value = JSON.parse(json);
+    } catch (error) {
+      throw new LevelError(fileName, '(root)', `invalid JSON: ${(error as Error).message}`);
+    }
+  }
+  const result = levelSchema.safeParse(value);
+  if (!result.success) {
+    const issue = result.error.issues[0];
+    throw new LevelError(fileName, formatJsonPath(issue.path), issue.message);
+  }
+  checkReferences(result.data, fileName);
+  return result.data;
+}
+
+function checkReferences(level: LevelData, file: string): void {
+  const fail = (path: string, reason: string): never => {
+    throw new LevelError(file, path, reason);
+  };
+  const { gold, silver, bronze } = level.medals;
+  if (!(gold <= silver && silver <= bronze)) fail('medals', 'expected gold <= silver <= bronze');
+  if (level.spawn.position[1] <= level.killHeight) fail('spawn.position[1]', 'spawn is below killHeight');
+  if (level.goal.position[1] <= level.killHeight) fail('goal.position[1]', 'goal is below killHeight');
+
+  const seen = new Map<string, number>();
+  level.elements.forEach((element, index) => {
+    if (!('id' in element) || element.id === undefined) return;
+    const first = seen.get(element.id);
+    if (first !== undefined)
+      fail(`elements[${index}].id`, `duplicate id "${element.id}" (first at elements[${first}])`);
+    seen.set(element.id, index);
+  });
+
+  level.elements.forEach((element, index) => {
+    if (element.type === 'gate') {
+      const trig = element.trigger;
+      if (trig.by === 'block') {
+        if (!trig.blockId) fail(`elements[${index}].trigger.blockId`, 'required when trigger.by is "block"');
+        const target = seen.get(trig.blockId as string);
+        if (target === undefined || level.elements[target].type !== 'pushBox')
+          fail(`elements[${index}].trigger.blockId`, `no pushBox with id "${trig.blockId}"`);
+      } else if (trig.blockId) {
+        fail(`elements[${index}].trigger.blockId`, 'only allowed when trigger.by is "block"');
+      }
+    }
+    if (
+      (element.type === 'bridge' ||
+        element.type === 'ramp' ||
+        element.type === 'rail' ||
+        element.type === 'movingPlatform') &&
+      element.from.every((v, i) => v === element.to[i])
+    ) {
+      fail(`elements[${index}].to`, 'must differ from "from"');
+    }
+  });
+}

@@ -1,0 +1,120 @@
+import {
+  BALL_MATERIALS,
+  GRAVITY,
+  WATER_DENSITY,
+  ballMass,
+  ballVolume,
+  type BallMaterialName,
+} from './materials';
+import type { Aabb, Vec3 } from './vec';
+
+/** Extra linear drag in water, 1/s, scaled by the submerged fraction: the ball floats, it doesn't skate. */
+export const WATER_DRAG = 2.0;
+
+export interface GeyserZone {
+  position: Vec3;
+  radius: number;
+  height: number;
+  acceleration: number;
+}
+
+/**
+ * Turns a camera-relative stick (+x right, +y forward) into a world push
+ * direction in the x/z plane. Heading h turns the view by h quarter turns
+ * clockwise seen from above: h = 0 looks along +z, h = 1 along +x.
+ * The result has length ≤ 1.
+ */
+export function pushDirection(moveX: number, moveY: number, heading: number): [number, number] {
+  const angle = (heading * Math.PI) / 2;
+  const s = Math.round(Math.sin(angle));
+  const c = Math.round(Math.cos(angle));
+  // forward = (s, c), right = (c, -s) in (x, z)
+  let x = moveX * c + moveY * s;
+  let z = -moveX * s + moveY * c;
+  const len = Math.hypot(x, z);
+  if (len > 1) {
+    x /= len;
+    z /= len;
+  }
+  return [x, z];
+}
+
+/** Volume of a sphere of radius r submerged to depth h (a spherical cap). */
+export function submergedVolume(radius: number, depth: number): number {
+  const h = Math.min(Math.max(depth, 0), 2 * radius);
+  return (Math.PI * h * h * (3 * radius - h)) / 3;
+}
+
+function inFootprint(p: Vec3, box: Aabb): boolean {
+  return (
+    Math.abs(p[0] - box.center[0]) <= box.size[0] / 2 && Math.abs(p[2] - box.center[2]) <= box.size[2] / 2
+  );
+}
+
+/** The fraction of the ball below the surface of any water volume (0..1). */
+export function submergedFraction(
+  materialName: BallMaterialName,
+  position: Vec3,
+  waters: readonly Aabb[],
+): number {
+  const material = BALL_MATERIALS[materialName];
+  let best = 0;
+  for (const water of waters) {
+    if (!inFootprint(position, water)) continue;
+    const top = water.center[1] + water.size[1] / 2;
+    const bottom = water.center[1] - water.size[1] / 2;
+    if (position[1] + material.radius < bottom) continue;
+    const depth = top - (position[1] - material.radius);
+    best = Math.max(best, submergedVolume(material.radius, depth) / ballVolume(material));
+  }
+  return best;
+}
+
+export interface BallForceInput {
+  material: BallMaterialName;
+  position: Vec3;
+  velocity: Vec3;
+  /** World push direction from pushDirection(), or [0, 0] when the player has no control. */
+  push: [number, number];
+  waters: readonly Aabb[];
+  geysers: readonly GeyserZone[];
+}
+
+/**
+ * Every force on the ball that Havok does not model (gravity, contacts and
+ * linear damping are Havok's): the player's push, quadratic air drag,
+ * buoyancy (Archimedes on the submerged cap) with water drag, and geysers.
+ */
+export function ballForces(input: BallForceInput): Vec3 {
+  const material = BALL_MATERIALS[input.material];
+  const mass = ballMass(material);
+  const v = input.velocity;
+  const speed = Math.hypot(v[0], v[1], v[2]);
+  const force: Vec3 = [
+    input.push[0] * material.pushForce - mass * material.airDrag * speed * v[0],
+    -mass * material.airDrag * speed * v[1],
+    input.push[1] * material.pushForce - mass * material.airDrag * speed * v[2],
+  ];
+  const fraction = submergedFraction(input.material, input.position, input.waters);
+  if (fraction > 0) {
+    force[1] += WATER_DENSITY * fraction * ballVolume(material) * GRAVITY;
+    for (let i = 0; i < 3; i++) force[i] -= WATER_DRAG * fraction * mass * v[i];
+  }
+  for (const g of input.geysers) {
+    const dx = input.position[0] - g.position[0];
+    const dz = input.position[2] - g.position[2];
+    const dy = input.position[1] - g.position[1];
+    if (dx * dx + dz * dz <= g.radius * g.radius && dy >= -material.radius && dy <= g.height) {
+      force[1] += mass * g.acceleration;
+    }
+  }
+  return force;
+}
+
+/** Caps the horizontal speed at maxSpeed, keeping the direction and the vertical part. */
+export function clampHorizontalSpeed(v: Vec3, maxSpeed: number): Vec3 {
+  const h = Math.hypot(v[0], v[2]);
+  if (h <= maxSpeed) return v;
+  const k = maxSpeed / h;
+  return [v[0] * k, v[1], v[2] * k];
+}

@@ -1,0 +1,31 @@
+import type { BallMaterialName } from './materials';
+import type { Vec3 } from './vec';
+
+export type GameStatus = 'playing' | 'dying' | 'gameOver' | 'complete';
+export type Medal = 'gold' | 'silver' | 'bronze' | null;
+
+/**
+ * What happened in one tick, for the UI and audio to react to (and for the
+ * simulation to apply: `respawn` and `levelRestarted` move the ball).
+ */
+export type GameEvent =
+  | { type: 'checkpoint'; tick: number; id: string }
+  | { type: 'lifeLost'; tick: number; cause: 'fall' | 'water'; livesLeft: number }
+  | { type: 'dissolving'; tick: number }
+  | {
+      type: 'respawn';
+      tick: number;
+      position: Vec3;
+      material: BallMaterialName;
+      reason: 'lifeLost' | 'restart' | 'levelRestart';
+    }
+  | { type: 'materialChanged'; tick: number; from: BallMaterialName; to: BallMaterialName }
+  | { type: 'extraLife'; tick: number; id: string; lives: number }
+  | { type: 'gameOver'; tick: number }
+  | { type: 'levelRestarted'; tick: number }
+  | { type: 'gateOpened'; tick: number; id: string }
+  | { type: 'bridgeCollapsed'; tick: number; id: string }
+  | { type: 'viewRotated'; tick: number; heading: number }
+  | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };
+
+export type GameEventType = GameEvent['type'];

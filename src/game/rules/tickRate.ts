@@ -1,0 +1,9 @@
+/**
+ * One fixed physics and rules step, 120 per second. MarbleBlast's web port
+ * uses the same rate: at 120 Hz a ball at its top speed (≈ 9 m/s) moves
+ * 7.5 cm per step, well under its 0.5 m radius, so thin rails and plank gaps
+ * do not tunnel, and rolling contact stays smooth; yet a step costs little
+ * enough in Havok that replays run many times faster than real time in Node.
+ */
+export const TICK_RATE = 120;
+export const TICK_SECONDS = 1 / TICK_RATE;
