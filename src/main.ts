@@ -1,5 +1,7 @@
+import './ui/ui.css';
 import { createEngine } from './app/createEngine';
-import { createPlaceholderScene } from './app/placeholderScene';
+import { GameApp } from './app/gameApp';
+import { installTestApi } from './app/testApi';
 
 /** What the page reports about itself, for players (the label) and tests (`window.eoeBoot`). */
 export interface BootReport {
@@ -15,9 +17,21 @@ declare global {
   }
 }
 
+/** A message in place of the game when even the engine cannot start: never a blank page. */
+function showFatal(error: unknown): void {
+  const label = document.getElementById('engine-label');
+  if (label) label.textContent = `Failed to start: ${(error as Error)?.message ?? String(error)}`;
+  const box = document.createElement('pre');
+  box.id = 'fatal-error';
+  box.textContent = `Edge of Equilibrium could not start.\n\n${(error as Error)?.stack ?? String(error)}`;
+  document.body.append(box);
+  console.error(error);
+}
+
 async function main(): Promise<void> {
   const canvas = document.getElementById('render-canvas') as HTMLCanvasElement;
   const label = document.getElementById('engine-label') as HTMLDivElement;
+  const testMode = new URLSearchParams(window.location.search).has('test');
   const choice = await createEngine(canvas);
   const report: BootReport = {
     engine: choice.kind,
@@ -28,16 +42,13 @@ async function main(): Promise<void> {
   window.eoeBoot = report;
   label.textContent = `${choice.kind === 'webgpu' ? 'WebGPU' : 'WebGL2'} · ${choice.adapter}`;
 
-  const scene = createPlaceholderScene(choice.engine, canvas);
+  const app = new GameApp(choice.engine, canvas, testMode);
+  if (testMode) installTestApi(app);
   choice.engine.runRenderLoop(() => {
-    scene.render();
-    report.framesRendered++;
+    app.frame();
+    report.framesRendered = app.framesRendered;
   });
   window.addEventListener('resize', () => choice.engine.resize());
 }
 
-main().catch((error: unknown) => {
-  const label = document.getElementById('engine-label');
-  if (label) label.textContent = `Failed to start: ${(error as Error).message}`;
-  console.error(error);
-});
+main().catch(showFatal);

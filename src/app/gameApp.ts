@@ -1,0 +1,138 @@
+import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
+import { loadHavokBrowser } from '../physics/havokBrowser';
+import { SoundEffects } from '../audio/soundEffects';
+import { PlayerInput } from '../input/playerInput';
+import { createTitleBackdrop } from '../render/titleBackdrop';
+import { Hud } from '../ui/hud';
+import { Overlay } from '../ui/overlay';
+import type { GameContext } from './gameContext';
+import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
+import { LevelSession } from './levelSession';
+import { ProgressStore } from './progressStore';
+import { StateSwitcher } from './states/gameState';
+import { ErrorState, LevelSelectState, LoadingState, TitleState } from './states/menuStates';
+import { PlayingState } from './states/playStates';
+
+/** In test mode the page draws at most this often on its own (tests ask for frames when they need them). */
+const TEST_MODE_FRAME_MS = 1000;
+
+/**
+ * The composition root (SpacePirates' Game.ts): builds the managers once,
+ * runs one state at a time, and owns the render loop. The loop gives each
+ * frame to the current state; the state decides whether ticks run.
+ */
+export class GameApp {
+  readonly ctx: GameContext;
+  private lastFrameMs = performance.now();
+  private lastDrawMs = 0;
+  private drawRequested = true;
+  private loadToken = 0;
+  framesRendered = 0;
+
+  constructor(engine: AbstractEngine, canvas: HTMLCanvasElement, testMode: boolean) {
+    const overlay = new Overlay();
+    const levels = new LevelCatalog();
+    const sounds = new SoundEffects();
+    const progress = new ProgressStore(levels.entries[0]?.id ?? 'level-1');
+    sounds.volume = progress.settings.sfxVolume;
+    const states = new StateSwitcher(() => this.ctx);
+    this.ctx = {
+      engine,
+      canvas,
+      overlay,
+      hud: new Hud(overlay.root),
+      input: new PlayerInput(engine),
+      sounds,
+      progress,
+      levels,
+      states,
+      testMode,
+      backdrop: createTitleBackdrop(engine),
+      session: undefined,
+      startLevel: (id) => this.startLevel(id),
+      showMenu: (name) => states.switchTo(name === 'title' ? new TitleState() : new LevelSelectState()),
+      endSession: () => this.endSession(),
+    };
+    states.switchTo(new TitleState());
+  }
+
+  /** Loads a level by id (from levels/) and starts playing it. */
+  startLevel(id: string): Promise<void> {
+    const entry = this.ctx.levels.find(id);
+    if (!entry) {
+      this.ctx.states.switchTo(new ErrorState('Unknown level', `No level with id "${id}" in levels/.`));
+      return Promise.resolve();
+    }
+    return this.startEntry(entry);
+  }
+
+  /** Loads level text as if it were a file in levels/ (the test API uses this for broken levels). */
+  startLevelText(text: string, fileName: string): Promise<void> {
+    return this.startEntry(parseEntry(text, fileName));
+  }
+
+  private async startEntry(entry: LevelEntry): Promise<void> {
+    const token = ++this.loadToken;
+    if (!entry.level) {
+      const error = entry.error;
+      const detail = error
+        ? `file: ${error.file}\npath: ${error.path}\nreason: ${error.reason}`
+        : `${entry.fileName}: unknown problem`;
+      this.ctx.states.switchTo(new ErrorState(`Level "${entry.fileName}" cannot be loaded`, detail));
+      return;
+    }
+    this.ctx.states.switchTo(new LoadingState(entry.name));
+    this.endSession();
+    try {
+      const havok = await loadHavokBrowser();
+      const session = await LevelSession.create(this.ctx.engine, havok, entry.level, {
+        restartFromCheckpoint: this.ctx.progress.settings.restartFromCheckpoint,
+      });
+      if (token !== this.loadToken) {
+        session.dispose(); // a newer load started meanwhile
+        return;
+      }
+      this.ctx.session = session;
+      this.ctx.states.switchTo(new PlayingState());
+    } catch (error) {
+      console.error(error);
+      this.ctx.states.switchTo(
+        new ErrorState(`Level "${entry.fileName}" failed to start`, (error as Error)?.stack ?? String(error)),
+      );
+    }
+  }
+
+  private endSession(): void {
+    this.ctx.session?.dispose();
+    this.ctx.session = undefined;
+  }
+
+  /** Asks for the next loop iteration to draw even in test mode. */
+  requestDraw(): void {
+    this.drawRequested = true;
+  }
+
+  /** One iteration of the engine's render loop. */
+  frame(): void {
+    const now = performance.now();
+    const dt = Math.min((now - this.lastFrameMs) / 1000, 0.25);
+    this.lastFrameMs = now;
+    const state = this.ctx.states.current;
+    if (!state) return;
+    state.frame(this.ctx, dt);
+    const current = this.ctx.states.current ?? state;
+    // Under SwiftShader a frame costs 150–300 ms of CPU: in test mode, draw only when asked (or rarely).
+    const draw = !this.ctx.testMode || this.drawRequested || now - this.lastDrawMs > TEST_MODE_FRAME_MS;
+    if (!draw) return;
+    this.drawRequested = false;
+    this.lastDrawMs = now;
+    current.render(this.ctx, this.ctx.testMode ? 0 : dt);
+    this.framesRendered++;
+  }
+
+  /** Draws one frame now, outside the loop (tests and screenshots). */
+  drawNow(): void {
+    this.ctx.states.current?.render(this.ctx, 0);
+    this.framesRendered++;
+  }
+}

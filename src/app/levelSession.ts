@@ -1,0 +1,116 @@
+import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
+import { Scene } from '@babylonjs/core/scene';
+import { Vector3 } from '@babylonjs/core/Maths/math.vector';
+import { GameSimulation, type GameSnapshot } from '../game/simulation';
+import type { GameEvent } from '../game/rules';
+import type { LevelData } from '../game/levels';
+import type { GameSettings } from '../game/save';
+import type { TickInput } from '../input/inputFrame';
+import { FollowCamera } from '../render/followCamera';
+import { createEnvironment } from '../render/environment';
+import { BallLook } from '../render/ballLook';
+import { decorateLevel } from '../render/levelDecor';
+
+function toVector(v: readonly [number, number, number]): Vector3 {
+  return new Vector3(v[0], v[1], v[2]);
+}
+
+/**
+ * One level being played: its own scene (disposed as a whole when the level
+ * ends), the simulation that owns the rules and physics, and what the player
+ * sees around it: light, camera, the ball's look. `tick` is the fixed step;
+ * `render` draws with the camera eased toward the ball position interpolated
+ * between the last two ticks by `alpha` (MarbleBlast's tick/render split).
+ */
+export class LevelSession {
+  private previousBall = new Vector3();
+  private currentBall = new Vector3();
+  private latest: GameSnapshot;
+  private raised = false;
+  private readonly events: GameEvent[] = [];
+  private readonly ballLook: BallLook;
+
+  private constructor(
+    readonly level: LevelData,
+    readonly scene: Scene,
+    readonly simulation: GameSimulation,
+    readonly camera: FollowCamera,
+  ) {
+    this.latest = simulation.snapshot();
+    this.currentBall = toVector(this.latest.ball.position);
+    this.previousBall.copyFrom(this.currentBall);
+    this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material);
+    camera.snapTo(this.currentBall, this.latest.viewHeading);
+  }
+
+  static async create(
+    engine: AbstractEngine,
+    havok: unknown,
+    level: LevelData,
+    settings: Partial<GameSettings>,
+  ): Promise<LevelSession> {
+    const scene = new Scene(engine);
+    try {
+      const { sun } = createEnvironment(scene, level.timeOfDay);
+      const camera = new FollowCamera(scene);
+      scene.activeCamera = camera.camera;
+      const simulation = await GameSimulation.create({ scene, havok, level, settings });
+      decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun);
+      return new LevelSession(level, scene, simulation, camera);
+    } catch (error) {
+      scene.dispose();
+      throw error;
+    }
+  }
+
+  /** One fixed step of rules and physics. */
+  tick(input: TickInput): void {
+    this.simulation.tick(input);
+    this.raised = input.raiseView;
+    this.latest = this.simulation.snapshot();
+    this.previousBall.copyFrom(this.currentBall);
+    this.currentBall = toVector(this.latest.ball.position);
+    for (const event of this.simulation.drainEvents()) {
+      this.events.push(event);
+      // A respawn moves the ball across the level: cut, do not ease.
+      if (event.type === 'respawn') {
+        this.previousBall.copyFrom(this.currentBall);
+        this.camera.snapTo(this.currentBall, this.latest.viewHeading);
+      }
+      if (event.type === 'materialChanged') this.ballLook.setMaterial(event.to, true);
+    }
+  }
+
+  /** Puts the camera on the ball at once (respawns, test screenshots). */
+  snapCamera(): void {
+    this.camera.snapTo(this.currentBall, this.latest.viewHeading);
+  }
+
+  snapshot(): GameSnapshot {
+    return this.latest;
+  }
+
+  /** Events since the last call, oldest first. */
+  takeEvents(): GameEvent[] {
+    return this.events.splice(0, this.events.length);
+  }
+
+  /**
+   * Draws a frame. `dtSeconds` eases the camera (0 keeps it where it is, as
+   * while paused); `alpha` is the fraction of the next tick already banked.
+   */
+  render(dtSeconds: number, alpha: number): void {
+    if (dtSeconds > 0) {
+      const ball = Vector3.Lerp(this.previousBall, this.currentBall, Math.min(1, Math.max(0, alpha)));
+      this.camera.update(ball, this.latest.viewHeading, this.raised, dtSeconds);
+    }
+    this.ballLook.update(this.latest.ball.opacity, dtSeconds);
+    this.scene.render();
+  }
+
+  dispose(): void {
+    this.simulation.dispose();
+    this.ballLook.dispose();
+    this.scene.dispose();
+  }
+}

@@ -1,0 +1,127 @@
+import { medalFor } from '../../game/rules';
+import { h } from '../../ui/dom';
+import { Overlay } from '../../ui/overlay';
+import { errorScreen, levelSelectScreen, titleScreen, type LevelListEntry } from '../../ui/screens';
+import type { GameContext } from '../gameContext';
+import type { GameState, StateName } from './gameState';
+
+/** Screens shown over the backdrop scene, with no level loaded. */
+abstract class MenuState implements GameState {
+  abstract readonly name: StateName;
+  abstract enter(ctx: GameContext): void;
+
+  exit(ctx: GameContext): void {
+    ctx.overlay.clear();
+  }
+
+  frame(ctx: GameContext, _dt: number): void {
+    // Esc in a menu goes one screen back.
+    if (ctx.input.pollFrame().pause) this.back(ctx);
+  }
+
+  protected back(_ctx: GameContext): void {}
+
+  render(ctx: GameContext, _dt: number): void {
+    ctx.backdrop.render();
+  }
+}
+
+export class TitleState extends MenuState {
+  readonly name = 'title';
+
+  enter(ctx: GameContext): void {
+    ctx.endSession();
+    ctx.hud.setVisible(false);
+    const click = () => ctx.sounds.play('menu');
+    const screen = titleScreen(
+      {
+        // Play continues with the furthest level unlocked.
+        play: () => void ctx.startLevel(furthestUnlocked(ctx)),
+        levels: () => ctx.showMenu('levelSelect'),
+      },
+      click,
+    );
+    if (ctx.progress.problems.length > 0) {
+      const text = ctx.progress.problems.map((p) => `${p.key}: ${p.reason}`).join('\n');
+      screen.querySelector('.panel')?.append(
+        h('p', { class: 'save-warning', id: 'save-warning', text: `Saved data was unreadable and has been reset:\n${text}` }),
+      );
+    }
+    ctx.overlay.show(screen);
+  }
+}
+
+function furthestUnlocked(ctx: GameContext): string {
+  const playable = ctx.levels.entries.filter((e) => ctx.progress.isUnlocked(e.id));
+  const unfinished = playable.find((e) => ctx.progress.bestTime(e.id) === undefined);
+  return (unfinished ?? playable[playable.length - 1] ?? ctx.levels.entries[0]).id;
+}
+
+export class LevelSelectState extends MenuState {
+  readonly name = 'levelSelect';
+
+  enter(ctx: GameContext): void {
+    ctx.endSession();
+    ctx.hud.setVisible(false);
+    const entries: LevelListEntry[] = ctx.levels.entries.map((entry, index) => {
+      const best = ctx.progress.bestTime(entry.id);
+      const medals = entry.level?.medals;
+      const medal = best !== undefined && medals ? (medalFor(best, medals) ?? undefined) : undefined;
+      return {
+        id: entry.id,
+        name: entry.name,
+        // The first level is always open; a broken file is listed so its error can be read.
+        unlocked: index === 0 || ctx.progress.isUnlocked(entry.id) || entry.error !== undefined,
+        bestSeconds: best,
+        medal,
+        broken: entry.error !== undefined,
+      };
+    });
+    ctx.overlay.show(
+      levelSelectScreen(entries, { start: (id) => void ctx.startLevel(id), back: () => this.back(ctx) }, () =>
+        ctx.sounds.play('menu'),
+      ),
+    );
+  }
+
+  protected override back(ctx: GameContext): void {
+    ctx.showMenu('title');
+  }
+}
+
+export class LoadingState extends MenuState {
+  readonly name = 'loading';
+
+  constructor(private readonly levelName: string) {
+    super();
+  }
+
+  enter(ctx: GameContext): void {
+    ctx.hud.setVisible(false);
+    ctx.overlay.show(Overlay.panel('loading', `Loading ${this.levelName}…`, []));
+  }
+
+  override frame(): void {}
+}
+
+/** A level that could not load: the file, the JSON path and the reason, never a blank page. */
+export class ErrorState extends MenuState {
+  readonly name = 'error';
+
+  constructor(
+    private readonly title: string,
+    private readonly detail: string,
+  ) {
+    super();
+  }
+
+  enter(ctx: GameContext): void {
+    ctx.endSession();
+    ctx.hud.setVisible(false);
+    ctx.overlay.show(errorScreen(this.title, this.detail, { back: () => this.back(ctx) }));
+  }
+
+  protected override back(ctx: GameContext): void {
+    ctx.showMenu('levelSelect');
+  }
+}

@@ -1,0 +1,205 @@
+import { medalFor, TICK_RATE } from '../../game/rules';
+import { FixedStepLoop } from '../fixedStepLoop';
+import { gameOverScreen, levelCompleteScreen, pauseScreen } from '../../ui/screens';
+import { settingsScreen } from '../../ui/settingsScreen';
+import type { GameContext } from '../gameContext';
+import type { LevelSession } from '../levelSession';
+import type { GameState } from './gameState';
+import { reactToEvents, refreshHud, type SessionTransition } from './sessionEvents';
+
+/**
+ * States with a level loaded. Ticks come from the wall clock through the
+ * fixed-step accumulator, except in test mode, where only the test API's
+ * `step` advances the simulation.
+ */
+abstract class SessionState implements GameState {
+  abstract readonly name: 'playing' | 'gameOver' | 'levelComplete' | 'paused';
+  protected readonly loop = new FixedStepLoop({ tickRate: TICK_RATE, maxBacklogSeconds: 0.25 });
+
+  abstract enter(ctx: GameContext): void;
+
+  exit(ctx: GameContext): void {
+    ctx.overlay.clear();
+  }
+
+  protected session(ctx: GameContext): LevelSession {
+    if (!ctx.session) throw new Error(`${this.name} state without a level`);
+    return ctx.session;
+  }
+
+  /** Runs the ticks this frame owes (none in test mode) and reacts to their events. */
+  protected advance(ctx: GameContext, dt: number): void {
+    const session = this.session(ctx);
+    if (!ctx.testMode) this.loop.advance(dt, () => session.tick(ctx.input.nextTick()));
+    this.afterTicks(ctx);
+  }
+
+  afterTicks(ctx: GameContext): void {
+    if (!ctx.session) return;
+    const transition = reactToEvents(ctx, ctx.session.takeEvents());
+    refreshHud(ctx);
+    if (transition) this.onTransition(ctx, transition);
+  }
+
+  protected onTransition(_ctx: GameContext, _transition: NonNullable<SessionTransition>): void {}
+
+  frame(ctx: GameContext, dt: number): void {
+    this.advance(ctx, dt);
+  }
+
+  render(ctx: GameContext, dt: number): void {
+    ctx.session?.render(dt, this.loop.alpha);
+  }
+}
+
+export class PlayingState extends SessionState {
+  readonly name = 'playing';
+
+  enter(ctx: GameContext): void {
+    ctx.overlay.clear();
+    ctx.hud.setVisible(true);
+    ctx.input.restartEnabled = ctx.progress.settings.restartFromCheckpoint;
+    ctx.input.clearPending();
+    this.loop.reset();
+    refreshHud(ctx);
+  }
+
+  override frame(ctx: GameContext, dt: number): void {
+    if (ctx.input.pollFrame().pause) {
+      ctx.states.switchTo(new PausedState());
+      return;
+    }
+    this.advance(ctx, dt);
+  }
+
+  protected override onTransition(ctx: GameContext, transition: NonNullable<SessionTransition>): void {
+    if (transition.kind === 'gameOver') ctx.states.switchTo(new GameOverState());
+    if (transition.kind === 'complete') ctx.states.switchTo(new LevelCompleteState(transition.elapsedSeconds));
+  }
+}
+
+/** Nothing moves: no ticks, and the camera holds still (render with dt = 0). */
+export class PausedState extends SessionState {
+  readonly name = 'paused';
+  private inSettings = false;
+
+  enter(ctx: GameContext): void {
+    ctx.input.clearPending();
+    this.showMenu(ctx);
+  }
+
+  private showMenu(ctx: GameContext): void {
+    this.inSettings = false;
+    const click = () => ctx.sounds.play('menu');
+    ctx.overlay.show(
+      pauseScreen(
+        {
+          resume: () => ctx.states.switchTo(new PlayingState()),
+          restart: () => void ctx.startLevel(this.session(ctx).level.id),
+          settings: () => this.showSettings(ctx),
+          quit: () => ctx.showMenu('levelSelect'),
+        },
+        click,
+      ),
+    );
+  }
+
+  private showSettings(ctx: GameContext): void {
+    this.inSettings = true;
+    const settings = ctx.progress.settings;
+    ctx.overlay.show(
+      settingsScreen(
+        { restartFromCheckpoint: settings.restartFromCheckpoint, sfxVolume: settings.sfxVolume },
+        {
+          change: (next) => {
+            ctx.progress.updateSettings(next);
+            ctx.sounds.volume = ctx.progress.settings.sfxVolume;
+          },
+          back: () => this.showMenu(ctx),
+        },
+      ),
+    );
+  }
+
+  override frame(ctx: GameContext): void {
+    if (!ctx.input.pollFrame().pause) return;
+    if (this.inSettings) this.showMenu(ctx);
+    else ctx.states.switchTo(new PlayingState());
+  }
+
+  override render(ctx: GameContext): void {
+    ctx.session?.render(0, 1);
+  }
+}
+
+/**
+ * No lives left. The simulation keeps ticking: it restarts the level from
+ * the spawn by itself after a few seconds (or at once on "Try again").
+ */
+export class GameOverState extends SessionState {
+  readonly name = 'gameOver';
+  private retryNow = false;
+
+  enter(ctx: GameContext): void {
+    ctx.hud.setVisible(true);
+    this.loop.reset();
+    ctx.overlay.show(
+      gameOverScreen(
+        this.session(ctx).level.name,
+        { retry: () => (this.retryNow = true), quit: () => ctx.showMenu('levelSelect') },
+        () => ctx.sounds.play('menu'),
+      ),
+    );
+  }
+
+  protected override advance(ctx: GameContext, dt: number): void {
+    const session = this.session(ctx);
+    if (ctx.input.pollFrame().pause) {
+      ctx.showMenu('levelSelect');
+      return;
+    }
+    if (this.retryNow && !ctx.testMode) {
+      this.retryNow = false;
+      session.tick({ moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: true });
+    }
+    if (!ctx.testMode) this.loop.advance(dt, () => session.tick({ ...ctx.input.nextTick(), restart: false }));
+    this.afterTicks(ctx);
+  }
+
+  protected override onTransition(ctx: GameContext, transition: NonNullable<SessionTransition>): void {
+    if (transition.kind === 'restarted') ctx.states.switchTo(new PlayingState());
+  }
+}
+
+/** The goal: the time, the best time and the medal; the next level is unlocked. */
+export class LevelCompleteState extends SessionState {
+  readonly name = 'levelComplete';
+
+  constructor(private readonly seconds: number) {
+    super();
+  }
+
+  enter(ctx: GameContext): void {
+    const session = this.session(ctx);
+    const level = session.level;
+    const next = ctx.levels.next(level.id);
+    const newBest = ctx.progress.complete(level.id, this.seconds, next?.id);
+    const best = ctx.progress.bestTime(level.id) ?? this.seconds;
+    const medal = medalFor(this.seconds, level.medals) ?? undefined;
+    ctx.overlay.show(
+      levelCompleteScreen(
+        { levelName: level.name, seconds: this.seconds, bestSeconds: best, newBest, medal },
+        {
+          next: next ? () => void ctx.startLevel(next.id) : undefined,
+          replay: () => void ctx.startLevel(level.id),
+          quit: () => ctx.showMenu('levelSelect'),
+        },
+        () => ctx.sounds.play('menu'),
+      ),
+    );
+  }
+
+  override frame(ctx: GameContext): void {
+    if (ctx.input.pollFrame().pause) ctx.showMenu('levelSelect');
+  }
+}

@@ -1,0 +1,69 @@
+import type { GameEvent } from '../../game/rules';
+import type { GameContext } from '../gameContext';
+
+export type SessionTransition =
+  | { kind: 'gameOver' }
+  | { kind: 'complete'; elapsedSeconds: number; medal: string | null }
+  | { kind: 'restarted' }
+  | null;
+
+/**
+ * Turns the simulation's events into what the player notices (HUD messages,
+ * sounds) and reports the one event that should change the screen.
+ */
+export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTransition {
+  const now = performance.now();
+  let transition: SessionTransition = null;
+  for (const event of events) {
+    switch (event.type) {
+      case 'checkpoint':
+        ctx.hud.flash('Checkpoint reached', now);
+        ctx.sounds.play('checkpoint');
+        break;
+      case 'lifeLost':
+        ctx.hud.flash(event.cause === 'water' ? 'The paper ball dissolved' : 'You fell!', now);
+        ctx.sounds.play('life-lost');
+        break;
+      case 'materialChanged':
+        ctx.hud.flash(`You are ${event.to} now`, now, 1.8);
+        ctx.sounds.play(`material-${event.to}`);
+        break;
+      case 'extraLife':
+        ctx.hud.flash('Extra life!', now);
+        ctx.sounds.play('extra-life');
+        break;
+      case 'gateOpened':
+        ctx.hud.flash('A gate opened', now);
+        break;
+      case 'bridgeCollapsed':
+        ctx.hud.flash('The bridge gave way', now);
+        break;
+      case 'gameOver':
+        ctx.sounds.play('game-over');
+        transition = { kind: 'gameOver' };
+        break;
+      case 'levelRestarted':
+        ctx.hud.flash('Back to the start', now);
+        transition = { kind: 'restarted' };
+        break;
+      case 'levelComplete':
+        ctx.sounds.play('level-complete');
+        transition = { kind: 'complete', elapsedSeconds: event.elapsedSeconds, medal: event.medal };
+        break;
+      default:
+        break;
+    }
+  }
+  return transition;
+}
+
+/** Refreshes the HUD from the session's latest snapshot. */
+export function refreshHud(ctx: GameContext): void {
+  const session = ctx.session;
+  if (!session) return;
+  const snap = session.snapshot();
+  ctx.hud.update(
+    { lives: snap.lives, material: snap.ball.material, elapsedSeconds: snap.elapsedSeconds, levelName: session.level.name },
+    performance.now(),
+  );
+}

@@ -1,0 +1,152 @@
+import { parseReplay, ReplayPlayer } from '../game/replay';
+import { NEUTRAL_INPUT, type TickInput } from '../input/inputFrame';
+import type { SoundName } from '../audio/soundEffects';
+import type { GameApp } from './gameApp';
+import type { StateName } from './states/gameState';
+
+/** What `window.eoe.state()` returns (docs/test-api.md). */
+export interface EoeState {
+  screen: StateName | undefined;
+  level: string | null;
+  status: string | null;
+  tick: number;
+  elapsedSeconds: number;
+  lives: number;
+  material: string | null;
+  activeCheckpoint: string | null;
+  viewHeading: number;
+  ball: { position: number[]; velocity: number[]; radius: number; opacity: number } | null;
+  error?: string;
+}
+
+export interface StepOptions {
+  /** Draw a frame after the steps (with the camera snapped onto the ball). */
+  render?: boolean;
+}
+
+export interface EoeTestApi {
+  levels(): { id: string; name: string; fileName: string; error?: string }[];
+  loadLevel(id: string): Promise<EoeState>;
+  loadLevelText(text: string, fileName: string): Promise<EoeState>;
+  state(): EoeState;
+  setInput(input: Partial<TickInput>): void;
+  step(n: number, options?: StepOptions): EoeState;
+  playReplay(data: unknown, options?: { renderEvery?: number; stopAtGoal?: boolean }): Promise<EoeState & { ticksPlayed: number }>;
+  render(): void;
+  sounds(): SoundName[];
+}
+
+declare global {
+  interface Window {
+    eoe?: EoeTestApi;
+  }
+}
+
+
+/** Installs `window.eoe` (only with `?test` in the URL). */
+export function installTestApi(app: GameApp): EoeTestApi {
+  const ctx = app.ctx;
+  let held: TickInput = { ...NEUTRAL_INPUT };
+
+  const state = (): EoeState => {
+    const screen = ctx.states.current?.name;
+    const session = ctx.session;
+    if (!session) {
+      const error = document.getElementById('error-detail')?.textContent ?? undefined;
+      return {
+        screen,
+        level: null,
+        status: null,
+        tick: 0,
+        elapsedSeconds: 0,
+        lives: 0,
+        material: null,
+        activeCheckpoint: null,
+        viewHeading: 0,
+        ball: null,
+        error,
+      };
+    }
+    const snap = session.snapshot();
+    return {
+      screen,
+      level: session.level.id,
+      status: snap.status,
+      tick: snap.tick,
+      elapsedSeconds: snap.elapsedSeconds,
+      lives: snap.lives,
+      material: snap.ball.material,
+      activeCheckpoint: snap.activeCheckpoint,
+      viewHeading: snap.viewHeading,
+      ball: {
+        position: [...snap.ball.position],
+        velocity: [...snap.ball.velocity],
+        radius: snap.ball.radius,
+        opacity: snap.ball.opacity,
+      },
+    };
+  };
+
+  const render = () => {
+    ctx.session?.snapCamera();
+    app.drawNow();
+  };
+
+  /** Runs `n` ticks with `next()` as the input, then lets the current screen react. */
+  const runTicks = (n: number, next: () => TickInput) => {
+    const session = ctx.session;
+    if (!session) throw new Error('eoe.step: no level loaded');
+    for (let i = 0; i < n; i++) session.tick(next());
+    ctx.states.current?.afterTicks?.(ctx);
+  };
+
+  const api: EoeTestApi = {
+    levels: () =>
+      ctx.levels.entries.map((e) => ({ id: e.id, name: e.name, fileName: e.fileName, error: e.error?.message })),
+    async loadLevel(id) {
+      await app.startLevel(id);
+      return state();
+    },
+    async loadLevelText(text, fileName) {
+      await app.startLevelText(text, fileName);
+      return state();
+    },
+    state,
+    setInput(input) {
+      held = { ...held, ...input };
+    },
+    step(n, options = {}) {
+      runTicks(Math.max(0, Math.floor(n)), () => {
+        const frame = { ...held };
+        // Turns and restarts are presses: they apply to one tick only.
+        held = { ...held, rotateView: 0, restart: false };
+        return frame;
+      });
+      if (options.render) render();
+      return state();
+    },
+    async playReplay(data, options = {}) {
+      const replay = parseReplay(data);
+      await app.startLevel(replay.levelId);
+      const player = new ReplayPlayer(replay);
+      const chunk = 240;
+      let played = 0;
+      let chunks = 0;
+      while (!player.done) {
+        const count = Math.min(chunk, replay.ticks - played);
+        runTicks(count, () => player.next());
+        played += count;
+        chunks++;
+        if (options.stopAtGoal !== false && ctx.session?.snapshot().status === 'complete') break;
+        if (options.renderEvery && chunks % options.renderEvery === 0) render();
+        // Let the page breathe between chunks (input events, the render loop).
+        await new Promise((resolve) => setTimeout(resolve, 0));
+      }
+      return { ...state(), ticksPlayed: played };
+    },
+    render,
+    sounds: () => [...ctx.sounds.played],
+  };
+  window.eoe = api;
+  return api;
+}

@@ -1,0 +1,59 @@
+import type { Scene } from '@babylonjs/core/scene';
+import type { Mesh } from '@babylonjs/core/Meshes/mesh';
+import { CreateSphere } from '@babylonjs/core/Meshes/Builders/sphereBuilder';
+import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
+import { Color3 } from '@babylonjs/core/Maths/math.color';
+import { BALL_MATERIALS, type BallMaterialName } from '../game/rules';
+
+const BURST_SECONDS = 0.6;
+
+/**
+ * What the player sees of the ball beyond its mesh: a glowing shell that
+ * bursts outward when the material changes (so a switch is seen, not only
+ * heard), and the fade of a dissolving paper ball. Purely visual: nothing
+ * here touches physics, so replays are unaffected.
+ */
+export class BallLook {
+  private readonly shell: Mesh;
+  private readonly shellMaterial: StandardMaterial;
+  private burst = 0;
+
+  constructor(
+    scene: Scene,
+    private readonly ball: Mesh,
+    material: BallMaterialName,
+  ) {
+    this.shellMaterial = new StandardMaterial('ballBurst', scene);
+    this.shellMaterial.disableLighting = true;
+    this.shellMaterial.alpha = 0;
+    this.shell = CreateSphere('ballBurst', { diameter: 1, segments: 16 }, scene);
+    this.shell.material = this.shellMaterial;
+    this.shell.isPickable = false;
+    this.shell.isVisible = false;
+    this.setMaterial(material, false);
+  }
+
+  setMaterial(material: BallMaterialName, animate: boolean): void {
+    const [r, g, b] = BALL_MATERIALS[material].look.color;
+    this.shellMaterial.emissiveColor = new Color3(Math.min(1, r + 0.3), Math.min(1, g + 0.3), Math.min(1, b + 0.3));
+    if (animate) this.burst = BURST_SECONDS;
+  }
+
+  /** `opacity` is the simulation's (1, or fading while paper dissolves). */
+  update(opacity: number, dtSeconds: number): void {
+    this.ball.visibility = opacity;
+    this.burst = Math.max(0, this.burst - dtSeconds);
+    const t = 1 - this.burst / BURST_SECONDS; // 0 → 1 over the burst
+    this.shell.isVisible = this.burst > 0;
+    if (!this.shell.isVisible) return;
+    const radius = this.ball.getBoundingInfo().boundingSphere.radius || 0.5;
+    this.shell.position.copyFrom(this.ball.getAbsolutePosition());
+    this.shell.scaling.setAll(radius * 2 * (1 + 1.5 * t));
+    this.shellMaterial.alpha = 0.6 * (1 - t);
+  }
+
+  dispose(): void {
+    this.shell.dispose();
+    this.shellMaterial.dispose();
+  }
+}
