@@ -1,0 +1,213 @@
+import type { Scene } from '@babylonjs/core/scene';
+import type { Mesh } from '@babylonjs/core/Meshes/mesh';
+import { TransformNode } from '@babylonjs/core/Meshes/transformNode';
+import { PhysicsWorld } from '../../physics/physicsWorld';
+import type { LevelData } from '../levels/levelSchema';
+import { ballForces, clampHorizontalSpeed, pushDirection, type GeyserZone } from '../rules/ballForces';
+import type { GameEvent, GameStatus } from '../rules/events';
+import { GameRules } from '../rules/gameRules';
+import { BALL_MATERIALS, type BallMaterialName } from '../rules/materials';
+import type { Aabb, Vec3 } from '../rules/vec';
+import { DEFAULT_SETTINGS, type GameSettings } from '../save/saveData';
+import { BallEntity } from './entities/ballEntity';
+import { buildLevel } from './entities/buildLevel';
+import type { LevelEntity } from './entities/levelEntity';
+import { LookCache } from './entities/looks';
+import type { PushBoxEntity } from './entities/movingElements';
+
+export { TICK_RATE } from '../rules/tickRate';
+
+/** One tick of player input. Stick values in [-1, 1], camera-relative: +x right, +y forward. */
+export interface InputFrame {
+  moveX: number;
+  moveY: number;
+  /** Edge-triggered quarter turn of the view: -1 left, +1 right. */
+  rotateView: -1 | 0 | 1;
+  raiseView: boolean;
+  restart: boolean;
+}
+
+export const NO_INPUT: Readonly<InputFrame> = {
+  moveX: 0,
+  moveY: 0,
+  rotateView: 0,
+  raiseView: false,
+  restart: false,
+};
+
+export interface GameSnapshot {
+  ball: { position: Vec3; velocity: Vec3; material: BallMaterialName; radius: number; opacity: number };
+  lives: number;
+  activeCheckpoint: string | null;
+  status: GameStatus;
+  /** Ticks since the simulation was created. */
+  tick: number;
+  /** Level timer: seconds since the level (re)started, frozen on completion. */
+  elapsedSeconds: number;
+  /** View heading in quarter turns, 0..3 (0 looks along +z, 1 along +x). */
+  viewHeading: number;
+  /** Whether the raise-view input is held this tick (for the camera). */
+  raiseView: boolean;
+  levelId: string;
+}
+
+export interface GameSimulationOptions {
+  scene: Scene;
+  /** A HavokPhysics instance (loadHavokNode() / loadHavokBrowser()). */
+  havok: unknown;
+  level: LevelData;
+  settings?: Partial<GameSettings>;
+}
+
+/**
+ * The whole game in one fixed step: input → forces → Havok step → rules →
+ * events. It builds the level's meshes (built-in StandardMaterials only) in
+ * the given scene; the browser adds camera, lights, sky and HUD and calls
+ * tick() at TICK_RATE, rendering in between. Node runs it on a NullEngine.
+ */
+export class GameSimulation {
+  readonly levelRoot: TransformNode;
+  private readonly world: PhysicsWorld;
+  private readonly rules: GameRules;
+  private readonly ball: BallEntity;
+  private readonly looks: LookCache;
+  private readonly entities: LevelEntity[];
+  private readonly pushBoxes: PushBoxEntity[];
+  private readonly waters: Aabb[];
+  private readonly geysers: GeyserZone[];
+  private events: GameEvent[] = [];
+  private heading: number;
+  private raiseView = false;
+
+  static async create(opts: GameSimulationOptions): Promise<GameSimulation> {
+    return new GameSimulation(opts);
+  }
+
+  private constructor(opts: GameSimulationOptions) {
+    const { scene, level } = opts;
+    const settings = { ...DEFAULT_SETTINGS, ...opts.settings };
+    this.world = new PhysicsWorld(scene, opts.havok);
+    this.looks = new LookCache(scene);
+    this.levelRoot = new TransformNode(`level-${level.id}`, scene);
+    const built = buildLevel(level, { scene, world: this.world, root: this.levelRoot, looks: this.looks });
+    this.entities = built.entities;
+    this.pushBoxes = built.pushBoxes;
+    this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
+    this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
+    this.heading = level.spawn.heading;
+    this.waters = level.elements.flatMap((e) =>
+      e.type === 'water' ? [{ center: e.position, size: e.size }] : [],
+    );
+    this.geysers = level.elements.flatMap((e) => (e.type === 'geyser' ? [e] : []));
+  }
+
+  get ballMesh(): Mesh {
+    return this.ball.mesh;
+  }
+
+  /** Exactly one fixed physics + rules step. */
+  tick(input: InputFrame): void {
+    const rules = this.rules;
+    const tick = rules.tick;
+    if (input.rotateView !== 0) {
+      this.heading = (this.heading + input.rotateView + 4) % 4;
+      this.events.push({ type: 'viewRotated', tick: tick + 1, heading: this.heading });
+    }
+    this.raiseView = input.raiseView;
+    const controllable = rules.status === 'playing';
+    const push = controllable
+      ? pushDirection(input.moveX, input.moveY, this.heading)
+      : ([0, 0] as [number, number]);
+    for (const entity of this.entities) entity.beforeStep?.(tick);
+    if (rules.status === 'gameOver') {
+      this.ball.teleport(this.level.spawn.position);
+    } else {
+      this.ball.applyForce(
+        ballForces({
+          material: this.ball.material,
+          position: this.ball.position(),
+          velocity: this.ball.velocity(),
+          push,
+          waters: this.waters,
+          geysers: this.geysers,
+        }),
+      );
+    }
+    this.world.step();
+    const v = this.ball.velocity();
+    const capped = clampHorizontalSpeed(v, BALL_MATERIALS[this.ball.material].maxSpeed);
+    if (capped !== v) this.ball.setVelocity(capped);
+
+    const blockPositions = new Map(this.pushBoxes.map((b) => [b.id, b.position()] as [string, Vec3]));
+    const events = rules.step({
+      ballPosition: this.ball.position(),
+      blockPositions,
+      restartPressed: input.restart,
+    });
+    for (const event of events) this.apply(event);
+    for (const entity of this.entities) entity.afterRules?.(rules);
+    this.ball.mesh.visibility = rules.opacity;
+    this.events.push(...events);
+  }
+
+  private get level(): LevelData {
+    return this.rules.level;
+  }
+
+  private apply(event: GameEvent): void {
+    switch (event.type) {
+      case 'materialChanged':
+        this.ball.setMaterial(event.to);
+        break;
+      case 'respawn':
+        this.ball.setMaterial(event.material);
+        this.ball.teleport(event.position);
+        if (event.reason === 'levelRestart') this.heading = this.level.spawn.heading;
+        break;
+      case 'levelRestarted':
+        for (const entity of this.entities) entity.reset?.();
+        break;
+      case 'gameOver':
+        this.ball.teleport(this.level.spawn.position);
+        break;
+      default:
+        break;
+    }
+  }
+
+  snapshot(): GameSnapshot {
+    const rules = this.rules;
+    return {
+      ball: {
+        position: this.ball.position(),
+        velocity: this.ball.velocity(),
+        material: this.ball.material,
+        radius: BALL_MATERIALS[this.ball.material].radius,
+        opacity: rules.opacity,
+      },
+      lives: rules.lives,
+      activeCheckpoint: rules.activeCheckpoint,
+      status: rules.status,
+      tick: rules.tick,
+      elapsedSeconds: rules.elapsedSeconds,
+      viewHeading: this.heading,
+      raiseView: this.raiseView,
+      levelId: this.level.id,
+    };
+  }
+
+  /** The events since the last call, oldest first. */
+  drainEvents(): GameEvent[] {
+    const out = this.events;
+    this.events = [];
+    return out;
+  }
+
+  dispose(): void {
+    for (const entity of this.entities) entity.dispose();
+    this.ball.dispose();
+    this.levelRoot.dispose();
+    this.looks.dispose();
+    this.world.dispose();
+  }
+}

@@ -1,0 +1,24 @@
+import type { Scene } from '@babylonjs/core/scene';
+import type { TransformNode } from '@babylonjs/core/Meshes/transformNode';
+import type { PhysicsWorld } from '../../../physics/physicsWorld';
+import type { GameRules } from '../../rules/gameRules';
+import type { LookCache } from './looks';
+
+/** What every entity factory gets: where to build, and with what. */
+export interface BuildContext {
+  scene: Scene;
+  world: PhysicsWorld;
+  root: TransformNode;
+  looks: LookCache;
+}
+
+/** Per-tick hooks of a built level element; all optional. */
+export interface LevelEntity {
+  /** Before the physics step: move kinematic bodies to where they must be at `tick + 1`. */
+  beforeStep?(tick: number): void;
+  /** After the rules step: react to rule state (a checkpoint lit, a gate opened). */
+  afterRules?(rules: GameRules): void;
+  /** The level restarted after game over: back to the initial state. */
+  reset?(): void;
+  dispose(): void;
+}

@@ -1,0 +1,155 @@
+import { CreateBox } from '@babylonjs/core/Meshes/Builders/boxBuilder';
+import type { Mesh } from '@babylonjs/core/Meshes/mesh';
+import type { PhysicsBody } from '@babylonjs/core/Physics/v2/physicsBody';
+import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
+import type { ElementOf } from '../../levels/levelSchema';
+import { GRAVITY } from '../../rules/materials';
+import { TICK_RATE } from '../../rules/tickRate';
+import { lerp } from '../../rules/vec';
+import type { GameRules } from '../../rules/gameRules';
+import { createBody, teleport } from '../../../physics/bodies';
+import type { BuildContext, LevelEntity } from './levelEntity';
+import { SURFACE_COLORS } from './looks';
+import { poseAlong } from './staticGeometry';
+
+/** Gates sink into the floor over this long once opened. */
+const GATE_OPEN_SECONDS = 1;
+
+/** Back and forth between from and to, easing at the ends: (1 - cos)/2 per round trip. */
+export function buildMovingPlatform(el: ElementOf<'movingPlatform'>, ctx: BuildContext): LevelEntity {
+  const mesh = CreateBox(el.id, { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
+  mesh.parent = ctx.root;
+  mesh.position.set(...el.from);
+  mesh.material = ctx.looks.get(SURFACE_COLORS[el.surface]);
+  const body = createBody(ctx.world, mesh, { motion: 'animated', shape: { kind: 'box', size: el.size } });
+  const at = (tick: number) => {
+    const phase = (2 * Math.PI * tick) / (TICK_RATE * el.period);
+    return new Vector3(...lerp(el.from, el.to, (1 - Math.cos(phase)) / 2));
+  };
+  return {
+    beforeStep: (tick) => body.setTargetTransform(at(tick + 1), Quaternion.Identity()),
+    dispose: () => mesh.dispose(),
+  };
+}
+
+export function buildGate(el: ElementOf<'gate'>, ctx: BuildContext): LevelEntity {
+  const mesh = CreateBox(el.id, { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
+  mesh.parent = ctx.root;
+  mesh.position.set(...el.position);
+  mesh.material = ctx.looks.get([0.5, 0.36, 0.5], 1, 0.3);
+  const marker = CreateBox(
+    `${el.id}-trigger`,
+    { width: el.trigger.size[0], height: 0.05, depth: el.trigger.size[2] },
+    ctx.scene,
+  );
+  marker.parent = ctx.root;
+  marker.position.set(
+    el.trigger.position[0],
+    el.trigger.position[1] - el.trigger.size[1] / 2 + 0.03,
+    el.trigger.position[2],
+  );
+  marker.material = ctx.looks.get([0.8, 0.3, 0.8], 1, 0.1, 0.3);
+  const body = createBody(ctx.world, mesh, { motion: 'animated', shape: { kind: 'box', size: el.size } });
+  const closed = new Vector3(...el.position);
+  let open = false;
+  let progress = 0;
+  return {
+    beforeStep: () => {
+      if (open) progress = Math.min(1, progress + 1 / (GATE_OPEN_SECONDS * TICK_RATE));
+      body.setTargetTransform(closed.add(new Vector3(0, -el.size[1] * progress, 0)), Quaternion.Identity());
+    },
+    afterRules: (rules: GameRules) => {
+      open = rules.openGates.has(el.id);
+    },
+    reset: () => {
+      open = false;
+      progress = 0;
+      teleport(ctx.world, body, closed, Quaternion.Identity());
+    },
+    dispose: () => {
+      mesh.dispose();
+      marker.dispose();
+    },
+  };
+}
+
+/**
+ * Planks from → to. They are kinematic, so a collapse is scripted rather
+ * than simulated: each plank drops under gravity after a delay growing from
+ * the breaking point, which is deterministic and cheap.
+ */
+export function buildBridge(el: ElementOf<'bridge'>, ctx: BuildContext): LevelEntity {
+  const pose = poseAlong(el.from, el.to);
+  const pitch = pose.length / el.planks;
+  const thickness = 0.2;
+  const planks: { mesh: Mesh; body: PhysicsBody; home: Vector3 }[] = [];
+  for (let i = 0; i < el.planks; i++) {
+    const t = (i + 0.5) / el.planks;
+    const home = new Vector3(...lerp(el.from, el.to, t)).subtract(pose.up.scale(thickness / 2));
+    const mesh = CreateBox(
+      `${el.id}-${i}`,
+      { width: el.width, height: thickness, depth: pitch * 0.92 },
+      ctx.scene,
+    );
+    mesh.parent = ctx.root;
+    mesh.position.copyFrom(home);
+    mesh.rotationQuaternion = pose.rotation.clone();
+    mesh.material = ctx.looks.get(i % 2 === 0 ? SURFACE_COLORS.wood : [0.5, 0.34, 0.18]);
+    const body = createBody(ctx.world, mesh, {
+      motion: 'animated',
+      shape: { kind: 'box', size: [el.width, thickness, pitch * 0.92] },
+    });
+    planks.push({ mesh, body, home });
+  }
+  let collapsedAt: number | null = null;
+  let collapsed = false;
+  return {
+    beforeStep: (tick) => {
+      planks.forEach((plank, i) => {
+        let drop = 0;
+        if (collapsedAt !== null) {
+          const t = (tick + 1 - collapsedAt) / TICK_RATE - 0.04 * Math.abs(i - el.planks / 2);
+          drop = t > 0 ? Math.min(40, 0.5 * GRAVITY * t * t) : 0;
+        }
+        plank.body.setTargetTransform(plank.home.add(new Vector3(0, -drop, 0)), pose.rotation);
+      });
+    },
+    afterRules: (rules) => {
+      const now = rules.collapsedBridges.has(el.id);
+      if (now && !collapsed) collapsedAt = rules.tick;
+      collapsed = now;
+    },
+    reset: () => {
+      collapsedAt = null;
+      collapsed = false;
+      for (const plank of planks) teleport(ctx.world, plank.body, plank.home, pose.rotation);
+    },
+    dispose: () => planks.forEach((p) => p.mesh.dispose()),
+  };
+}
+
+export interface PushBoxEntity extends LevelEntity {
+  readonly id: string;
+  position(): [number, number, number];
+}
+
+export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushBoxEntity {
+  const mesh = CreateBox(el.id, { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
+  mesh.parent = ctx.root;
+  mesh.position.set(...el.position);
+  mesh.rotationQuaternion = Quaternion.Identity();
+  mesh.material = ctx.looks.get([0.42, 0.3, 0.2], 1, 0.1);
+  const body = createBody(ctx.world, mesh, {
+    motion: 'dynamic',
+    shape: { kind: 'box', size: el.size },
+    mass: el.mass,
+    friction: el.friction,
+  });
+  const home = new Vector3(...el.position);
+  return {
+    id: el.id,
+    position: () => [mesh.position.x, mesh.position.y, mesh.position.z],
+    reset: () => teleport(ctx.world, body, home, Quaternion.Identity()),
+    dispose: () => mesh.dispose(),
+  };
+}

@@ -1,0 +1,2 @@
+export * from './physicsWorld';
+export * from './bodies';

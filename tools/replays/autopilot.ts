@@ -1,0 +1,100 @@
+import type { GameSnapshot, InputFrame } from '../../src/game/simulation/GameSimulation';
+import { quantizeAxis } from '../../src/game/replay/replayFormat';
+
+/**
+ * A scripted player: follows a route of waypoints by steering the ball's
+ * velocity towards "along the current leg at `speed`, pulled back onto the
+ * leg's line", and turns that world push into camera-relative stick input
+ * for the current view heading — the same input a person would give.
+ */
+export type RouteStep =
+  /** Roll to (x, z) along the line from the previous point; `speed` m/s; `radius` m counts as reached. */
+  | { to: [number, number]; speed?: number; radius?: number; stop?: boolean }
+  /** Hold still (braking) for `ticks`. */
+  | { wait: number }
+  /** Turn the view by a quarter turn. */
+  | { rotate: -1 | 1 }
+  /** Wait until the ball's height is above `y` (e.g. riding a geyser), steering to hover at (x, z). */
+  | { riseAbove: number; at: [number, number] };
+
+const STEER_GAIN = 0.8; // stick per m/s of velocity error
+const LINE_GAIN = 1.5; // m/s of correction per metre off the leg's line
+
+export class Autopilot {
+  private index = 0;
+  private waited = 0;
+  private legStart: [number, number] | null = null;
+  finished = false;
+
+  constructor(private readonly route: RouteStep[]) {}
+
+  next(state: GameSnapshot): InputFrame {
+    const input: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
+    const step = this.route[this.index];
+    const [px, , pz] = state.ball.position;
+    const [vx, , vz] = state.ball.velocity;
+    if (!step) {
+      this.finished = true;
+      return this.steer(input, state, -vx, -vz);
+    }
+    this.legStart ??= [px, pz];
+    if ('rotate' in step) {
+      input.rotateView = step.rotate;
+      this.advance(px, pz);
+      return input;
+    }
+    if ('wait' in step) {
+      if (++this.waited >= step.wait) this.advance(px, pz);
+      return this.steer(input, state, -vx, -vz);
+    }
+    if ('riseAbove' in step) {
+      if (state.ball.position[1] > step.riseAbove) this.advance(px, pz);
+      return this.steer(input, state, (step.at[0] - px) * 2 - vx, (step.at[1] - pz) * 2 - vz);
+    }
+    const [tx, tz] = step.to;
+    const [sx, sz] = this.legStart;
+    const dx = tx - px;
+    const dz = tz - pz;
+    const dist = Math.hypot(dx, dz);
+    if (dist < (step.radius ?? 0.6)) {
+      this.advance(px, pz, step.to);
+      return this.steer(input, state, 0, 0);
+    }
+    // Unit vector along the leg, and the ball's signed offset from its line.
+    const lx = tx - sx;
+    const lz = tz - sz;
+    const len = Math.hypot(lx, lz) || 1;
+    const ux = lx / len;
+    const uz = lz / len;
+    const off = (px - sx) * -uz + (pz - sz) * ux;
+    let speed = step.speed ?? 5;
+    if (step.stop) speed = Math.min(speed, dist * 1.2 + 0.3);
+    const wantX = ux * speed + uz * off * LINE_GAIN;
+    const wantZ = uz * speed - ux * off * LINE_GAIN;
+    return this.steer(input, state, wantX - vx, wantZ - vz);
+  }
+
+  private advance(px: number, pz: number, at?: [number, number]): void {
+    this.index++;
+    this.waited = 0;
+    this.legStart = at ?? [px, pz];
+  }
+
+  /** World-space velocity error → camera-relative stick, inverting pushDirection's rotation. */
+  private steer(input: InputFrame, state: GameSnapshot, ex: number, ez: number): InputFrame {
+    let wx = ex * STEER_GAIN;
+    let wz = ez * STEER_GAIN;
+    const len = Math.hypot(wx, wz);
+    if (len > 1) {
+      wx /= len;
+      wz /= len;
+    }
+    const angle = (state.viewHeading * Math.PI) / 2;
+    const s = Math.round(Math.sin(angle));
+    const c = Math.round(Math.cos(angle));
+    // pushDirection: world = (mx·c + my·s, −mx·s + my·c); the inverse is its transpose.
+    input.moveX = quantizeAxis(wx * c - wz * s);
+    input.moveY = quantizeAxis(wx * s + wz * c);
+    return input;
+  }
+}
