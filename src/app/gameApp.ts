@@ -27,6 +27,7 @@ export class GameApp {
   private lastDrawMs = 0;
   private drawRequested = true;
   private loadToken = 0;
+  private readonly drawWaiters: (() => void)[] = [];
   framesRendered = 0;
 
   constructor(engine: AbstractEngine, canvas: HTMLCanvasElement, testMode: boolean) {
@@ -93,6 +94,7 @@ export class GameApp {
         return;
       }
       this.ctx.session = session;
+      this.ctx.hud.clearMessage();
       this.ctx.states.switchTo(new PlayingState());
     } catch (error) {
       console.error(error);
@@ -128,11 +130,17 @@ export class GameApp {
     this.lastDrawMs = now;
     current.render(this.ctx, this.ctx.testMode ? 0 : dt);
     this.framesRendered++;
+    // Resolve after the engine ends this frame (the loop presents right after this callback).
+    for (const resolve of this.drawWaiters.splice(0)) setTimeout(resolve, 0);
   }
 
-  /** Draws one frame now, outside the loop (tests and screenshots). */
-  drawNow(): void {
-    this.ctx.states.current?.render(this.ctx, 0);
-    this.framesRendered++;
+  /**
+   * Resolves once the render loop has drawn a frame. Drawing must happen
+   * inside the loop: under WebGPU, a scene rendered outside the engine's
+   * frame submits to a swap-chain texture that is already gone.
+   */
+  nextDraw(): Promise<void> {
+    this.drawRequested = true;
+    return new Promise((resolve) => this.drawWaiters.push(resolve));
   }
 }

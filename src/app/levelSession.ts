@@ -104,7 +104,7 @@ export class LevelSession {
       const ball = Vector3.Lerp(this.previousBall, this.currentBall, Math.min(1, Math.max(0, alpha)));
       this.camera.update(ball, this.latest.viewHeading, this.raised, dtSeconds);
     }
-    this.ballLook.update(this.latest.ball.opacity, dtSeconds);
+    this.ballLook.update(this.latest.ball.opacity);
     this.scene.render();
   }
 

@@ -20,7 +20,7 @@ export interface EoeState {
 }
 
 export interface StepOptions {
-  /** Draw a frame after the steps (with the camera snapped onto the ball). */
+  /** Ask for a frame after the steps (drawn by the next loop iteration, camera snapped onto the ball). */
   render?: boolean;
 }
 
@@ -32,7 +32,8 @@ export interface EoeTestApi {
   setInput(input: Partial<TickInput>): void;
   step(n: number, options?: StepOptions): EoeState;
   playReplay(data: unknown, options?: { renderEvery?: number; stopAtGoal?: boolean }): Promise<EoeState & { ticksPlayed: number }>;
-  render(): void;
+  /** Draws a frame with the camera on the ball; resolves once it is on screen. */
+  render(): Promise<void>;
   sounds(): SoundName[];
 }
 
@@ -87,9 +88,9 @@ export function installTestApi(app: GameApp): EoeTestApi {
     };
   };
 
-  const render = () => {
+  const render = (): Promise<void> => {
     ctx.session?.snapCamera();
-    app.drawNow();
+    return app.nextDraw();
   };
 
   /** Runs `n` ticks with `next()` as the input, then lets the current screen react. */
@@ -122,7 +123,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         held = { ...held, rotateView: 0, restart: false };
         return frame;
       });
-      if (options.render) render();
+      if (options.render) void render();
       return state();
     },
     async playReplay(data, options = {}) {
@@ -138,9 +139,9 @@ export function installTestApi(app: GameApp): EoeTestApi {
         played += count;
         chunks++;
         if (options.stopAtGoal !== false && ctx.session?.snapshot().status === 'complete') break;
-        if (options.renderEvery && chunks % options.renderEvery === 0) render();
         // Let the page breathe between chunks (input events, the render loop).
-        await new Promise((resolve) => setTimeout(resolve, 0));
+        if (options.renderEvery && chunks % options.renderEvery === 0) await render();
+        else await new Promise((resolve) => setTimeout(resolve, 0));
       }
       return { ...state(), ticksPlayed: played };
     },

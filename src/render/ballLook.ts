@@ -16,7 +16,8 @@ const BURST_SECONDS = 0.6;
 export class BallLook {
   private readonly shell: Mesh;
   private readonly shellMaterial: StandardMaterial;
-  private burst = 0;
+  /** performance.now() when the last burst began: wall time, so it also fades in test mode. */
+  private burstStart = -Infinity;
 
   constructor(
     scene: Scene,
@@ -36,15 +37,14 @@ export class BallLook {
   setMaterial(material: BallMaterialName, animate: boolean): void {
     const [r, g, b] = BALL_MATERIALS[material].look.color;
     this.shellMaterial.emissiveColor = new Color3(Math.min(1, r + 0.3), Math.min(1, g + 0.3), Math.min(1, b + 0.3));
-    if (animate) this.burst = BURST_SECONDS;
+    if (animate) this.burstStart = performance.now();
   }
 
   /** `opacity` is the simulation's (1, or fading while paper dissolves). */
-  update(opacity: number, dtSeconds: number): void {
+  update(opacity: number): void {
     this.ball.visibility = opacity;
-    this.burst = Math.max(0, this.burst - dtSeconds);
-    const t = 1 - this.burst / BURST_SECONDS; // 0 → 1 over the burst
-    this.shell.isVisible = this.burst > 0;
+    const t = (performance.now() - this.burstStart) / 1000 / BURST_SECONDS; // 0 → 1 over the burst
+    this.shell.isVisible = t >= 0 && t < 1;
     if (!this.shell.isVisible) return;
     const radius = this.ball.getBoundingInfo().boundingSphere.radius || 0.5;
     this.shell.position.copyFrom(this.ball.getAbsolutePosition());

@@ -11,7 +11,7 @@ export interface FollowCameraRig {
   raisedDistance: number;
 }
 
-export const DEFAULT_RIG: FollowCameraRig = { distance: 7, height: 3.6, raisedHeight: 9, raisedDistance: 3 };
+export const DEFAULT_RIG: FollowCameraRig = { distance: 8, height: 4.2, raisedHeight: 9, raisedDistance: 3 };
 
 /**
  * The direction "forward" points for a view heading (quarter turns, 0..3).

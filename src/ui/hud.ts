@@ -62,6 +62,12 @@ export class Hud {
     }
   }
 
+  /** A new level: no message left over from the last one. */
+  clearMessage(): void {
+    this.message.classList.remove('visible');
+    this.messageUntil = 0;
+  }
+
   flash(text: string, nowMs: number, seconds = 2.5): void {
     this.message.textContent = text;
     this.message.classList.add('visible');

@@ -1,0 +1,47 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launchChromium, saveScreenshot } from './chromium';
+import { imageVariety } from './image';
+import { openTestPage, readReplay, shippedLevelIds } from './gameHelpers';
+
+/**
+ * Every shipped level is completed by its shipped input replay, stepped
+ * through `window.eoe` (faster than real time under SwiftShader), and a
+ * screenshot of each level is saved and checked not blank.
+ */
+describe('shipped replays reach the goal in the browser', () => {
+  let browser: Browser;
+  let page: Page;
+  let errors: string[];
+  beforeAll(async () => {
+    browser = await launchChromium();
+    ({ page, errors } = await openTestPage(browser));
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  for (const levelId of shippedLevelIds()) {
+    it(`${levelId}: screenshot, then the replay completes it`, async () => {
+      const loaded = await page.evaluate((id) => window.eoe!.loadLevel(id), levelId);
+      expect(loaded.screen).toBe('playing');
+      expect(loaded.status).toBe('playing');
+      // A few ticks so the ball settles, then one frame with the camera on the ball.
+      await page.evaluate(() => window.eoe!.step(30));
+      await page.evaluate(() => window.eoe!.render());
+      const png = await saveScreenshot(page, `test-results/screenshots/${levelId}.png`);
+      const variety = imageVariety(png);
+      expect(variety.distinctColours).toBeGreaterThan(20);
+      expect(variety.lumaStdDev).toBeGreaterThan(8);
+
+      const replay = readReplay(levelId);
+      const result = await page.evaluate((data) => window.eoe!.playReplay(data), replay);
+      expect(result.status).toBe('complete');
+      expect(result.level).toBe(levelId);
+      expect(result.screen).toBe('levelComplete');
+      const recorded = (replay as { result?: { elapsedSeconds: number } }).result;
+      if (recorded) expect(result.elapsedSeconds).toBeCloseTo(recorded.elapsedSeconds, 1);
+      expect(errors).toEqual([]);
+    });
+  }
+});
