@@ -56,9 +56,12 @@ export type Replay = z.output<typeof replaySchema>;
 
 const NEUTRAL: ReplayInput = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
 
-/** Rounds stick values to 1/1000 so a recording stores exactly what it fed the simulation. */
+/**
+ * Rounds stick values to 1/1000 so a recording stores exactly what it fed the
+ * simulation (and -0 becomes 0, which JSON could not keep apart anyway).
+ */
 export function quantizeAxis(v: number): number {
-  return Math.round(Math.max(-1, Math.min(1, v)) * 1000) / 1000;
+  return Math.round(Math.max(-1, Math.min(1, v)) * 1000) / 1000 || 0;
 }
 
 /** Builds the segments of a replay from per-tick inputs (already quantized). */

@@ -1,0 +1,92 @@
+import { describe, expect, it } from 'vitest';
+import {
+  ballForces,
+  pushDirection,
+  submergedFraction,
+  submergedVolume,
+} from '../../../src/game/rules/ballForces';
+import {
+  BALL_MATERIALS,
+  BALL_MATERIAL_NAMES,
+  GRAVITY,
+  WATER_DENSITY,
+  ballMass,
+  ballVolume,
+} from '../../../src/game/rules/materials';
+
+describe('materials table', () => {
+  it('has physical densities: paper, wood and rubber float, rock sinks', () => {
+    for (const name of ['paper', 'wood', 'rubber'] as const)
+      expect(BALL_MATERIALS[name].density).toBeLessThan(WATER_DENSITY);
+    expect(BALL_MATERIALS.rock.density).toBeGreaterThan(WATER_DENSITY);
+    expect(BALL_MATERIALS.paper.density).toBeLessThan(BALL_MATERIALS.wood.density);
+  });
+
+  it('orders masses paper < wood < rock like Ballance (0.2 / 1.9 / 10)', () => {
+    const m = (n: 'paper' | 'wood' | 'rock') => ballMass(BALL_MATERIALS[n]);
+    expect(m('paper')).toBeLessThan(m('wood'));
+    expect(m('wood')).toBeLessThan(m('rock'));
+    expect(BALL_MATERIAL_NAMES).toHaveLength(4);
+  });
+});
+
+describe('pushDirection', () => {
+  it('heading 0 maps forward to +z and right to +x', () => {
+    expect(pushDirection(0, 1, 0)).toEqual([0, 1]);
+    expect(pushDirection(1, 0, 0)).toEqual([1, 0]);
+  });
+  it('each quarter turn rotates forward clockwise seen from above: +z, +x, -z, -x', () => {
+    const f = [0, 1, 2, 3].map((h) => pushDirection(0, 1, h).map((v) => v + 0));
+    expect(f).toEqual([
+      [0, 1],
+      [1, 0],
+      [0, -1],
+      [-1, 0],
+    ]);
+  });
+  it('a diagonal stick is clamped to length 1', () => {
+    expect(Math.hypot(...pushDirection(1, 1, 0))).toBeCloseTo(1, 12);
+  });
+});
+
+describe('buoyancy', () => {
+  it('the submerged cap is half the sphere at depth r and all of it at 2r', () => {
+    expect(submergedVolume(0.5, 0.5)).toBeCloseTo(((4 / 3) * Math.PI * 0.125) / 2, 12);
+    expect(submergedVolume(0.5, 1)).toBeCloseTo((4 / 3) * Math.PI * 0.125, 12);
+    expect(submergedVolume(0.5, -1)).toBe(0);
+  });
+
+  it('wood floats where the submerged fraction equals its density ratio 0.7', () => {
+    const water = [
+      { center: [0, -1, 0] as [number, number, number], size: [10, 2, 10] as [number, number, number] },
+    ];
+    // Bisect the height where buoyancy equals weight.
+    let lo = -1;
+    let hi = 1;
+    for (let i = 0; i < 60; i++) {
+      const y = (lo + hi) / 2;
+      const f = ballForces({
+        material: 'wood',
+        position: [0, y, 0],
+        velocity: [0, 0, 0],
+        push: [0, 0],
+        waters: water,
+        geysers: [],
+      });
+      if (f[1] > ballMass(BALL_MATERIALS.wood) * GRAVITY) lo = y;
+      else hi = y;
+    }
+    expect(submergedFraction('wood', [0, lo, 0], water)).toBeCloseTo(0.7, 6);
+    // Rock at full immersion still weighs more than the water it displaces.
+    const full = ballForces({
+      material: 'rock',
+      position: [0, -1, 0],
+      velocity: [0, 0, 0],
+      push: [0, 0],
+      waters: water,
+      geysers: [],
+    });
+    expect(full[1]).toBeCloseTo(WATER_DENSITY * ballVolume(BALL_MATERIALS.rock) * GRAVITY, 6);
+    expect(full[1]).toBeLessThan(ballMass(BALL_MATERIALS.rock) * GRAVITY);
+  });
+});

@@ -1,0 +1,164 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { LevelError, formatJsonPath, parseLevel } from '../../../src/game/levels/parseLevel';
+import { levelJson } from './testLevels';
+
+const box = { type: 'box', position: [0, -0.5, 0], size: [4, 1, 4] };
+
+function errorOf(json: unknown, file = 'levels/broken.json'): LevelError {
+  try {
+    parseLevel(json, file);
+  } catch (error) {
+    expect(error).toBeInstanceOf(LevelError);
+    return error as LevelError;
+  }
+  throw new Error('expected parseLevel to throw');
+}
+
+describe('shipped levels', () => {
+  const files = readdirSync('levels').filter((f) => f.endsWith('.json'));
+  it('there are four, level-1 … level-4', () => {
+    expect(files.sort()).toEqual(['level-1.json', 'level-2.json', 'level-3.json', 'level-4.json']);
+  });
+  for (const file of files) {
+    it(`${file} validates and its id matches its file name`, () => {
+      const level = parseLevel(readFileSync(`levels/${file}`, 'utf8'), `levels/${file}`);
+      expect(level.id).toBe(file.replace('.json', ''));
+      expect(level.elements.length).toBeGreaterThan(5);
+    });
+  }
+});
+
+describe('parseLevel', () => {
+  it('accepts a minimal level and fills defaults', () => {
+    const level = parseLevel(levelJson([box]), 'ok.json');
+    expect(level.elements[0]).toMatchObject({ type: 'box', rotationY: 0, surface: 'stone' });
+  });
+
+  it('formats paths like JSON', () => {
+    expect(formatJsonPath(['elements', 3, 'size', 1])).toBe('elements[3].size[1]');
+    expect(formatJsonPath([])).toBe('(root)');
+  });
+
+  // Each malformed level names the file, the JSON path, and its own reason.
+  const cases: { name: string; json: unknown; path: string; reason: RegExp }[] = [
+    { name: 'not JSON', json: '{ "schemaVersion": 1, ', path: '(root)', reason: /invalid JSON/ },
+    {
+      name: 'missing schemaVersion',
+      json: (() => {
+        const j = levelJson([box]);
+        delete j.schemaVersion;
+        return j;
+      })(),
+      path: 'schemaVersion',
+      reason: /expected 1/,
+    },
+    {
+      name: 'future schemaVersion',
+      json: levelJson([box], { schemaVersion: 2 }),
+      path: 'schemaVersion',
+      reason: /expected 1/,
+    },
+    {
+      name: 'negative size',
+      json: levelJson([box, box, box, { ...box, size: [1, -2, 1] }]),
+      path: 'elements[3].size[1]',
+      reason: /Too small/,
+    },
+    {
+      name: 'unknown element type',
+      json: levelJson([box, box, { type: 'trampoline', position: [0, 0, 0] }]),
+      path: 'elements[2].type',
+      reason: /Invalid discriminator/,
+    },
+    {
+      name: 'misspelt key',
+      json: levelJson([{ ...box, colour: 'red' }]),
+      path: 'elements[0]',
+      reason: /Unrecognized key: "colour"/,
+    },
+    {
+      name: 'unknown material',
+      json: levelJson([box, { type: 'switcher', position: [0, 0.5, 3], material: 'glass' }]),
+      path: 'elements[1].material',
+      reason: /Invalid option/,
+    },
+    {
+      name: 'short vector',
+      json: levelJson([{ ...box, position: [0, 1] }]),
+      path: 'elements[0].position',
+      reason: /Too small/,
+    },
+    {
+      name: 'bridge without planks',
+      json: levelJson([
+        { type: 'bridge', id: 'b', from: [0, 0, 0], to: [0, 0, 5], width: 2, planks: 0, maxLoad: 500 },
+      ]),
+      path: 'elements[0].planks',
+      reason: /Too small/,
+    },
+    {
+      name: 'duplicate id',
+      json: levelJson([
+        { type: 'checkpoint', id: 'cp', position: [0, 1, 0] },
+        box,
+        { type: 'checkpoint', id: 'cp', position: [0, 1, 5] },
+      ]),
+      path: 'elements[2].id',
+      reason: /duplicate id "cp" \(first at elements\[0\]\)/,
+    },
+    {
+      name: 'block gate without a block',
+      json: levelJson([
+        {
+          type: 'gate',
+          id: 'g',
+          position: [0, 1, 5],
+          size: [4, 2, 0.5],
+          trigger: { position: [0, 0.5, 3], size: [1, 1, 1], by: 'block', blockId: 'crate' },
+        },
+      ]),
+      path: 'elements[0].trigger.blockId',
+      reason: /no pushBox with id "crate"/,
+    },
+    {
+      name: 'medals out of order',
+      json: levelJson([box], { medals: { gold: 30, silver: 20, bronze: 40 } }),
+      path: 'medals',
+      reason: /gold <= silver <= bronze/,
+    },
+    {
+      name: 'spawn below the kill height',
+      json: levelJson([box], { spawn: { position: [0, -8, 0] } }),
+      path: 'spawn.position[1]',
+      reason: /below killHeight/,
+    },
+    { name: 'bad id', json: levelJson([box], { id: 'Level One' }), path: 'id', reason: /lower-case id/ },
+    {
+      name: 'time of day past midnight',
+      json: levelJson([box], { timeOfDay: 25 }),
+      path: 'timeOfDay',
+      reason: /Too big/,
+    },
+    {
+      name: 'ramp of zero length',
+      json: levelJson([{ type: 'ramp', from: [0, 0, 0], to: [0, 0, 0], width: 2 }]),
+      path: 'elements[0].to',
+      reason: /must differ/,
+    },
+  ];
+
+  for (const c of cases) {
+    it(`reports ${c.name} with file, path and reason`, () => {
+      const error = errorOf(c.json);
+      expect(error.file).toBe('levels/broken.json');
+      expect(error.path).toBe(c.path);
+      expect(error.reason).toMatch(c.reason);
+      expect(error.message).toBe(`levels/broken.json: ${c.path}: ${error.reason}`);
+    });
+  }
+
+  it('has at least a dozen distinct malformed cases', () => {
+    expect(new Set(cases.map((c) => `${c.path}|${c.reason}`)).size).toBeGreaterThanOrEqual(12);
+  });
+});
