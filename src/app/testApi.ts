@@ -22,6 +22,8 @@ export interface EoeState {
 export interface StepOptions {
   /** Ask for a frame after the steps (drawn by the next loop iteration, camera snapped onto the ball). */
   render?: boolean;
+  /** Take each tick's input from the real keyboard and gamepad instead of `setInput`. */
+  keyboard?: boolean;
 }
 
 export interface EoeTestApi {
@@ -117,7 +119,9 @@ export function installTestApi(app: GameApp): EoeTestApi {
       held = { ...held, ...input };
     },
     step(n, options = {}) {
-      runTicks(Math.max(0, Math.floor(n)), () => {
+      const count = Math.max(0, Math.floor(n));
+      if (options.keyboard) runTicks(count, () => ctx.input.nextTick());
+      else runTicks(count, () => {
         const frame = { ...held };
         // Turns and restarts are presses: they apply to one tick only.
         held = { ...held, rotateView: 0, restart: false };

@@ -1,0 +1,98 @@
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { collectErrors, launchChromium } from './chromium';
+import { gameState, openTestPage, readReplay } from './gameHelpers';
+
+describe('menus and play through the UI (headless Chromium)', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    browser = await launchChromium();
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  it('title → level 1 with the keyboard; W rolls forward, E turns the view, Esc pauses', async () => {
+    const { page, errors } = await openTestPage(browser);
+    await page.keyboard.press('Enter'); // "Play" has the focus
+    await page.waitForFunction(() => window.eoe?.state().screen === 'playing', undefined, { timeout: 60_000 });
+    const start = await gameState(page);
+    expect(start.level).toBe('level-1');
+    expect(await page.locator('#hud-lives').textContent()).toContain('3');
+    expect(await page.locator('#hud-material').textContent()).toBe('wood');
+
+    await page.keyboard.down('KeyW');
+    const rolled = await page.evaluate(() => window.eoe!.step(120, { keyboard: true }));
+    await page.keyboard.up('KeyW');
+    // Heading 0 looks along +z: "forward" is +z.
+    expect(rolled.ball!.position[2] - start.ball!.position[2]).toBeGreaterThan(1);
+    expect(Math.abs(rolled.ball!.position[0] - start.ball!.position[0])).toBeLessThan(0.2);
+
+    await page.keyboard.press('KeyE');
+    const turned = await page.evaluate(() => window.eoe!.step(1, { keyboard: true }));
+    expect(turned.viewHeading).toBe((start.viewHeading + 1) % 4);
+
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => window.eoe?.state().screen === 'paused');
+    await expect.poll(() => page.locator('#pause-menu').isVisible()).toBe(true);
+    await page.keyboard.press('Enter'); // "Resume"
+    await page.waitForFunction(() => window.eoe?.state().screen === 'playing');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('level select: only level 1 is open at first; finishing it unlocks level 2, and that is saved', async () => {
+    const { page, errors } = await openTestPage(browser);
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('Enter'); // "Level select"
+    await page.waitForSelector('#level-select');
+    expect(await page.locator('[data-id="level-level-1"]').isDisabled()).toBe(false);
+    expect(await page.locator('[data-id="level-level-2"]').isDisabled()).toBe(true);
+
+    const result = await page.evaluate((data) => window.eoe!.playReplay(data), readReplay('level-1'));
+    expect(result.screen).toBe('levelComplete');
+    await page.waitForSelector('#level-complete');
+    expect(await page.locator('#result-time').textContent()).toMatch(/^0:\d\d\.\d\d$/);
+    expect(await page.locator('#result-best').textContent()).toContain('(new!)');
+    expect(['gold', 'silver', 'bronze', 'none']).toContain(await page.locator('#result-medal').textContent());
+
+    await page.reload();
+    await page.waitForFunction(() => document.body.dataset.state === 'title');
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('Enter');
+    await page.waitForSelector('#level-select');
+    expect(await page.locator('[data-id="level-level-2"]').isDisabled()).toBe(false);
+    expect(await page.locator('[data-id="level-level-1"]').textContent()).toContain('best');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a broken level shows an error screen naming the file, the JSON path and the reason', async () => {
+    const { page } = await openTestPage(browser);
+    const broken = JSON.stringify({ schemaVersion: 1, id: 'broken', name: 'Broken', timeOfDay: 12 });
+    const state = await page.evaluate((text) => window.eoe!.loadLevelText(text, 'levels/broken.json'), broken);
+    expect(state.screen).toBe('error');
+    await page.waitForSelector('#error-screen');
+    const detail = (await page.locator('#error-detail').textContent()) ?? '';
+    expect(detail).toContain('levels/broken.json');
+    expect(detail).toMatch(/path: spawn/);
+    expect(detail).toMatch(/reason: .+/);
+    await page.context().close();
+  });
+
+  it('without ?test the wall clock runs the game (the HUD timer advances)', async () => {
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    await page.goto(inject('baseUrl'));
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, { timeout: 120_000 });
+    expect(await page.evaluate(() => 'eoe' in window)).toBe(false);
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.body.dataset.state === 'playing', undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => document.getElementById('hud-timer')?.textContent !== '0:00.00', undefined, {
+      timeout: 60_000,
+    });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
