@@ -1,0 +1,79 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { readFileSync } from 'node:fs';
+import { launchChromium } from './chromium';
+import { openTestPage, stepWith } from './gameHelpers';
+import type { EoeState } from '../../src/app/testApi';
+
+/** Steps in chunks with a held input until `done` holds, or fails after `maxTicks`. */
+async function stepUntil(
+  page: Page,
+  input: Record<string, unknown>,
+  done: (s: EoeState) => boolean,
+  maxTicks: number,
+): Promise<EoeState> {
+  let state = await stepWith(page, 0, input);
+  for (let ticks = 0; ticks < maxTicks && !done(state); ticks += 30) state = await stepWith(page, 30, input);
+  if (!done(state)) throw new Error(`condition not met after ${maxTicks} ticks: ${JSON.stringify(state)}`);
+  return state;
+}
+
+describe('rules seen from the page', () => {
+  let browser: Browser;
+  let page: Page;
+  beforeAll(async () => {
+    browser = await launchChromium();
+    ({ page } = await openTestPage(browser));
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  it('level 1: a deliberate fall costs a life and respawns at the checkpoint', async () => {
+    const loaded = await page.evaluate(() => window.eoe!.loadLevel('level-1'));
+    expect(loaded.lives).toBe(3);
+    // Roll straight ahead along the path to the checkpoint at z = 26.
+    const atCheckpoint = await stepUntil(page, { moveY: 1 }, (s) => s.activeCheckpoint === 'cp-1', 1800);
+    expect(atCheckpoint.lives).toBe(3);
+    // Brake and steer off the right edge of the path.
+    const fell = await stepUntil(page, { moveX: 1, moveY: -1 }, (s) => s.lives < 3, 1800);
+    expect(fell.lives).toBe(2);
+    const respawned = await stepUntil(page, {}, (s) => s.status === 'playing', 600);
+    await page.evaluate(() => window.eoe!.step(5));
+    const after = await stepWith(page, 1, {});
+    expect(after.activeCheckpoint).toBe('cp-1');
+    expect(after.lives).toBe(2);
+    expect(Math.abs(after.ball!.position[0] - 0)).toBeLessThan(0.3);
+    expect(Math.abs(after.ball!.position[2] - 26)).toBeLessThan(0.3);
+    expect(respawned.material).toBe('wood');
+    const sounds = await page.evaluate(() => window.eoe!.sounds());
+    expect(sounds).toContain('checkpoint');
+    expect(sounds).toContain('life-lost');
+    expect(await page.locator('#hud-lives').textContent()).toContain('2');
+  });
+
+  it('game over after the last life; the level then restarts from the spawn with checkpoints reset', async () => {
+    const loaded = await page.evaluate(() => window.eoe!.loadLevel('level-1'));
+    await stepUntil(page, { moveY: 1 }, (s) => s.activeCheckpoint === 'cp-1', 1800);
+    for (const livesLeft of [2, 1]) {
+      await stepUntil(page, { moveX: 1, moveY: -1 }, (s) => s.lives === livesLeft, 1800);
+      await stepUntil(page, {}, (s) => s.status === 'playing', 600);
+    }
+    const over = await stepUntil(page, { moveX: 1, moveY: -1 }, (s) => s.status === 'gameOver', 1800);
+    expect(over.screen).toBe('gameOver');
+    await page.waitForSelector('#game-over');
+    const restarted = await stepUntil(page, {}, (s) => s.screen === 'playing', 600);
+    expect(restarted.lives).toBe(3);
+    expect(restarted.activeCheckpoint).toBeNull();
+    expect(restarted.ball!.position[2]).toBeCloseTo(loaded.ball!.position[2], 0);
+  });
+
+  it('a switcher changes the material, with a sound and the HUD showing it', async () => {
+    const text = readFileSync('tests/browser/fixtures/mini-level.json', 'utf8');
+    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/mini.json'), text);
+    const switched = await stepUntil(page, { moveY: 1 }, (s) => s.material === 'rubber', 1200);
+    expect(switched.material).toBe('rubber');
+    expect(await page.evaluate(() => window.eoe!.sounds())).toContain('material-rubber');
+    expect(await page.locator('#hud-material').textContent()).toBe('rubber');
+  });
+});
