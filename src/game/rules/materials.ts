@@ -6,10 +6,10 @@
  *
  * Top speed on flat ground is where push and drag balance: a force F at the
  * centre of a solid sphere rolling without slipping accelerates it at
- * 5/7·F/m, and Havok's linear damping c slows it at c·v, so
- * v_top ≈ (5/7)·(F/m)/c (less a little for air drag): paper ≈ 9 m/s,
- * wood and rubber ≈ 6.5 m/s, rock ≈ 4.5 m/s. `maxSpeed` caps the horizontal
- * speed above that (steep downhill runs).
+ * 5/7·F/m, and Havok's linear damping c slows it at about c·v, so
+ * v_top ∝ (F/m)/c. Measured in the simulation (tests/unit/physics):
+ * paper ≈ 10 m/s, wood and rubber ≈ 8.3 m/s, rock ≈ 5.7 m/s. `maxSpeed`
+ * caps the horizontal speed above that (steep downhill runs).
  */
 export type BallMaterialName = 'wood' | 'rock' | 'paper' | 'rubber';
 
@@ -82,10 +82,11 @@ export const BALL_MATERIALS: Readonly<Record<BallMaterialName, BallMaterial>> = 
     density: 900,
     radius: 0.5,
     friction: 1.0,
-    restitution: 0.85,
-    linearDamping: 0.9,
+    restitution: 0.9,
+    // Less drag than wood so a bounce keeps its height; the push is scaled down to match wood's top speed.
+    linearDamping: 0.5,
     angularDamping: 0.1,
-    pushForce: 3860,
+    pushForce: 2270,
     airDrag: 0.004,
     maxSpeed: 9,
     look: { color: [0.75, 0.16, 0.18], specular: 0.5 },
