@@ -33,7 +33,10 @@ export interface EoeTestApi {
   state(): EoeState;
   setInput(input: Partial<TickInput>): void;
   step(n: number, options?: StepOptions): EoeState;
-  playReplay(data: unknown, options?: { renderEvery?: number; stopAtGoal?: boolean }): Promise<EoeState & { ticksPlayed: number }>;
+  playReplay(
+    data: unknown,
+    options?: { renderEvery?: number; stopAtGoal?: boolean; maxTicks?: number },
+  ): Promise<EoeState & { ticksPlayed: number }>;
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
   sounds(): SoundName[];
@@ -137,8 +140,9 @@ export function installTestApi(app: GameApp): EoeTestApi {
       const chunk = 240;
       let played = 0;
       let chunks = 0;
-      while (!player.done) {
-        const count = Math.min(chunk, replay.ticks - played);
+      const limit = Math.min(replay.ticks, options.maxTicks ?? Infinity);
+      while (!player.done && played < limit) {
+        const count = Math.min(chunk, limit - played);
         runTicks(count, () => player.next());
         played += count;
         chunks++;
