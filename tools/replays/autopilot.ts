@@ -1,5 +1,6 @@
 import type { GameSnapshot, InputFrame } from '../../src/game/simulation/GameSimulation';
 import { quantizeAxis } from '../../src/game/replay/replayFormat';
+import { TICK_RATE } from '../../src/game/rules/tickRate';
 
 /**
  * A scripted player: follows a route of waypoints by steering the ball's
@@ -15,7 +16,22 @@ export type RouteStep =
   /** Turn the view by a quarter turn. */
   | { rotate: -1 | 1 }
   /** Wait until the ball's height is above `y` (e.g. riding a geyser), steering to hover at (x, z). */
-  | { riseAbove: number; at: [number, number] };
+  | { riseAbove: number; at: [number, number] }
+  /** Brake until a moving platform of `period` s is at `phase` (0 = at its `from`, 0.5 = at its `to`). */
+  | { waitPhase: number; period: number }
+  /** Stay on the centre of a moving platform until it reaches `untilPhase`. */
+  | { ride: { from: [number, number]; to: [number, number]; period: number }; untilPhase: number };
+
+/** Where a moving platform's cycle is at a tick, 0..1 (same easing as the game's movingPlatform). */
+function phaseAt(tick: number, period: number): number {
+  const t = tick / (TICK_RATE * period);
+  return t - Math.floor(t);
+}
+
+function platformAt(from: [number, number], to: [number, number], phase: number): [number, number] {
+  const k = (1 - Math.cos(2 * Math.PI * phase)) / 2;
+  return [from[0] + (to[0] - from[0]) * k, from[1] + (to[1] - from[1]) * k];
+}
 
 const STEER_GAIN = 0.8; // stick per m/s of velocity error
 const LINE_GAIN = 1.5; // m/s of correction per metre off the leg's line
@@ -50,6 +66,22 @@ export class Autopilot {
     if ('riseAbove' in step) {
       if (state.ball.position[1] > step.riseAbove) this.advance(px, pz);
       return this.steer(input, state, (step.at[0] - px) * 2 - vx, (step.at[1] - pz) * 2 - vz);
+    }
+    if ('waitPhase' in step) {
+      const phase = phaseAt(state.tick, step.period);
+      if (phase >= step.waitPhase && phase < step.waitPhase + 0.02) this.advance(px, pz);
+      return this.steer(input, state, -vx, -vz);
+    }
+    if ('ride' in step) {
+      const { from, to, period } = step.ride;
+      const phase = phaseAt(state.tick, period);
+      if (phase >= step.untilPhase && phase < step.untilPhase + 0.02) this.advance(px, pz);
+      const [cx, cz] = platformAt(from, to, phase);
+      const [nx, nz] = platformAt(from, to, phase + 1 / (TICK_RATE * period));
+      // Feed forward the platform's velocity, pull towards its centre.
+      const wantX = (nx - cx) * TICK_RATE + (cx - px) * 2;
+      const wantZ = (nz - cz) * TICK_RATE + (cz - pz) * 2;
+      return this.steer(input, state, wantX - vx, wantZ - vz);
     }
     const [tx, tz] = step.to;
     const [sx, sz] = this.legStart;

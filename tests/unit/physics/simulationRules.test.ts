@@ -117,4 +117,52 @@ describe('GameSimulation rules with physics', () => {
     const rock = await run('rock');
     expect(rock.types.slice(0, 2)).toEqual(['bridgeCollapsed', 'lifeLost']);
   });
+  it('a heavy crate pushed onto a plate opens its gate: rock can push it, wood cannot', async () => {
+    const elements = [
+      floor(-2, 30, 4),
+      { type: 'pushBox', id: 'crate', position: [0, 0.5, 3], size: [1.6, 1, 1], mass: 300, friction: 0.6 },
+      {
+        type: 'gate',
+        id: 'gate',
+        position: [0, 1, 14],
+        size: [4, 2, 0.5],
+        trigger: { position: [0, 0.5, 7], size: [4, 1, 2], by: 'block', blockId: 'crate' },
+      },
+    ];
+    // Rock pushes harder (4300 N against wood's 3000 N). Havok resists more than μ·m·g = 1770 N (the ball
+    // rubs on the crate's face as it tries to roll): measured over 8 s, wood moves this crate 0.9 m, rock 7 m,
+    // so only rock gets it onto the plate 3–5 m ahead.
+    const run = (material: 'wood' | 'rock') =>
+      withSim(level(elements, { position: [0, 0.5, 1], material }), ({ tick, events }) => {
+        tick(FORWARD, 8 * TICK_RATE);
+        return events.map((e) => e.type);
+      });
+    expect(await run('wood')).not.toContain('gateOpened');
+    expect(await run('rock')).toContain('gateOpened');
+  });
+
+  it('a moving platform drags a resting ball along at most 2/7 of its own travel', async () => {
+    const elements = [
+      // 12 m long, so the lagging ball stays on it.
+      {
+        type: 'movingPlatform',
+        id: 'p',
+        from: [0, -0.25, 3],
+        to: [0, -0.25, 9],
+        size: [4, 0.5, 12],
+        period: 6,
+      },
+    ];
+    await withSim(level(elements, { position: [0, 0.5, 3] }), ({ sim, tick }) => {
+      const platform = sim.levelRoot.getChildMeshes().find((m) => m.name === 'p')!;
+      const s = tick(NONE, TICK_RATE * 1.5); // a quarter period: the platform is halfway, 3 m on
+      expect(platform.position.z).toBeCloseTo(6, 1);
+      // A rolling solid sphere on a surface accelerating at a moves at 2/7·a (friction also spins it up);
+      // damping only lowers that, so the ball lags behind the platform's centre.
+      const moved = s.ball.position[2] - 3;
+      expect(moved).toBeGreaterThan(0.1 * 3);
+      expect(moved).toBeLessThan((2 / 7) * 3 * 1.05);
+      expect(s.ball.position[1]).toBeGreaterThan(0.45); // still on top
+    });
+  });
 });
