@@ -192,3 +192,8 @@ export type LevelData = z.output<typeof levelSchema>;
 export type LevelElement = z.output<typeof levelElementSchema>;
 export type LevelElementType = LevelElement['type'];
 export type ElementOf<T extends LevelElementType> = Extract<LevelElement, { type: T }>;
+
+/** The level's elements of one type, typed. */
+export function elementsOfType<T extends LevelElementType>(level: LevelData, type: T): ElementOf<T>[] {
+  return level.elements.filter((e): e is ElementOf<T> => e.type === type);
+}

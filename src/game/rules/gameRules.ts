@@ -1,4 +1,4 @@
-import type { ElementOf, LevelData } from '../levels/levelSchema';
+import { elementsOfType, type ElementOf, type LevelData } from '../levels/levelSchema';
 import type { GameEvent, GameStatus, Medal } from './events';
 import { BALL_MATERIALS, ballMass, type BallMaterialName } from './materials';
 import { TICK_RATE } from './tickRate';
@@ -70,14 +70,12 @@ export class GameRules {
     readonly level: LevelData,
     readonly settings: RulesSettings,
   ) {
-    const of = <T extends ElementOf<LevelData['elements'][number]['type']>>(type: T['type']) =>
-      level.elements.filter((e): e is T => e.type === type);
-    this.checkpoints = of<ElementOf<'checkpoint'>>('checkpoint');
-    this.switchers = of<ElementOf<'switcher'>>('switcher');
-    this.extraLives = of<ElementOf<'extraLife'>>('extraLife');
-    this.gates = of<ElementOf<'gate'>>('gate');
-    this.bridges = of<ElementOf<'bridge'>>('bridge');
-    this.waters = of<ElementOf<'water'>>('water').map((w) => boxOf(w.position, w.size));
+    this.checkpoints = elementsOfType(level, 'checkpoint');
+    this.switchers = elementsOfType(level, 'switcher');
+    this.extraLives = elementsOfType(level, 'extraLife');
+    this.gates = elementsOfType(level, 'gate');
+    this.bridges = elementsOfType(level, 'bridge');
+    this.waters = elementsOfType(level, 'water').map((w) => boxOf(w.position, w.size));
     this.material = level.spawn.material;
     this.respawnPosition = level.spawn.position;
     this.respawnMaterial = level.spawn.material;

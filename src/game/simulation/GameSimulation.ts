@@ -2,7 +2,7 @@ import type { Scene } from '@babylonjs/core/scene';
 import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import { TransformNode } from '@babylonjs/core/Meshes/transformNode';
 import { PhysicsWorld } from '../../physics/physicsWorld';
-import type { LevelData } from '../levels/levelSchema';
+import { elementsOfType, type LevelData } from '../levels/levelSchema';
 import { ballForces, clampHorizontalSpeed, pushDirection, type GeyserZone } from '../rules/ballForces';
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
