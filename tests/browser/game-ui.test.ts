@@ -31,6 +31,11 @@ describe('menus and play through the UI (headless Chromium)', () => {
     await page.keyboard.press('KeyE');
     const turned = await page.evaluate(() => window.eoe!.step(1, { keyboard: true }));
     expect(turned.viewHeading).toBe((start.viewHeading + 1) % 4);
+    // After a right turn the view looks along +x: W now rolls the ball that way.
+    await page.keyboard.down('KeyW');
+    const after = await page.evaluate(() => window.eoe!.step(120, { keyboard: true }));
+    await page.keyboard.up('KeyW');
+    expect(after.ball!.velocity[0]).toBeGreaterThan(1);
 
     await page.keyboard.press('Escape');
     await page.waitForFunction(() => window.eoe?.state().screen === 'paused');
@@ -78,6 +83,23 @@ describe('menus and play through the UI (headless Chromium)', () => {
     expect(detail).toMatch(/path: spawn/);
     expect(detail).toMatch(/reason: .+/);
     await page.context().close();
+  });
+
+  it('falls back to WebGL2 without WebGPU, and a replay still completes level 1', async () => {
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    await context.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    await page.goto(`${inject('baseUrl')}?test`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, { timeout: 120_000 });
+    const boot = await page.evaluate(() => window.eoeBoot!);
+    expect(boot.engine).toBe('webgl2');
+    expect(boot.fallbackReason).toBeTruthy();
+    expect(await page.locator('#engine-label').textContent()).toContain('WebGL2');
+    const result = await page.evaluate((data) => window.eoe!.playReplay(data), readReplay('level-1'));
+    expect(result.status).toBe('complete');
+    expect(errors).toEqual([]);
+    await context.close();
   });
 
   it('without ?test the wall clock runs the game (the HUD timer advances)', async () => {
