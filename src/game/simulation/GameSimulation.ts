@@ -95,10 +95,8 @@ export class GameSimulation {
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;
-    this.waters = level.elements.flatMap((e) =>
-      e.type === 'water' ? [{ center: e.position, size: e.size }] : [],
-    );
-    this.geysers = level.elements.flatMap((e) => (e.type === 'geyser' ? [e] : []));
+    this.waters = elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
+    this.geysers = elementsOfType(level, 'geyser');
   }
 
   get ballMesh(): Mesh {
