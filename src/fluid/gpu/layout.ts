@@ -1,0 +1,129 @@
+/**
+ * Struct layouts defined once: each table yields the WGSL struct text that every pass is
+ * compiled with and the byte offsets the TS side writes at, so the two cannot drift apart
+ * (WebGPU-Ocean hand-counts its offsets). Alignment and size follow the WGSL spec's
+ * host-shareable rules (vec3 aligns to 16 but occupies 12 bytes, so a scalar may follow it).
+ */
+export type FieldType = 'u32' | 'i32' | 'f32' | 'vec2u' | 'vec2f' | 'vec3u' | 'vec3f' | 'vec4u' | 'vec4f';
+
+interface TypeInfo {
+  size: number;
+  align: number;
+  wgsl: string;
+  scalar: 'u32' | 'i32' | 'f32';
+  components: number;
+}
+
+const TYPES: Record<FieldType, TypeInfo> = {
+  u32: { size: 4, align: 4, wgsl: 'u32', scalar: 'u32', components: 1 },
+  i32: { size: 4, align: 4, wgsl: 'i32', scalar: 'i32', components: 1 },
+  f32: { size: 4, align: 4, wgsl: 'f32', scalar: 'f32', components: 1 },
+  vec2u: { size: 8, align: 8, wgsl: 'vec2<u32>', scalar: 'u32', components: 2 },
+  vec2f: { size: 8, align: 8, wgsl: 'vec2<f32>', scalar: 'f32', components: 2 },
+  vec3u: { size: 12, align: 16, wgsl: 'vec3<u32>', scalar: 'u32', components: 3 },
+  vec3f: { size: 12, align: 16, wgsl: 'vec3<f32>', scalar: 'f32', components: 3 },
+  vec4u: { size: 16, align: 16, wgsl: 'vec4<u32>', scalar: 'u32', components: 4 },
+  vec4f: { size: 16, align: 16, wgsl: 'vec4<f32>', scalar: 'f32', components: 4 },
+};
+
+export interface FieldLayout {
+  name: string;
+  type: FieldType;
+  offset: number;
+  /** Why the field exists; copied into the WGSL text as a comment. */
+  doc?: string;
+}
+
+export interface StructLayout {
+  name: string;
+  fields: readonly FieldLayout[];
+  /** Byte size, rounded up to 16 so the struct is valid in the uniform address space. */
+  size: number;
+  offsets: Readonly<Record<string, number>>;
+  wgsl: string;
+}
+
+export type FieldSpec = readonly [name: string, type: FieldType, doc?: string];
+
+const roundUp = (value: number, to: number): number => Math.ceil(value / to) * to;
+
+export function defineStruct(name: string, specs: readonly FieldSpec[]): StructLayout {
+  let offset = 0;
+  let align = 4;
+  const fields: FieldLayout[] = specs.map(([fieldName, type, doc]) => {
+    const info = TYPES[type];
+    offset = roundUp(offset, info.align);
+    const field = { name: fieldName, type, offset, doc };
+    offset += info.size;
+    align = Math.max(align, info.align);
+    return field;
+  });
+  const size = roundUp(roundUp(offset, align), 16);
+  const offsets = Object.fromEntries(fields.map((f) => [f.name, f.offset]));
+  const lines = fields.map(
+    (f) => `  ${f.name}: ${TYPES[f.type].wgsl},${f.doc ? ` // ${f.doc}` : ''} (offset ${f.offset})`,
+  );
+  const wgsl = `struct ${name} {\n${lines.join('\n')}\n}\n`;
+  return { name, fields, size, offsets, wgsl };
+}
+
+export type StructValues = Record<string, number | readonly number[] | boolean>;
+
+/** Writes `values` at the table's offsets into `target` (a fresh buffer of layout.size when absent). */
+export function writeStruct(layout: StructLayout, values: StructValues, target?: ArrayBuffer): ArrayBuffer {
+  const buffer = target ?? new ArrayBuffer(layout.size);
+  const view = new DataView(buffer);
+  for (const f of layout.fields) {
+    const value = values[f.name];
+    if (value === undefined) continue;
+    const info = TYPES[f.type];
+    const list = typeof value === 'object' ? value : [Number(value)];
+    if (list.length !== info.components)
+      throw new RangeError(`${layout.name}.${f.name}: expected ${info.components} components`);
+    list.forEach((v, k) => {
+      const at = f.offset + 4 * k;
+      if (info.scalar === 'f32') view.setFloat32(at, v, true);
+      else if (info.scalar === 'u32') view.setUint32(at, v, true);
+      else view.setInt32(at, v, true);
+    });
+  }
+  return buffer;
+}
+
+/** Uniforms of the SPH passes: grid, kernel constants, material, the step's dt. */
+export const SIM_PARAMS = defineStruct('SimParams', [
+  ['count', 'u32', 'fluid particles'],
+  ['boundaryCount', 'u32', 'boundary particles'],
+  ['cellCount', 'u32', 'grid cells'],
+  ['clampNegativePressure', 'u32', '1: p = max(p, 0)'],
+  ['gridDims', 'vec3u', 'cells per axis'],
+  ['cellSize', 'f32', 'cell edge = h'],
+  ['gridOrigin', 'vec3f', 'domain.min'],
+  ['h', 'f32', 'kernel support radius'],
+  ['domainMin', 'vec3f', 'safety-net box'],
+  ['h2', 'f32', 'h squared'],
+  ['domainMax', 'vec3f', 'safety-net box'],
+  ['poly6Coefficient', 'f32', '315 / (64 pi h^9)'],
+  ['gravity', 'vec3f', 'm/s^2'],
+  ['pressureGradientCoefficient', 'f32', '-45 / (pi h^6) * pressureGradientCorrection'],
+  ['particleMass', 'f32', 'kg'],
+  ['restDensity', 'f32', 'rho0'],
+  ['stiffness', 'f32', 'k in p = k (rho - rho0)'],
+  ['viscosity', 'f32', 'mu'],
+  ['viscosityLaplacianCoefficient', 'f32', '45 / (pi h^6)'],
+  ['timeStep', 'f32', 'dt of this step, written every step'],
+  ['restitution', 'f32', 'safety net: normal velocity kept'],
+]);
+
+/** One level of the multi-level prefix scan. */
+export const SCAN_LEVEL = defineStruct('ScanLevel', [['length', 'u32', 'elements at this level']]);
+
+/** One compare-exchange stage of the bitonic sort (stage k, distance j). */
+export const BITONIC_STAGE = defineStruct('BitonicStage', [
+  ['k', 'u32', 'size of the bitonic sequences being merged'],
+  ['j', 'u32', 'compare distance'],
+  ['pairCount', 'u32', 'padded length / 2'],
+]);
+
+/** Every struct the shaders share, in the order they are emitted. */
+export const SHARED_STRUCTS: readonly StructLayout[] = [SIM_PARAMS, SCAN_LEVEL, BITONIC_STAGE];

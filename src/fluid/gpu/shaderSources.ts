@@ -1,0 +1,59 @@
+import { SHARED_STRUCTS } from './layout';
+
+/**
+ * WGSL sources by file name without `.wgsl` (`common` plus one file per pass). How they are
+ * loaded is the caller's choice, so the solver runs in Vite and in Node alike:
+ * browserShaders.ts uses import.meta.glob (Vite inlines the text), nodeShaders.ts reads the
+ * files with fs (tsx, Vitest, the CLI).
+ */
+export type ShaderFiles = Readonly<Record<string, string>>;
+
+/** Every pass: file name = entry point = pipeline label suffix. */
+export const PASS_NAMES = [
+  'cellCount',
+  'scanBlocks',
+  'scanAddBlockSums',
+  'scatter',
+  'bitonicKeys',
+  'bitonicStep',
+  'findCellRanges',
+  'reorder',
+  'density',
+  'forces',
+  'stepStats',
+  'integrate',
+  'neighbourCount',
+] as const;
+
+export type PassName = (typeof PASS_NAMES)[number];
+
+/** The module compiled for one pass: generated struct text, then common.wgsl, then the pass. */
+export function assemblePass(files: ShaderFiles, name: PassName): string {
+  const pass = files[name];
+  const common = files.common;
+  if (pass === undefined) throw new Error(`WGSL source for pass "${name}" was not loaded`);
+  if (common === undefined) throw new Error('WGSL source common.wgsl was not loaded');
+  const structs = SHARED_STRUCTS.map((s) => s.wgsl).join('\n');
+  return `// generated from layout.ts\n${structs}\n${common}\n${pass}`;
+}
+
+/** `@group(0) @binding(N) var<...> name` declarations of a pass, as name by binding index. */
+export function bindingNames(source: string): string[] {
+  const names: string[] = [];
+  const re = /@group\(0\)\s*@binding\((\d+)\)\s*var(?:<[^>]*>)?\s+(\w+)/g;
+  for (const m of source.matchAll(re)) names[Number(m[1])] = m[2];
+  for (let i = 0; i < names.length; i++) {
+    if (names[i] === undefined) throw new Error(`binding ${i} is missing in a pass`);
+  }
+  return names;
+}
+
+/** Turns `{ './shaders/density.wgsl': text }` (a glob result or a directory listing) into ShaderFiles. */
+export function shaderFilesFromPaths(byPath: Readonly<Record<string, string>>): ShaderFiles {
+  const files: Record<string, string> = {};
+  for (const [path, text] of Object.entries(byPath)) {
+    const base = path.split('/').pop() ?? path;
+    files[base.replace(/\.wgsl$/, '')] = text;
+  }
+  return files;
+}

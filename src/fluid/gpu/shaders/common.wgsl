@@ -1,0 +1,38 @@
+// Helpers shared by every pass (no entry point). The structs (SimParams, ScanLevel,
+// BitonicStage) are generated from layout.ts and prepended before this file.
+
+// Threads per workgroup of the per-particle passes; dispatch.ts uses the same number.
+const WORKGROUP_SIZE: u32 = 64u;
+
+// Workgroup counts above maxComputeWorkgroupsPerDimension (65,535) are dispatched as a
+// 2D grid (x, y); this flattens it back to one thread index.
+fn flatIndex(wid: vec3u, nwg: vec3u, lid: u32, groupSize: u32) -> u32 {
+  return (wid.x + wid.y * nwg.x) * groupSize + lid;
+}
+
+// Cell coordinates of a point, clamped to the grid like GridGeometry.axisCell: points on
+// or past a wall fall in the edge cell.
+fn cellCoords(p: vec3f, sp: SimParams) -> vec3u {
+  let c = vec3i(floor((p - sp.gridOrigin) / sp.cellSize));
+  return vec3u(clamp(c, vec3i(0), vec3i(sp.gridDims) - 1));
+}
+
+// Linear cell index x + nx (y + ny z), as GridGeometry.cellIndexOf.
+fn cellIndex(c: vec3u, sp: SimParams) -> u32 {
+  return c.x + sp.gridDims.x * (c.y + sp.gridDims.y * c.z);
+}
+
+// Lower and upper corner of the 3x3x3 neighbourhood, clipped to the grid. Since x varies
+// fastest, each (y, z) row of it is one contiguous range of sorted slots.
+fn neighbourLo(c: vec3u) -> vec3u {
+  return select(c - 1u, vec3u(0u), c == vec3u(0u));
+}
+
+fn neighbourHi(c: vec3u, sp: SimParams) -> vec3u {
+  return min(c + 1u, sp.gridDims - 1u);
+}
+
+// Inf and NaN have every exponent bit set; WGSL has no isnan, and x != x may be folded away.
+fn isNonFinite(x: f32) -> bool {
+  return (bitcast<u32>(x) & 0x7f800000u) == 0x7f800000u;
+}

@@ -1,0 +1,60 @@
+// Density and pressure (CpuSolver.computeDensities): rho_i = W0 (m sum_j (h^2 - r^2)^3
+// + sum_b Psi_b (h^2 - r^2)^3), the fluid sum including i itself, the boundary term Akinci's
+// Psi-weighted poly6; p_i = k (rho_i - rho0), clamped at 0 when clampNegativePressure.
+// The neighbourhood is 9 contiguous x-rows of cells; the same cellStarts bound every row.
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> sortedPositions: array<vec4f>;
+@group(0) @binding(2) var<storage, read> cellStarts: array<u32>;
+@group(0) @binding(3) var<storage, read> boundary: array<vec4f>;
+@group(0) @binding(4) var<storage, read> boundaryCellStarts: array<u32>;
+@group(0) @binding(5) var<storage, read_write> densities: array<f32>;
+@group(0) @binding(6) var<storage, read_write> pressures: array<f32>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn density(
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+) {
+  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+  if (i >= params.count) {
+    return;
+  }
+  let xi = sortedPositions[i].xyz;
+  let c = cellCoords(xi, params);
+  let lo = neighbourLo(c);
+  let hi = neighbourHi(c, params);
+  let h2 = params.h2;
+  var fluidSum = 0.0;
+  var boundarySum = 0.0;
+  for (var z = lo.z; z <= hi.z; z++) {
+    for (var y = lo.y; y <= hi.y; y++) {
+      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
+      let first = rowBase + lo.x;
+      let end = rowBase + hi.x + 1u;
+      for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+        let d = xi - sortedPositions[j].xyz;
+        let q = h2 - dot(d, d);
+        if (q > 0.0) {
+          fluidSum += q * q * q;
+        }
+      }
+      for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
+        let s = boundary[b];
+        let d = xi - s.xyz;
+        let q = h2 - dot(d, d);
+        if (q > 0.0) {
+          boundarySum += s.w * q * q * q;
+        }
+      }
+    }
+  }
+  let rho = params.poly6Coefficient * (params.particleMass * fluidSum + boundarySum);
+  densities[i] = rho;
+  var p = params.stiffness * (rho - params.restDensity);
+  if (params.clampNegativePressure != 0u && p < 0.0) {
+    p = 0.0;
+  }
+  pressures[i] = p;
+}

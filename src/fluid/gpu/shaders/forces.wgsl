@@ -1,0 +1,86 @@
+// Accelerations (CpuSolver.computeAccelerations), with the common factors applied once:
+//   a_i = -m C sum_j (p_i/rho_i^2 + p_j/rho_j^2) (h - r)^2 r/|r|     pressure (symmetric)
+//       + (mu / rho_i) m C_visc sum_j (v_j - v_i) (h - r) / rho_j     viscosity
+//       - (p_i/rho_i^2) C sum_b Psi_b (h - r)^2 r/|r|                 boundary pressure (Akinci)
+//       - (mu / rho_i) / rho0 C_visc sum_b Psi_b (h - r) v_i           boundary friction (v_b = 0)
+//       + g,
+// C = C_spiky * pressureGradientCorrection (computed on the CPU: pressureGradientCoefficient).
+// Pairs at r = 0 (i itself) or r >= h are skipped, as on the CPU.
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> sortedPositions: array<vec4f>;
+@group(0) @binding(2) var<storage, read> sortedVelocities: array<vec4f>;
+@group(0) @binding(3) var<storage, read> densities: array<f32>;
+@group(0) @binding(4) var<storage, read> pressures: array<f32>;
+@group(0) @binding(5) var<storage, read> cellStarts: array<u32>;
+@group(0) @binding(6) var<storage, read> boundary: array<vec4f>;
+@group(0) @binding(7) var<storage, read> boundaryCellStarts: array<u32>;
+@group(0) @binding(8) var<storage, read_write> accelerations: array<vec4f>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn forces(
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+) {
+  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+  if (i >= params.count) {
+    return;
+  }
+  let xi = sortedPositions[i].xyz;
+  let vi = sortedVelocities[i].xyz;
+  let pi = pressures[i];
+  let rhoi = densities[i];
+  let piOverRho2 = pi / (rhoi * rhoi);
+  let h = params.h;
+  let h2 = h * h;
+  let c = cellCoords(xi, params);
+  let lo = neighbourLo(c);
+  let hi = neighbourHi(c, params);
+  var pressureSum = vec3f(0.0);
+  var viscositySum = vec3f(0.0);
+  var boundarySum = vec3f(0.0);
+  var boundaryViscosityWeight = 0.0;
+  for (var z = lo.z; z <= hi.z; z++) {
+    for (var y = lo.y; y <= hi.y; y++) {
+      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
+      let first = rowBase + lo.x;
+      let end = rowBase + hi.x + 1u;
+      for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+        let d = xi - sortedPositions[j].xyz;
+        let r2 = dot(d, d);
+        if (r2 >= h2 || r2 == 0.0) {
+          continue;
+        }
+        let dist = sqrt(r2);
+        let q = h - dist;
+        let invRhoj = 1.0 / densities[j];
+        pressureSum += (((piOverRho2 + pressures[j] * invRhoj * invRhoj) * q * q) / dist) * d;
+        viscositySum += (q * invRhoj) * (sortedVelocities[j].xyz - vi);
+      }
+      for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
+        let s = boundary[b];
+        let d = xi - s.xyz;
+        let r2 = dot(d, d);
+        if (r2 >= h2 || r2 == 0.0) {
+          continue;
+        }
+        let dist = sqrt(r2);
+        let q = h - dist;
+        boundarySum += ((s.w * q * q) / dist) * d;
+        boundaryViscosityWeight += s.w * q;
+      }
+    }
+  }
+  let m = params.particleMass;
+  let rho0 = params.restDensity;
+  let pressureC = params.pressureGradientCoefficient;
+  let muOverRhoi = params.viscosity / rhoi;
+  let pressureFactor = -m * pressureC;
+  let viscosityFactor = muOverRhoi * m * params.viscosityLaplacianCoefficient;
+  let boundaryFactor = -piOverRho2 * pressureC;
+  let boundaryDrag = (muOverRhoi / rho0) * params.viscosityLaplacianCoefficient * boundaryViscosityWeight;
+  let a = pressureFactor * pressureSum + viscosityFactor * viscositySum + boundaryFactor * boundarySum
+    - boundaryDrag * vi + params.gravity;
+  accelerations[i] = vec4f(a, 0.0);
+}

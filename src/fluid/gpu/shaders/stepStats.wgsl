@@ -1,0 +1,51 @@
+// The adaptive time step's inputs (CpuSolver.stableTimeStep): max |v|^2 and max |a|^2 over
+// all particles, reduced per workgroup in shared memory, then one atomicMax per workgroup.
+// Non-negative f32 values order like their bit patterns as u32, so atomicMax on the bits
+// is a float max (Inf, from a blown-up state, wins). Read back asynchronously by the CPU.
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> sortedVelocities: array<vec4f>;
+@group(0) @binding(2) var<storage, read> accelerations: array<vec4f>;
+@group(0) @binding(3) var<storage, read_write> stats: array<atomic<u32>>;
+
+// Bit patterns of |v|^2 and |a|^2: the reduction runs on u32, the order being the same.
+var<workgroup> speeds: array<u32, WORKGROUP_SIZE>;
+var<workgroup> accels: array<u32, WORKGROUP_SIZE>;
+
+const INF_BITS: u32 = 0x7f800000u;
+
+// NaN would lose every comparison as a float; count it (and Inf) as Inf so the step limit notices.
+fn orderedBits(x: f32) -> u32 {
+  return select(bitcast<u32>(x), INF_BITS, isNonFinite(x));
+}
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn stepStats(
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+) {
+  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+  var v2 = 0u;
+  var a2 = 0u;
+  if (i < params.count) {
+    let v = sortedVelocities[i].xyz;
+    let a = accelerations[i].xyz;
+    v2 = orderedBits(dot(v, v));
+    a2 = orderedBits(dot(a, a));
+  }
+  speeds[lid] = v2;
+  accels[lid] = a2;
+  workgroupBarrier();
+  for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
+    if (lid < stride) {
+      speeds[lid] = max(speeds[lid], speeds[lid + stride]);
+      accels[lid] = max(accels[lid], accels[lid + stride]);
+    }
+    workgroupBarrier();
+  }
+  if (lid == 0u) {
+    atomicMax(&stats[0], speeds[0]);
+    atomicMax(&stats[1], accels[0]);
+  }
+}

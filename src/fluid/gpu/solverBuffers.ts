@@ -1,0 +1,89 @@
+import type { FluidSetup } from '../cpuSolver';
+import { CellSort, gather, type GridGeometry } from '../grid';
+import { STATS_BYTES } from './readback';
+import { SIM_PARAMS } from './layout';
+
+/**
+ * The solver's GPU memory, structure of arrays as on the CPU: vec4 per particle for
+ * positions, velocities, accelerations; f32 densities, pressures; u32 ids. `sorted*` are the
+ * reorder targets the density and force passes read; integrate writes back into
+ * positions/velocities (in sorted slot order, like the CPU's swapped arrays).
+ */
+export interface SolverBuffers {
+  params: GPUBuffer;
+  positions: GPUBuffer;
+  velocities: GPUBuffer;
+  ids: GPUBuffer;
+  sortedPositions: GPUBuffer;
+  sortedVelocities: GPUBuffer;
+  sortedIds: GPUBuffer;
+  accelerations: GPUBuffer;
+  densities: GPUBuffer;
+  pressures: GPUBuffer;
+  order: GPUBuffer;
+  cellCounts: GPUBuffer;
+  cellStarts: GPUBuffer;
+  boundary: GPUBuffer;
+  boundaryCellStarts: GPUBuffer;
+  neighbourCounts: GPUBuffer;
+  stats: GPUBuffer;
+}
+
+/** Bytes per fluid particle of SolverBuffers plus the counting sort's cells and ranks. */
+export const GPU_BYTES_PER_PARTICLE = 5 * 16 + 8 * 4;
+
+/** Creates and fills every buffer; the boundary is sorted by cell once, on the CPU (it never moves). */
+export function createSolverBuffers(device: GPUDevice, setup: FluidSetup, grid: GridGeometry): SolverBuffers {
+  const n = setup.positions.length / 4;
+  const cells = grid.cellCount + 1;
+  // GPUBufferUsage is read here, not at module scope: in Node it exists only after createNodeGpu().
+  const storage = GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST;
+  const make = (name: string, size: number, usage = storage): GPUBuffer =>
+    device.createBuffer({ label: `GpuSolver.${name}`, size: Math.max(16, Math.ceil(size / 4) * 4), usage });
+  const b: SolverBuffers = {
+    params: make('params', SIM_PARAMS.size, GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST),
+    positions: make('positions', 16 * n),
+    velocities: make('velocities', 16 * n),
+    ids: make('ids', 4 * n),
+    sortedPositions: make('sortedPositions', 16 * n),
+    sortedVelocities: make('sortedVelocities', 16 * n),
+    sortedIds: make('sortedIds', 4 * n),
+    accelerations: make('accelerations', 16 * n),
+    densities: make('densities', 4 * n),
+    pressures: make('pressures', 4 * n),
+    order: make('order', 4 * n),
+    cellCounts: make('cellCounts', 4 * cells),
+    cellStarts: make('cellStarts', 4 * cells),
+    boundary: make('boundary', setup.boundary.length * 4),
+    boundaryCellStarts: make('boundaryCellStarts', 4 * cells),
+    neighbourCounts: make('neighbourCounts', 4 * n),
+    stats: make('stats', STATS_BYTES),
+  };
+  const q = device.queue;
+  q.writeBuffer(b.positions, 0, new Float32Array(setup.positions));
+  if (setup.velocities) q.writeBuffer(b.velocities, 0, new Float32Array(setup.velocities));
+  q.writeBuffer(
+    b.ids,
+    0,
+    Uint32Array.from({ length: n }, (_, i) => i),
+  );
+  const boundaryCount = setup.boundary.length / 4;
+  if (boundaryCount > 0) {
+    const sort = new CellSort(grid, boundaryCount);
+    sort.sort(setup.boundary, boundaryCount);
+    const sorted = new Float32Array(setup.boundary.length);
+    gather(setup.boundary, sorted, sort.order, boundaryCount, 4);
+    q.writeBuffer(b.boundary, 0, sorted);
+    q.writeBuffer(b.boundaryCellStarts, 0, new Uint32Array(sort.cellStarts));
+  }
+  return b;
+}
+
+export function destroySolverBuffers(b: SolverBuffers): void {
+  for (const buffer of Object.values(b)) buffer.destroy();
+}
+
+/** Total bytes, for reports. */
+export function solverBufferBytes(b: SolverBuffers): number {
+  return Object.values(b).reduce((sum, buffer) => sum + buffer.size, 0);
+}
