@@ -35,7 +35,10 @@ const SAFETY_NET_RESTITUTION = 0.3;
  *   1. counting sort by grid cell and reorder (positions, velocities, ids);
  *   2. density ρ_i = Σ_j m W_poly6 + Σ_b Ψ_b W_poly6, pressure p_i = k(ρ_i − ρ0) (clamped ≥ 0 by default);
  *   3. accelerations: the symmetric pressure term −Σ m_j (p_i/ρ_i² + p_j/ρ_j²) ∇W_spiky, Müller's
- *      viscosity Laplacian, gravity, and Akinci boundary pressure mirrored as p_b = p_i, ρ_b = ρ0.
+ *      viscosity Laplacian, gravity, and Akinci's boundary pressure −Ψ_b (p_i/ρ_i²) ∇W_ib, with
+ *      boundary friction (the viscosity term against resting boundary particles). Akinci's form is the
+ *      gradient of the Ψ-weighted density term; the mirrored variant (p_i/ρ_i² + p_i/ρ0²) is not, and
+ *      with little viscosity it pumped energy into a tank at rest until it blew up (we measured that);
  *      (Müller's own form −(1/ρ_i) Σ m_j (p_i+p_j)/(2ρ_j) ∇W is also symmetric, but for a linear
  *      pressure field it yields only ½∇p: a tank at rest then reads twice ρ0·g·depth, as we measured);
  *   4. time step (fixed or CFL-adaptive), symplectic Euler, the domain box as a safety net.
@@ -179,7 +182,14 @@ export class CpuSolver {
     const { boundary, boundaryCellStarts: bStarts, rows, grid } = this;
     const starts = this.fluidSort.cellStarts;
     const { h, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
-    const { particleMass: m, restDensity: rho0, viscosity: mu, gravity } = this.params;
+    const {
+      particleMass: m,
+      restDensity: rho0,
+      viscosity: mu,
+      gravity,
+      pressureGradientCorrection,
+    } = this.params;
+    const pressureC = spikyC * pressureGradientCorrection;
     let maxA2 = 0;
     let maxV2 = 0;
     for (let i = 0; i < this.count; i++) {
@@ -208,6 +218,7 @@ export class CpuSolver {
       let bx = 0;
       let by = 0;
       let bz = 0;
+      let boundaryViscosityWeight = 0;
       for (let r = 0; r < rowCount; r++) {
         const first = rows[2 * r];
         const last = rows[2 * r + 1] + 1;
@@ -238,20 +249,29 @@ export class CpuSolver {
           if (r2 >= h * h || r2 === 0) continue;
           const dist = Math.sqrt(r2);
           const q = h - dist;
-          const scale = (boundary[4 * b + 3] * q * q) / dist;
+          const psi = boundary[4 * b + 3];
+          const scale = (psi * q * q) / dist;
           bx += scale * dx;
           by += scale * dy;
           bz += scale * dz;
+          boundaryViscosityWeight += psi * q;
         }
       }
       const invRhoi = 1 / rhoi;
-      // a = −m·spikyC·Σ(...) + (μ/ρ_i)·m·viscC·Σ(...) − (p_i/ρ_i² + p_i/ρ0²)·spikyC·ΣΨ(...) + g
-      const pressureFactor = -m * spikyC;
+      // a = −m·C·Σ(...) + (μ/ρ_i)·m·viscC·Σ(...) − (p_i/ρ_i²)·C·ΣΨ(...) + g,
+      // C = spikyC · pressureGradientCorrection.
+      const pressureFactor = -m * pressureC;
       const viscosityFactor = mu * invRhoi * m * viscC;
-      const boundaryFactor = -(piOverRho2 + pi / (rho0 * rho0)) * spikyC;
-      const ax = pressureFactor * px + viscosityFactor * vx + boundaryFactor * bx + gravity[0];
-      const ay = pressureFactor * py + viscosityFactor * vy + boundaryFactor * by + gravity[1];
-      const az = pressureFactor * pz + viscosityFactor * vz + boundaryFactor * bz + gravity[2];
+      const boundaryFactor = -piOverRho2 * pressureC;
+      // Boundary friction: the viscosity term with static boundary particles (v_b = 0, ρ_b = ρ0).
+      // It damps particles rattling against walls, which fluid-fluid viscosity alone cannot.
+      const boundaryDrag = ((mu * invRhoi) / rho0) * viscC * boundaryViscosityWeight;
+      const ax =
+        pressureFactor * px + viscosityFactor * vx + boundaryFactor * bx - boundaryDrag * vxi + gravity[0];
+      const ay =
+        pressureFactor * py + viscosityFactor * vy + boundaryFactor * by - boundaryDrag * vyi + gravity[1];
+      const az =
+        pressureFactor * pz + viscosityFactor * vz + boundaryFactor * bz - boundaryDrag * vzi + gravity[2];
       acc[4 * i] = ax;
       acc[4 * i + 1] = ay;
       acc[4 * i + 2] = az;

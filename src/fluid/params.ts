@@ -20,6 +20,13 @@ export interface FluidParams {
   maxTimeStep: number;
   /** Clamp p ≥ 0: free-surface particles then do not pull together (tensile instability). */
   clampNegativePressure: boolean;
+  /**
+   * Factor on the spiky gradient in the pressure terms: 1/M with M = −Σ_j V_j (r_ij)_y (∇W_ij)_y
+   * over the rest lattice. The continuous kernel has M = 1; the discrete sum at h = 1.9·d has
+   * M = 0.939, so uncorrected the fluid needs 6.5% too much pressure to hold up its own weight.
+   * A global constant keeps the force pairwise antisymmetric (momentum is still conserved).
+   */
+  pressureGradientCorrection: number;
 }
 
 /** Default h = 1.9·d: the poly6 sum over a full cubic lattice is then 0.998 (27 neighbours), see defaultSmoothingRadius. */
@@ -40,14 +47,37 @@ export function speedOfSoundFor(fluidHeight: number, gravityMagnitude: number): 
   return 10 * vMax;
 }
 
+/** Monaghan's α for the default viscosity (see defaultViscosity). */
+export const ARTIFICIAL_VISCOSITY_ALPHA = 0.05;
+
 /**
- * Viscosity default: Monaghan's artificial viscosity α·h·c/(2(d+2)) as a kinematic viscosity,
- * with α = 0.1 (3D: ν = 0.01·h·c), times ρ0. Physical water (1e-3 Pa·s) is far too little
- * to damp the pressure waves of a stiff equation of state at these resolutions; α ≈ 0.1 is the
- * usual stable choice and it keeps the viscous step limit (0.125 h²/ν = 12.5 h/c) well above the CFL one.
+ * Viscosity default: Monaghan's artificial viscosity α·h·c/(2(d+2)) read as a kinematic viscosity
+ * (3D: ν = α·h·c/10), with α = 0.05, times ρ0. Physical water (1e-3 Pa·s) is far too little to damp
+ * the pressure waves of a stiff equation of state at these resolutions; α = 0.1 (the common upper
+ * choice) made a dam-break surge crawl like honey; at α = 0.02 a resting tank rang for seconds; α = 0.05
+ * settles a tank within 1.5 s. The viscous step limit 0.125·h²/ν = 25·h/c stays far above the CFL one.
  */
 export function defaultViscosity(restDensity: number, smoothingRadius: number, speedOfSound: number): number {
-  return restDensity * 0.01 * smoothingRadius * speedOfSound;
+  return (restDensity * ARTIFICIAL_VISCOSITY_ALPHA * smoothingRadius * speedOfSound) / 10;
+}
+
+/** 1/M of the spiky gradient on a cubic lattice of spacing d (see FluidParams.pressureGradientCorrection). */
+export function latticeGradientCorrection(smoothingRadius: number, spacing: number): number {
+  const h = smoothingRadius;
+  const reach = Math.ceil(h / spacing);
+  const coefficient = -45 / (Math.PI * h ** 6);
+  let m = 0;
+  for (let i = -reach; i <= reach; i++) {
+    for (let j = -reach; j <= reach; j++) {
+      for (let k = -reach; k <= reach; k++) {
+        const r = spacing * Math.hypot(i, j, k);
+        if (r <= 0 || r >= h) continue;
+        const ry = j * spacing;
+        m -= spacing ** 3 * ((coefficient * (h - r) ** 2) / r) * ry * ry;
+      }
+    }
+  }
+  return 1 / m;
 }
 
 export interface ParamContext {
@@ -76,5 +106,7 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
     cflFactor: overrides.cflFactor ?? 0.4,
     maxTimeStep: overrides.maxTimeStep ?? 5e-3,
     clampNegativePressure: overrides.clampNegativePressure ?? true,
+    pressureGradientCorrection:
+      overrides.pressureGradientCorrection ?? latticeGradientCorrection(smoothingRadius, context.spacing),
   };
 }

@@ -1,4 +1,4 @@
-import { CpuSolver, FluidUnstableError } from './cpuSolver';
+import { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
 import { countNonFinite, densityErrors, frontX, kineticEnergy, probePressure } from './diagnostics';
 import { buildScene, type BuildOptions, type SceneDescription } from './scene';
 
@@ -11,7 +11,11 @@ export interface SimulationResult {
   steps: number;
   simulatedSeconds: number;
   wallSeconds: number;
+  /** Solver time (sort + forces + integration, no recording) per particle per step. */
   nsPerParticleStep: number;
+  /** Solver time split: neighbour search (sort + reorder) and everything else (ms, whole run). */
+  timings: { neighbourSearchMs: number; restMs: number };
+  /** Mean fluid neighbours within h (itself included) over the recorded frames. */
   meanNeighbours: number;
   params: CpuSolver['params'];
   series: {
@@ -30,13 +34,15 @@ export interface SimulationResult {
 }
 
 export interface RunOptions extends BuildOptions {
+  /** The scene already built (e.g. to validate it before showing progress); built here when absent. */
+  setup?: FluidSetup;
   /** Called after each recorded frame with the fraction done. */
   onProgress?: (fraction: number) => void;
 }
 
 /** Runs a scene on the CPU reference solver and records the series the result format names. */
 export function runSceneOnCpu(scene: SceneDescription, options: RunOptions = {}): SimulationResult {
-  const setup = buildScene(scene, options);
+  const setup = options.setup ?? buildScene(scene, options);
   const solver = new CpuSolver(setup);
   const probes = scene.probes?.pressure ?? [];
   const series: SimulationResult['series'] = {
@@ -92,7 +98,11 @@ export function runSceneOnCpu(scene: SceneDescription, options: RunOptions = {})
     steps,
     simulatedSeconds: solver.time,
     wallSeconds,
-    nsPerParticleStep: steps > 0 ? (wallSeconds * 1e9) / (steps * solver.count) : 0,
+    nsPerParticleStep:
+      steps > 0
+        ? ((solver.timings.neighbourSearchMs + solver.timings.restMs) * 1e6) / (steps * solver.count)
+        : 0,
+    timings: { ...solver.timings },
     meanNeighbours: neighbourSamples > 0 ? neighbourSum / neighbourSamples : 0,
     params: solver.params,
     series,

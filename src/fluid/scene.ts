@@ -28,6 +28,7 @@ const paramsSchema = z
     cflFactor: positive.max(1, 'must be at most 1'),
     maxTimeStep: positive,
     clampNegativePressure: z.boolean({ error: 'expected true or false' }),
+    pressureGradientCorrection: positive,
   })
   .partial()
   .strict();
@@ -72,6 +73,21 @@ function pathToField(path: readonly PropertyKey[]): string {
   return out || '(root)';
 }
 
+function hasPath(json: unknown, path: readonly PropertyKey[]): boolean {
+  let node: unknown = json;
+  for (const key of path) {
+    if (
+      node === null ||
+      typeof node !== 'object' ||
+      !(key in node) ||
+      (node as Record<PropertyKey, unknown>)[key] === undefined
+    )
+      return false;
+    node = (node as Record<PropertyKey, unknown>)[key];
+  }
+  return true;
+}
+
 /** Validates parsed JSON as a scene; throws SceneError with the first problem. */
 export function parseScene(json: unknown): SceneDescription {
   const result = sceneSchema.safeParse(json);
@@ -80,7 +96,7 @@ export function parseScene(json: unknown): SceneDescription {
     let reason = issue.message;
     if (issue.code === 'unrecognized_keys')
       reason = `unknown field(s) ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
-    if (issue.code === 'invalid_type' && issue.input === undefined) reason = 'is required';
+    if (issue.code === 'invalid_type' && !hasPath(json, issue.path)) reason = 'is required';
     throw new SceneError(pathToField(issue.path), reason);
   }
   const scene = result.data;
@@ -109,6 +125,47 @@ export const BYTES_PER_PARTICLE = 128;
 export interface BuildOptions {
   /** Memory the particles may use (bytes); more particles than fit is a SceneError. */
   memoryBudgetBytes?: number;
+}
+
+/**
+ * Starts a column of fluid in hydrostatic balance instead of letting it free-fall onto its own
+ * pressure: layer spacing along gravity shrinks by the compression p/k = |g|·depth/k. Without it a
+ * tank at rest begins with p = 0 everywhere, drops, and rings with a pressure wave of ±ρ0·g·H for
+ * seconds. Applies when gravity lies along one axis; each lattice column keeps its lowest particle.
+ */
+function precompressHydrostatically(
+  positions: Float32Array,
+  lattice: number[],
+  d: number,
+  params: FluidParams,
+): void {
+  const g = params.gravity;
+  const axes = [0, 1, 2].filter((a) => g[a] !== 0);
+  if (axes.length !== 1) return;
+  const up = axes[0];
+  const sign = g[up] < 0 ? 1 : -1; // +1 when "up" is +axis
+  const [u, v] = [0, 1, 2].filter((a) => a !== up);
+  const a = Math.abs(g[up]) / params.stiffness;
+  const columns = new Map<number, { low: number; high: number }>();
+  const n = positions.length / 4;
+  const key = (p: number): number => lattice[3 * p + u] * 1_000_003 + lattice[3 * p + v];
+  for (let p = 0; p < n; p++) {
+    const layer = sign * lattice[3 * p + up];
+    const c = columns.get(key(p));
+    if (!c) columns.set(key(p), { low: layer, high: layer });
+    else {
+      c.low = Math.min(c.low, layer);
+      c.high = Math.max(c.high, layer);
+    }
+  }
+  for (let p = 0; p < n; p++) {
+    const { low, high } = columns.get(key(p))!;
+    const height = (sign * lattice[3 * p + up] - low) * d; // above the column's lowest particle
+    const surface = (high - low + 0.5) * d;
+    // ∫₀^height a·(surface − s) ds: how much the layers below this one have shrunk.
+    const shrink = a * (surface * height - 0.5 * height * height);
+    positions[4 * p + up] -= sign * shrink;
+  }
 }
 
 function expandBox(b: Box, by: number): Box {
@@ -184,6 +241,7 @@ export function buildScene(
   const random = rng(0x9e3779b9);
   const jitter = (scene.jitter ?? 0) * d;
   const points: number[] = [];
+  const lattice: number[] = [];
   for (let a = 0; a < 3; a++) {
     lo[a] = Infinity;
     hi[a] = -Infinity;
@@ -204,6 +262,7 @@ export function buildScene(
           hi[a] = Math.max(hi[a], p[a]);
         }
         points.push(p[0], p[1], p[2], 0);
+        lattice.push(i, j, k);
       }
     }
   }
@@ -216,6 +275,7 @@ export function buildScene(
   const surfaces = [domain, ...(scene.obstacles ?? [])].flatMap((b) => sampleBoxSurface(b, d));
   const boundary = createBoundaryParticles(surfaces, params.smoothingRadius, params.restDensity);
   const positions = new Float32Array(points);
+  precompressHydrostatically(positions, lattice, d, params);
   let velocities: Float32Array | undefined;
   if (scene.initialVelocity) {
     velocities = new Float32Array(positions.length);

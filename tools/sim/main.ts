@@ -1,0 +1,87 @@
+/**
+ * npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu]
+ * Runs a scene headless, shows progress on stderr, writes the JSON result (docs/scene-format.md).
+ * Bad input: one line on stderr naming the file, the field and the reason, exit code 2.
+ */
+import { writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { Presets, SingleBar } from 'cli-progress';
+import { runSceneOnCpu, type RunOptions, type SimulationResult } from '../../src/fluid/run';
+import { buildScene, SceneError, type SceneDescription } from '../../src/fluid/scene';
+import { UsageError, loadSceneFile, memoryBudgetBytes } from './loadScene';
+
+const USAGE = 'usage: npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu]';
+
+async function runOn(
+  solver: string,
+  scene: SceneDescription,
+  options: RunOptions,
+): Promise<SimulationResult> {
+  if (solver === 'cpu') return runSceneOnCpu(scene, options);
+  if (solver === 'gpu') {
+    const { runSceneOnGpu } = await import('../../src/fluid/gpu/run');
+    return runSceneOnGpu(scene, options);
+  }
+  throw new UsageError(`--solver: expected "cpu" or "gpu", got "${solver}"`);
+}
+
+async function main(argv: string[]): Promise<void> {
+  let parsed;
+  try {
+    parsed = parseArgs({
+      args: argv,
+      allowPositionals: true,
+      options: { out: { type: 'string' }, solver: { type: 'string', default: 'cpu' } },
+    });
+  } catch (e) {
+    throw new UsageError(`${(e as Error).message}\n${USAGE}`);
+  }
+  const [file, ...extra] = parsed.positionals;
+  if (!file || extra.length > 0) throw new UsageError(USAGE);
+  const scene = loadSceneFile(file);
+  const budget = memoryBudgetBytes();
+  let setup;
+  try {
+    setup = buildScene(scene, { memoryBudgetBytes: budget });
+  } catch (e) {
+    if (e instanceof SceneError) throw new UsageError(`${file}: ${e.message}`);
+    throw e;
+  }
+
+  const bar = new SingleBar(
+    {
+      stream: process.stderr,
+      format: `${scene.name ?? file} [{bar}] {percentage}% | ETA {eta}s`,
+      noTTYOutput: true,
+      notTTYSchedule: 5000,
+    },
+    Presets.shades_classic,
+  );
+  bar.start(100, 0);
+  let result: SimulationResult;
+  try {
+    result = await runOn(parsed.values.solver ?? 'cpu', scene, {
+      memoryBudgetBytes: budget,
+      setup,
+      onProgress: (fraction) => bar.update(Math.round(fraction * 100)),
+    });
+  } finally {
+    bar.stop();
+  }
+  const json = JSON.stringify(result, null, 1);
+  if (parsed.values.out) writeFileSync(parsed.values.out, json + '\n');
+  else process.stdout.write(json + '\n');
+  if (result.error) {
+    process.stderr.write(`${file}: ${result.error}\n`);
+    process.exitCode = 1;
+  }
+}
+
+main(process.argv.slice(2)).catch((e: unknown) => {
+  if (e instanceof UsageError) {
+    process.stderr.write(`error: ${e.message}\n`);
+    process.exit(2);
+  }
+  process.stderr.write(`internal error: ${(e as Error).stack ?? e}\n`);
+  process.exit(1);
+});
