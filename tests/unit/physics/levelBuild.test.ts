@@ -1,0 +1,44 @@
+import { readFileSync } from 'node:fs';
+import { NullEngine } from '@babylonjs/core/Engines/nullEngine';
+import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
+import { Scene } from '@babylonjs/core/scene';
+import type { PhysicsEngine } from '@babylonjs/core/Physics/v2/physicsEngine';
+import { describe, expect, it } from 'vitest';
+import { ELEMENT_FACTORIES } from '../../../src/game/simulation/entities/buildLevel';
+import { parseLevel } from '../../../src/game/levels/parseLevel';
+import { levelElementSchema } from '../../../src/game/levels/levelSchema';
+import { GameSimulation } from '../../../src/game/simulation/GameSimulation';
+import { loadHavokNode } from '../../../src/physics/havokNode';
+
+describe('building the shipped levels', () => {
+  for (const id of ['level-1', 'level-2', 'level-3', 'level-4']) {
+    it(`${id}: meshes under levelRoot with built-in StandardMaterials only; dispose leaves an empty scene`, async () => {
+      const level = parseLevel(readFileSync(`levels/${id}.json`, 'utf8'), `levels/${id}.json`);
+      const engine = new NullEngine();
+      const scene = new Scene(engine);
+      const sim = await GameSimulation.create({ scene, havok: await loadHavokNode(), level });
+      const levelMeshes = sim.levelRoot.getChildMeshes();
+      expect(levelMeshes.length).toBeGreaterThan(level.elements.length);
+      for (const mesh of scene.meshes) {
+        expect(mesh.material, mesh.name).toBeInstanceOf(StandardMaterial);
+        expect(mesh === sim.ballMesh || levelMeshes.includes(mesh), mesh.name).toBe(true);
+      }
+      // The ball mesh is scaled to its material's radius and starts at the spawn.
+      expect(sim.ballMesh.scaling.x).toBeCloseTo(2 * sim.snapshot().ball.radius, 12);
+      expect(sim.snapshot().ball.position).toEqual(level.spawn.position);
+      expect((scene.getPhysicsEngine() as PhysicsEngine).getBodies().length).toBeGreaterThan(3);
+      sim.dispose();
+      expect(scene.meshes).toHaveLength(0);
+      expect(scene.materials).toHaveLength(0);
+      expect(scene.getPhysicsEngine()).toBeFalsy();
+      scene.dispose();
+      engine.dispose();
+    });
+  }
+
+  it('the factory has an entry for every element type in the schema, and no other', () => {
+    const schemaTypes = levelElementSchema.options.map((o) => o.shape.type.value);
+    expect(schemaTypes.length).toBe(14);
+    expect(Object.keys(ELEMENT_FACTORIES).sort()).toEqual([...schemaTypes].sort());
+  });
+});
