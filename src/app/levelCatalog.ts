@@ -11,10 +11,11 @@ export interface LevelEntry {
 }
 
 // Raw text, not JSON imports: a malformed file must become an error screen, not a build error.
-const LEVEL_FILES = import.meta.glob('/levels/*.json', { query: '?raw', import: 'default', eager: true }) as Record<
-  string,
-  string
->;
+const LEVEL_FILES = import.meta.glob('/levels/*.json', {
+  query: '?raw',
+  import: 'default',
+  eager: true,
+}) as Record<string, string>;
 
 /** Turns any thrown value into a LevelError naming the file. */
 export function toLevelError(error: unknown, fileName: string): LevelError {

@@ -48,7 +48,6 @@ declare global {
   }
 }
 
-
 /** Installs `window.eoe` (only with `?test` in the URL). */
 export function installTestApi(app: GameApp): EoeTestApi {
   const ctx = app.ctx;
@@ -108,7 +107,12 @@ export function installTestApi(app: GameApp): EoeTestApi {
 
   const api: EoeTestApi = {
     levels: () =>
-      ctx.levels.entries.map((e) => ({ id: e.id, name: e.name, fileName: e.fileName, error: e.error?.message })),
+      ctx.levels.entries.map((e) => ({
+        id: e.id,
+        name: e.name,
+        fileName: e.fileName,
+        error: e.error?.message,
+      })),
     async loadLevel(id) {
       await app.startLevel(id);
       return state();
@@ -124,12 +128,13 @@ export function installTestApi(app: GameApp): EoeTestApi {
     step(n, options = {}) {
       const count = Math.max(0, Math.floor(n));
       if (options.keyboard) runTicks(count, () => ctx.input.nextTick());
-      else runTicks(count, () => {
-        const frame = { ...held };
-        // Turns and restarts are presses: they apply to one tick only.
-        held = { ...held, rotateView: 0, restart: false };
-        return frame;
-      });
+      else
+        runTicks(count, () => {
+          const frame = { ...held };
+          // Turns and restarts are presses: they apply to one tick only.
+          held = { ...held, rotateView: 0, restart: false };
+          return frame;
+        });
       if (options.render) void render();
       return state();
     },

@@ -13,6 +13,9 @@ export type SoundName =
   | 'extra-life'
   | 'game-over'
   | 'level-complete'
+  | 'gate'
+  | 'bridge'
+  | 'dissolve'
   | 'menu';
 
 interface Note {
@@ -62,6 +65,15 @@ const SOUNDS: Record<SoundName, Note[]> = {
     { at: 0.3, frequency: 784, duration: 0.15, type: 'triangle' },
     { at: 0.45, frequency: 1047, duration: 0.4, type: 'triangle' },
   ],
+  gate: [
+    { at: 0, frequency: 196, duration: 0.4, type: 'square', gain: 0.08, slideTo: 98 },
+    { at: 0.1, frequency: 294, duration: 0.3, type: 'triangle' },
+  ],
+  bridge: [
+    { at: 0, frequency: 90, duration: 0.5, type: 'sawtooth', gain: 0.12, slideTo: 40 },
+    { at: 0.15, frequency: 70, duration: 0.4, type: 'square', gain: 0.08, slideTo: 35 },
+  ],
+  dissolve: [{ at: 0, frequency: 1200, duration: 0.9, type: 'sine', gain: 0.06, slideTo: 300 }],
   menu: [{ at: 0, frequency: 600, duration: 0.05, type: 'sine', gain: 0.05 }],
 };
 

@@ -36,7 +36,11 @@ export class BallLook {
 
   setMaterial(material: BallMaterialName, animate: boolean): void {
     const [r, g, b] = BALL_MATERIALS[material].look.color;
-    this.shellMaterial.emissiveColor = new Color3(Math.min(1, r + 0.3), Math.min(1, g + 0.3), Math.min(1, b + 0.3));
+    this.shellMaterial.emissiveColor = new Color3(
+      Math.min(1, r + 0.3),
+      Math.min(1, g + 0.3),
+      Math.min(1, b + 0.3),
+    );
     if (animate) this.burstStart = performance.now();
   }
 

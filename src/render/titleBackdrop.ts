@@ -26,7 +26,14 @@ function look(scene: Scene, name: string, color: Color3, alpha = 1): StandardMat
 export function createTitleBackdrop(engine: AbstractEngine): Scene {
   const scene = new Scene(engine);
   scene.clearColor = new Color4(0.55, 0.72, 0.9, 1);
-  const camera = new ArcRotateCamera('titleCamera', -Math.PI / 2.4, Math.PI / 2.8, 10, new Vector3(-2.2, -0.3, 0), scene);
+  const camera = new ArcRotateCamera(
+    'titleCamera',
+    -Math.PI / 2.4,
+    Math.PI / 2.8,
+    10,
+    new Vector3(-2.2, -0.3, 0),
+    scene,
+  );
   new HemisphericLight('sky', new Vector3(0, 1, 0), scene).intensity = 0.6;
   const sun = new DirectionalLight('sun', new Vector3(-0.5, -1, -0.3), scene);
   sun.intensity = 0.8;

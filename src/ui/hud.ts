@@ -17,7 +17,11 @@ export class Hud {
   private readonly material = h('span', { class: 'hud-material', id: 'hud-material' });
   private readonly timer = h('span', { class: 'hud-timer', id: 'hud-timer' });
   private readonly level = h('span', { class: 'hud-level', id: 'hud-level' });
-  private readonly message = h('div', { class: 'hud-message', id: 'hud-message', attrs: { 'aria-live': 'polite' } });
+  private readonly message = h('div', {
+    class: 'hud-message',
+    id: 'hud-message',
+    attrs: { 'aria-live': 'polite' },
+  });
   private messageUntil = 0;
   private last = { lives: -1, material: '', time: '', level: '' };
 

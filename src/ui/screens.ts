@@ -3,7 +3,10 @@ import { Overlay } from './overlay';
 
 /** Each function builds one screen's DOM; the states decide when to show it. */
 
-export function titleScreen(actions: { play: () => void; levels: () => void }, click?: () => void): HTMLElement {
+export function titleScreen(
+  actions: { play: () => void; levels: () => void },
+  click?: () => void,
+): HTMLElement {
   return Overlay.panel(
     'title-screen',
     'Edge of Equilibrium',
@@ -109,7 +112,10 @@ export function levelCompleteScreen(
       h('dt', { text: 'Time' }),
       h('dd', { id: 'result-time', text: formatTime(summary.seconds) }),
       h('dt', { text: 'Best' }),
-      h('dd', { id: 'result-best', text: formatTime(summary.bestSeconds) + (summary.newBest ? ' (new!)' : '') }),
+      h('dd', {
+        id: 'result-best',
+        text: formatTime(summary.bestSeconds) + (summary.newBest ? ' (new!)' : ''),
+      }),
       h('dt', { text: 'Medal' }),
       h('dd', {
         id: 'result-medal',
@@ -117,6 +123,7 @@ export function levelCompleteScreen(
         text: summary.medal ?? 'none',
       }),
     ]),
+    actions.next ? null : h('p', { class: 'finale', text: 'That was the last level. Well rolled!' }),
     menu(items, click),
   ]);
 }
@@ -126,7 +133,10 @@ export function errorScreen(title: string, detail: string, actions: { back: () =
   return Overlay.panel(
     'error-screen',
     title,
-    [h('pre', { class: 'error-detail', id: 'error-detail', text: detail }), menu([{ id: 'back', label: 'Back', action: actions.back }])],
+    [
+      h('pre', { class: 'error-detail', id: 'error-detail', text: detail }),
+      menu([{ id: 'back', label: 'Back', action: actions.back }]),
+    ],
     'error',
   );
 }

@@ -26,6 +26,9 @@ export function settingsScreen(
     h('label', {}, [restart, ' R restarts from the last checkpoint']),
     h('label', {}, ['Sound volume ', volume]),
   ]);
-  const screen = Overlay.panel('settings', 'Settings', [rows, menu([{ id: 'back', label: 'Back', action: actions.back }])]);
+  const screen = Overlay.panel('settings', 'Settings', [
+    rows,
+    menu([{ id: 'back', label: 'Back', action: actions.back }]),
+  ]);
   return screen;
 }

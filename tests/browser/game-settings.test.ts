@@ -58,7 +58,9 @@ describe('settings and saved data', () => {
     const page = await context.newPage();
     const errors = collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
-    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, { timeout: 120_000 });
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
     const warning = (await page.locator('#save-warning').textContent()) ?? '';
     expect(warning).toContain('eoe.progress');
     expect(warning).toContain('invalid JSON');

@@ -15,7 +15,9 @@ describe('menus and play through the UI (headless Chromium)', () => {
   it('title → level 1 with the keyboard; W rolls forward, E turns the view, Esc pauses', async () => {
     const { page, errors } = await openTestPage(browser);
     await page.keyboard.press('Enter'); // "Play" has the focus
-    await page.waitForFunction(() => window.eoe?.state().screen === 'playing', undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => window.eoe?.state().screen === 'playing', undefined, {
+      timeout: 60_000,
+    });
     const start = await gameState(page);
     expect(start.level).toBe('level-1');
     expect(await page.locator('#hud-lives').textContent()).toContain('3');
@@ -75,7 +77,10 @@ describe('menus and play through the UI (headless Chromium)', () => {
   it('a broken level shows an error screen naming the file, the JSON path and the reason', async () => {
     const { page } = await openTestPage(browser);
     const broken = JSON.stringify({ schemaVersion: 1, id: 'broken', name: 'Broken', timeOfDay: 12 });
-    const state = await page.evaluate((text) => window.eoe!.loadLevelText(text, 'levels/broken.json'), broken);
+    const state = await page.evaluate(
+      (text) => window.eoe!.loadLevelText(text, 'levels/broken.json'),
+      broken,
+    );
     expect(state.screen).toBe('error');
     await page.waitForSelector('#error-screen');
     const detail = (await page.locator('#error-detail').textContent()) ?? '';
@@ -91,7 +96,9 @@ describe('menus and play through the UI (headless Chromium)', () => {
     const page = await context.newPage();
     const errors = collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
-    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, { timeout: 120_000 });
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
     const boot = await page.evaluate(() => window.eoeBoot!);
     expect(boot.engine).toBe('webgl2');
     expect(boot.fallbackReason).toBeTruthy();
@@ -107,13 +114,21 @@ describe('menus and play through the UI (headless Chromium)', () => {
     const page = await context.newPage();
     const errors = collectErrors(page);
     await page.goto(inject('baseUrl'));
-    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, { timeout: 120_000 });
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
     expect(await page.evaluate(() => 'eoe' in window)).toBe(false);
     await page.keyboard.press('Enter');
-    await page.waitForFunction(() => document.body.dataset.state === 'playing', undefined, { timeout: 60_000 });
-    await page.waitForFunction(() => document.getElementById('hud-timer')?.textContent !== '0:00.00', undefined, {
+    await page.waitForFunction(() => document.body.dataset.state === 'playing', undefined, {
       timeout: 60_000,
     });
+    await page.waitForFunction(
+      () => document.getElementById('hud-timer')?.textContent !== '0:00.00',
+      undefined,
+      {
+        timeout: 60_000,
+      },
+    );
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -21,14 +21,21 @@ export function readReplay(levelId: string): unknown {
  * simulation; `window.eoe.step` does) and waits for the title screen.
  * Each page gets a fresh localStorage (a new browser context).
  */
-export async function openTestPage(browser: Browser, query = 'test'): Promise<{ page: Page; errors: string[] }> {
+export async function openTestPage(
+  browser: Browser,
+  query = 'test',
+): Promise<{ page: Page; errors: string[] }> {
   const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
   const page = await context.newPage();
   const errors = collectErrors(page);
   await page.goto(`${inject('baseUrl')}?${query}`);
-  await page.waitForFunction(() => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= 1, undefined, {
-    timeout: 120_000,
-  });
+  await page.waitForFunction(
+    () => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= 1,
+    undefined,
+    {
+      timeout: 120_000,
+    },
+  );
   return { page, errors };
 }
 
@@ -37,7 +44,11 @@ export function gameState(page: Page): Promise<EoeState> {
 }
 
 /** Steps `ticks` fixed steps with a held input, in chunks so one evaluate never runs for long. */
-export async function stepWith(page: Page, ticks: number, input: Record<string, unknown> = {}): Promise<EoeState> {
+export async function stepWith(
+  page: Page,
+  ticks: number,
+  input: Record<string, unknown> = {},
+): Promise<EoeState> {
   return page.evaluate(
     ({ ticks, input }) => {
       window.eoe!.setInput({ moveX: 0, moveY: 0, raiseView: false, ...input });

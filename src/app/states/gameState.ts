@@ -1,6 +1,7 @@
 import type { GameContext } from '../gameContext';
 
-export type StateName = 'title' | 'levelSelect' | 'loading' | 'playing' | 'paused' | 'gameOver' | 'levelComplete' | 'error';
+export type StateName =
+  'title' | 'levelSelect' | 'loading' | 'playing' | 'paused' | 'gameOver' | 'levelComplete' | 'error';
 
 /**
  * One screen of the game (SpacePirates' States/): `enter` builds what it

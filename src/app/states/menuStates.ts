@@ -43,9 +43,15 @@ export class TitleState extends MenuState {
     );
     if (ctx.progress.problems.length > 0) {
       const text = ctx.progress.problems.map((p) => `${p.key}: ${p.reason}`).join('\n');
-      screen.querySelector('.panel')?.append(
-        h('p', { class: 'save-warning', id: 'save-warning', text: `Saved data was unreadable and has been reset:\n${text}` }),
-      );
+      screen
+        .querySelector('.panel')
+        ?.append(
+          h('p', {
+            class: 'save-warning',
+            id: 'save-warning',
+            text: `Saved data was unreadable and has been reset:\n${text}`,
+          }),
+        );
     }
     ctx.overlay.show(screen);
   }

@@ -74,7 +74,8 @@ export class PlayingState extends SessionState {
 
   protected override onTransition(ctx: GameContext, transition: NonNullable<SessionTransition>): void {
     if (transition.kind === 'gameOver') ctx.states.switchTo(new GameOverState());
-    if (transition.kind === 'complete') ctx.states.switchTo(new LevelCompleteState(transition.elapsedSeconds));
+    if (transition.kind === 'complete')
+      ctx.states.switchTo(new LevelCompleteState(transition.elapsedSeconds));
   }
 }
 

@@ -34,9 +34,15 @@ export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTra
         break;
       case 'gateOpened':
         ctx.hud.flash('A gate opened', now);
+        ctx.sounds.play('gate');
         break;
       case 'bridgeCollapsed':
         ctx.hud.flash('The bridge gave way', now);
+        ctx.sounds.play('bridge');
+        break;
+      case 'dissolving':
+        ctx.hud.flash('The paper is soaking up water…', now, 1.2);
+        ctx.sounds.play('dissolve');
         break;
       case 'gameOver':
         ctx.sounds.play('game-over');
@@ -63,7 +69,12 @@ export function refreshHud(ctx: GameContext): void {
   if (!session) return;
   const snap = session.snapshot();
   ctx.hud.update(
-    { lives: snap.lives, material: snap.ball.material, elapsedSeconds: snap.elapsedSeconds, levelName: session.level.name },
+    {
+      lives: snap.lives,
+      material: snap.ball.material,
+      elapsedSeconds: snap.elapsedSeconds,
+      levelName: session.level.name,
+    },
     performance.now(),
   );
 }
