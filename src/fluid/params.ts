@@ -77,7 +77,8 @@ export function latticeGradientCorrection(smoothingRadius: number, spacing: numb
       }
     }
   }
-  return 1 / m;
+  // With h ≤ d no lattice neighbour lies inside the support: nothing to correct.
+  return m > 0 ? 1 / m : 1;
 }
 
 export interface ParamContext {

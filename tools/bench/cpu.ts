@@ -1,0 +1,140 @@
+import { CpuSolver } from '../../src/fluid/cpuSolver';
+import { buildScene, parseScene, type SceneDescription } from '../../src/fluid/scene';
+import { bruteForceNeighbours } from '../../tests/unit/fluid/bruteForce';
+import { printTable } from './machine';
+
+/** A 0.5 × 0.8 × 0.5 m column in a 1 m box at spacing chosen for about `target` particles. */
+export function columnScene(target: number): SceneDescription {
+  const spacing = Math.cbrt((0.5 * 0.8 * 0.5) / target);
+  return parseScene({
+    name: `column-${target}`,
+    domain: { min: [0, 0, 0], max: [1, 1, 1] },
+    spacing,
+    fluid: [{ min: [0, 0, 0], max: [0.5, 0.8, 0.5] }],
+    jitter: 0.05,
+    duration: 1,
+    recordEvery: 1,
+  });
+}
+
+export interface CpuTiming {
+  particles: number;
+  steps: number;
+  msPerStep: number;
+  neighbourMsPerStep: number;
+  restMsPerStep: number;
+  nsPerParticleStep: number;
+  cpuNsPerParticleStep: number;
+  meanNeighbours: number;
+}
+
+/** Times `steps` solver steps after two warm-up steps (the JIT's first compile is not what we measure). */
+export function timeCpuSolver(scene: SceneDescription, steps: number): CpuTiming {
+  const solver = new CpuSolver(buildScene(scene));
+  solver.step();
+  solver.step();
+  solver.timings.neighbourSearchMs = 0;
+  solver.timings.restMs = 0;
+  const cpu0 = process.cpuUsage();
+  const t0 = performance.now();
+  for (let s = 0; s < steps; s++) solver.step();
+  const wallMs = performance.now() - t0;
+  const cpu = process.cpuUsage(cpu0);
+  solver.updateForces();
+  const counts = solver.neighbourCounts();
+  let sum = 0;
+  for (let i = 0; i < counts.length; i++) sum += counts[i];
+  const n = solver.count;
+  return {
+    particles: n,
+    steps,
+    msPerStep: wallMs / steps,
+    neighbourMsPerStep: solver.timings.neighbourSearchMs / steps,
+    restMsPerStep: solver.timings.restMs / steps,
+    nsPerParticleStep: (wallMs * 1e6) / (steps * n),
+    cpuNsPerParticleStep: ((cpu.user + cpu.system) * 1e3) / (steps * n),
+    meanNeighbours: sum / n,
+  };
+}
+
+/** Brute-force O(n²) neighbour search time (ms), where it finishes in reasonable time. */
+export function timeBruteForce(scene: SceneDescription, maxParticles: number): number | null {
+  const setup = buildScene(scene);
+  const n = setup.positions.length / 4;
+  if (n > maxParticles) return null;
+  const t0 = performance.now();
+  bruteForceNeighbours(setup.positions, n, setup.params.smoothingRadius, true);
+  return performance.now() - t0;
+}
+
+export function runCpuBenchmark(quick: boolean): void {
+  const sizes: [number, number][] = quick
+    ? [[8_000, 10]]
+    : [
+        [8_000, 40],
+        [32_000, 20],
+        [128_000, 8],
+      ];
+  const rows: (string | number)[][] = [];
+  const perParticle: number[] = [];
+  for (const [target, steps] of sizes) {
+    const scene = columnScene(target);
+    const t = timeCpuSolver(scene, steps);
+    const brute = timeBruteForce(scene, 40_000);
+    perParticle.push(t.nsPerParticleStep);
+    rows.push([
+      t.particles,
+      t.meanNeighbours.toFixed(1),
+      t.msPerStep.toFixed(1),
+      t.neighbourMsPerStep.toFixed(2),
+      t.restMsPerStep.toFixed(1),
+      t.nsPerParticleStep.toFixed(0),
+      t.cpuNsPerParticleStep.toFixed(0),
+      brute === null ? 'n/a (O(n²))' : brute.toFixed(0),
+      brute === null ? '' : `${(brute / t.neighbourMsPerStep).toFixed(0)}×`,
+    ]);
+  }
+  console.log('\nCPU reference solver (one thread), a settling water column, h = 1.9·d');
+  printTable(
+    [
+      'particles',
+      'neighbours',
+      'ms/step',
+      'search ms',
+      'rest ms',
+      'ns/p/step',
+      'cpu ns/p/step',
+      'brute-force search ms',
+      'brute/grid',
+    ],
+    rows,
+  );
+  if (perParticle.length > 1) {
+    const base = perParticle[0];
+    console.log(
+      `ns per particle-step relative to the smallest size: ${perParticle.map((v) => (v / base).toFixed(2)).join(', ')}`,
+    );
+  }
+}
+
+/** NVIDIA Warp's example_sph.py parameters (scenes/warp-example-sph.json), beside Warp's CPU figure. */
+export function runWarpComparison(warpScene: SceneDescription, steps: number): void {
+  const t = timeCpuSolver(warpScene, steps);
+  console.log('\nWarp example_sph.py parameters (unitless; h = spacing = 0.8, dt = 0.008)');
+  printTable(
+    ['solver', 'particles', 'neighbours', 'µs/p/substep', 'cpu µs/p/substep'],
+    [
+      [
+        'ours (CPU, 1 thread)',
+        t.particles,
+        t.meanNeighbours.toFixed(1),
+        (t.nsPerParticleStep / 1000).toFixed(3),
+        (t.cpuNsPerParticleStep / 1000).toFixed(3),
+      ],
+      ['Warp CPU backend (issue 2, same kind of machine)', '8.8k–62.5k', '?', '1.35', ''],
+    ],
+  );
+  console.log(
+    `ratio Warp / ours: ${(1350 / t.nsPerParticleStep).toFixed(2)}× (above 1 means ours is faster)`,
+  );
+}

@@ -1,0 +1,31 @@
+/**
+ * npm run bench [-- --quick] [-- --gpu]
+ * Timings are not tests: this prints tables with the machine and the command, and compares
+ * variants as ratios measured in the same run.
+ */
+import { readFileSync } from 'node:fs';
+import { parseScene } from '../../src/fluid/scene';
+import { runCpuBenchmark, runWarpComparison } from './cpu';
+import { describeMachine } from './machine';
+
+async function main(args: string[]): Promise<void> {
+  console.log(`command: npm run bench -- ${args.join(' ')}`.trimEnd());
+  console.log(`machine: ${describeMachine()}`);
+  if (args.includes('--gpu')) {
+    const { runGpuBenchmark } = await import('./gpu');
+    await runGpuBenchmark(args.filter((a) => a !== '--gpu'));
+    return;
+  }
+  const quick = args.includes('--quick');
+  runCpuBenchmark(quick);
+  const warp = parseScene(
+    JSON.parse(readFileSync(new URL('../../scenes/warp-example-sph.json', import.meta.url), 'utf8')),
+  );
+  runWarpComparison(warp, quick ? 5 : 30);
+  console.log(`\nmachine after the run: ${describeMachine()}`);
+}
+
+main(process.argv.slice(2)).catch((e: unknown) => {
+  console.error(e);
+  process.exit(1);
+});
