@@ -12,7 +12,9 @@ async function main(args: string[]): Promise<void> {
   console.log(`command: npm run bench -- ${args.join(' ')}`.trimEnd());
   console.log(`machine: ${describeMachine()}`);
   if (args.includes('--gpu')) {
-    const { runGpuBenchmark } = await import('./gpu');
+    // Loaded only here, so the CPU benchmark never touches WebGPU.
+    const gpuModule = './gpu';
+    const { runGpuBenchmark } = (await import(gpuModule)) as { runGpuBenchmark: (args: string[]) => Promise<void> };
     await runGpuBenchmark(args.filter((a) => a !== '--gpu'));
     return;
   }
