@@ -2,7 +2,7 @@ import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { DeviceSourceManager } from '@babylonjs/core/DeviceInput/InputDevices/deviceSourceManager';
 import { DeviceType } from '@babylonjs/core/DeviceInput/InputDevices/deviceEnums';
 
-/** Input indices per pad family: shoulder buttons, left stick axes, and Start (pause). */
+/** Input indices per pad family: shoulder buttons, left stick axes, and Start (pause). The south face button (0), east (1) and the D-pad (12/13) are the same on all. */
 interface PadLayout {
   left: number;
   right: number;
@@ -21,6 +21,22 @@ const PADS: [DeviceType, PadLayout][] = [
   [DeviceType.Switch, EXTRA_BUTTON],
 ];
 const DEAD_ZONE = 0.15;
+const SOUTH = 0;
+const EAST = 1;
+const DPAD_UP = 12;
+const DPAD_DOWN = 13;
+
+export interface PadFrame {
+  x: number;
+  y: number;
+  turn: -1 | 0 | 1;
+  pause: boolean;
+  /** Menu presses: D-pad up/down (-1/+1), south button confirms, east goes back. */
+  menuMove: -1 | 0 | 1;
+  confirm: boolean;
+  back: boolean;
+}
+const IDLE: PadFrame = { x: 0, y: 0, turn: 0, pause: false, menuMove: 0, confirm: false, back: false };
 
 /**
  * Gamepads through Babylon's DeviceSourceManager: the left stick rolls, the
@@ -28,31 +44,48 @@ const DEAD_ZONE = 0.15;
  */
 export class GamepadInput {
   private readonly manager: DeviceSourceManager;
-  private wasPressed = { left: false, right: false, start: false };
+  private wasPressed = new Set<string>();
 
   constructor(engine: AbstractEngine) {
     this.manager = new DeviceSourceManager(engine);
   }
 
   /** Polls the first connected pad; call once per frame. */
-  poll(): { x: number; y: number; turn: -1 | 0 | 1; pause: boolean } {
+  poll(): PadFrame {
     for (const [type, layout] of PADS) {
       const pad = this.manager.getDeviceSource(type);
       if (!pad) continue;
       const read = (i: number) => pad.getInput(i as never) ?? 0;
-      const left = read(layout.left) > 0.5;
-      const right = read(layout.right) > 0.5;
-      const start = read(layout.start) > 0.5;
-      const turn: -1 | 0 | 1 = left && !this.wasPressed.left ? -1 : right && !this.wasPressed.right ? 1 : 0;
-      const pause = start && !this.wasPressed.start;
-      this.wasPressed = { left, right, start };
+      const held = new Set<string>();
+      const buttons: [string, number][] = [
+        ['left', layout.left],
+        ['right', layout.right],
+        ['start', layout.start],
+        ['south', SOUTH],
+        ['east', EAST],
+        ['up', DPAD_UP],
+        ['down', DPAD_DOWN],
+      ];
+      for (const [name, index] of buttons) if (read(index) > 0.5) held.add(name);
+      // Presses, not holds: true only on the frame a button goes down.
+      const pressed = (name: string) => held.has(name) && !this.wasPressed.has(name);
+      const frame: PadFrame = {
+        x: 0,
+        y: 0,
+        turn: pressed('left') ? -1 : pressed('right') ? 1 : 0,
+        pause: pressed('start'),
+        menuMove: pressed('up') ? -1 : pressed('down') ? 1 : 0,
+        confirm: pressed('south'),
+        back: pressed('east'),
+      };
+      this.wasPressed = held;
       const x = read(layout.stickX);
       const y = -read(layout.stickY); // stick up is negative
-      const deadX = Math.abs(x) < DEAD_ZONE ? 0 : x;
-      const deadY = Math.abs(y) < DEAD_ZONE ? 0 : y;
-      return { x: deadX, y: deadY, turn, pause };
+      frame.x = Math.abs(x) < DEAD_ZONE ? 0 : x;
+      frame.y = Math.abs(y) < DEAD_ZONE ? 0 : y;
+      return frame;
     }
-    return { x: 0, y: 0, turn: 0, pause: false };
+    return IDLE;
   }
 
   dispose(): void {

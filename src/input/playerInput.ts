@@ -1,5 +1,5 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
-import { GamepadInput } from './gamepadInput';
+import { GamepadInput, type PadFrame } from './gamepadInput';
 import { KeyboardInput } from './keyboardInput';
 import { clampToUnitDisc, type TickInput } from './inputFrame';
 
@@ -10,7 +10,15 @@ import { clampToUnitDisc, type TickInput } from './inputFrame';
 export class PlayerInput {
   readonly keyboard: KeyboardInput;
   private readonly gamepad: GamepadInput;
-  private padState = { x: 0, y: 0, turn: 0 as -1 | 0 | 1, pause: false };
+  private padState: PadFrame = {
+    x: 0,
+    y: 0,
+    turn: 0,
+    pause: false,
+    menuMove: 0,
+    confirm: false,
+    back: false,
+  };
   private padTurn: -1 | 0 | 1 = 0;
   restartEnabled = true;
 
@@ -19,11 +27,20 @@ export class PlayerInput {
     this.gamepad = new GamepadInput(engine);
   }
 
-  /** Once per rendered frame: reads the pad and reports whether pause was asked for. */
-  pollFrame(): { pause: boolean } {
+  /**
+   * Once per rendered frame: reads the pad; reports whether pause (or "back")
+   * was asked for, and the pad's menu presses (the keyboard drives menus natively).
+   */
+  pollFrame(): { pause: boolean; back: boolean; menuMove: -1 | 0 | 1; confirm: boolean } {
     this.padState = this.gamepad.poll();
     if (this.padState.turn !== 0) this.padTurn = this.padState.turn;
-    return { pause: this.keyboard.takePause() || this.padState.pause };
+    const pad = this.padState;
+    return {
+      pause: this.keyboard.takePause() || pad.pause,
+      back: pad.back,
+      menuMove: pad.menuMove,
+      confirm: pad.confirm,
+    };
   }
 
   /** The input of the next tick. */

@@ -68,3 +68,17 @@ export function formatTime(seconds: number): string {
   const rest = safe - minutes * 60;
   return `${minutes}:${rest.toFixed(2).padStart(5, '0')}`;
 }
+
+/** Gamepad menu navigation: moves the focus among the enabled buttons of `root`, wrapping around. */
+export function moveFocus(root: HTMLElement, delta: -1 | 1): void {
+  const buttons = [...root.querySelectorAll<HTMLButtonElement>('button:not([disabled])')];
+  if (buttons.length === 0) return;
+  const index = buttons.indexOf(document.activeElement as HTMLButtonElement);
+  buttons[(index + delta + buttons.length) % buttons.length].focus();
+}
+
+/** Gamepad confirm: presses the focused button, as Enter would. */
+export function pressFocused(root: HTMLElement): void {
+  const focused = document.activeElement;
+  if (focused instanceof HTMLButtonElement && root.contains(focused)) focused.click();
+}

@@ -1,4 +1,4 @@
-import { focusFirst, h } from './dom';
+import { focusFirst, h, moveFocus, pressFocused } from './dom';
 
 /**
  * The HTML layer above the canvas. One screen at a time (title, menus,
@@ -19,6 +19,13 @@ export class Overlay {
     this.screen = screen;
     this.root.append(screen);
     focusFirst(screen);
+  }
+
+  /** Gamepad presses for the current screen's menu (the keyboard uses the buttons directly). */
+  padInput(menuMove: -1 | 0 | 1, confirm: boolean): void {
+    if (!this.screen) return;
+    if (menuMove !== 0) moveFocus(this.screen, menuMove);
+    if (confirm) pressFocused(this.screen);
   }
 
   clear(): void {

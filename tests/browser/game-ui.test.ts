@@ -1,7 +1,14 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser } from 'playwright-core';
 import { collectErrors, launchChromium } from './chromium';
-import { gameState, openTestPage, readReplay } from './gameHelpers';
+import {
+  fakeGamepadScript,
+  gameState,
+  openTestPage,
+  readReplay,
+  setPadButton,
+  waitFrames,
+} from './gameHelpers';
 
 describe('menus and play through the UI (headless Chromium)', () => {
   let browser: Browser;
@@ -88,6 +95,42 @@ describe('menus and play through the UI (headless Chromium)', () => {
     expect(detail).toMatch(/path: spawn/);
     expect(detail).toMatch(/reason: .+/);
     await page.context().close();
+  });
+
+  it('a gamepad (through DeviceSourceManager) drives the menus, rolls with the left stick, turns with RB', async () => {
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    await context.addInitScript(fakeGamepadScript);
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    await page.goto(`${inject('baseUrl')}?test`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
+    // D-pad down to "Level select", A to open it, A again on level 1.
+    await setPadButton(page, 13, true);
+    await setPadButton(page, 13, false);
+    await setPadButton(page, 0, true);
+    await setPadButton(page, 0, false);
+    await page.waitForSelector('#level-select');
+    await setPadButton(page, 0, true);
+    await setPadButton(page, 0, false);
+    await page.waitForFunction(() => window.eoe?.state().screen === 'playing', undefined, {
+      timeout: 60_000,
+    });
+    const start = await gameState(page);
+
+    await page.evaluate(() => ((window as unknown as { fakePad: { axes: number[] } }).fakePad.axes[1] = -1));
+    await waitFrames(page, 3);
+    const rolled = await page.evaluate(() => window.eoe!.step(120, { keyboard: true }));
+    expect(rolled.ball!.position[2] - start.ball!.position[2]).toBeGreaterThan(1);
+    await page.evaluate(() => ((window as unknown as { fakePad: { axes: number[] } }).fakePad.axes[1] = 0));
+
+    await setPadButton(page, 5, true);
+    const turned = await page.evaluate(() => window.eoe!.step(1, { keyboard: true }));
+    await setPadButton(page, 5, false);
+    expect(turned.viewHeading).toBe((start.viewHeading + 1) % 4);
+    expect(errors).toEqual([]);
+    await context.close();
   });
 
   it('falls back to WebGL2 without WebGPU, and a replay still completes level 1', async () => {

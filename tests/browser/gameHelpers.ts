@@ -57,3 +57,50 @@ export async function stepWith(
     { ticks, input },
   );
 }
+
+/**
+ * Replaces navigator.getGamepads with one fake standard-mapping Xbox pad,
+ * `window.fakePad`, whose buttons and axes a test sets (Babylon's
+ * DeviceSourceManager polls it like a real one).
+ */
+export function fakeGamepadScript(): void {
+  const buttons = Array.from({ length: 17 }, () => ({ pressed: false, touched: false, value: 0 }));
+  const pad = {
+    id: 'Xbox 360 Controller (XInput STANDARD GAMEPAD)',
+    index: 0,
+    connected: true,
+    mapping: 'standard',
+    timestamp: 0,
+    axes: [0, 0, 0, 0],
+    buttons,
+    vibrationActuator: null,
+  };
+  (window as unknown as { fakePad: typeof pad }).fakePad = pad;
+  Object.defineProperty(navigator, 'getGamepads', { value: () => [pad, null, null, null] });
+}
+
+/** Presses or releases a fake pad button, then waits for a few animation frames so the page polls it. */
+export async function setPadButton(page: Page, index: number, down: boolean): Promise<void> {
+  await page.evaluate(
+    ({ index, down }) => {
+      const pad = (window as unknown as { fakePad: { buttons: { pressed: boolean; value: number }[] } })
+        .fakePad;
+      pad.buttons[index].pressed = down;
+      pad.buttons[index].value = down ? 1 : 0;
+    },
+    { index, down },
+  );
+  await waitFrames(page, 3);
+}
+
+export function waitFrames(page: Page, frames: number): Promise<void> {
+  return page.evaluate(
+    (n) =>
+      new Promise<void>((resolve) => {
+        let left = n;
+        const next = () => (--left <= 0 ? resolve() : requestAnimationFrame(next));
+        requestAnimationFrame(next);
+      }),
+    frames,
+  );
+}

@@ -15,8 +15,10 @@ abstract class MenuState implements GameState {
   }
 
   frame(ctx: GameContext, _dt: number): void {
-    // Esc in a menu goes one screen back.
-    if (ctx.input.pollFrame().pause) this.back(ctx);
+    // Esc (or the pad's back button) in a menu goes one screen back.
+    const input = ctx.input.pollFrame();
+    if (input.pause || input.back) this.back(ctx);
+    else ctx.overlay.padInput(input.menuMove, input.confirm);
   }
 
   protected back(_ctx: GameContext): void {}
@@ -43,15 +45,13 @@ export class TitleState extends MenuState {
     );
     if (ctx.progress.problems.length > 0) {
       const text = ctx.progress.problems.map((p) => `${p.key}: ${p.reason}`).join('\n');
-      screen
-        .querySelector('.panel')
-        ?.append(
-          h('p', {
-            class: 'save-warning',
-            id: 'save-warning',
-            text: `Saved data was unreadable and has been reset:\n${text}`,
-          }),
-        );
+      screen.querySelector('.panel')?.append(
+        h('p', {
+          class: 'save-warning',
+          id: 'save-warning',
+          text: `Saved data was unreadable and has been reset:\n${text}`,
+        }),
+      );
     }
     ctx.overlay.show(screen);
   }

@@ -123,7 +123,11 @@ export class PausedState extends SessionState {
   }
 
   override frame(ctx: GameContext): void {
-    if (!ctx.input.pollFrame().pause) return;
+    const input = ctx.input.pollFrame();
+    if (!input.pause && !input.back) {
+      ctx.overlay.padInput(input.menuMove, input.confirm);
+      return;
+    }
     if (this.inSettings) this.showMenu(ctx);
     else ctx.states.switchTo(new PlayingState());
   }
@@ -155,10 +159,12 @@ export class GameOverState extends SessionState {
 
   protected override advance(ctx: GameContext, dt: number): void {
     const session = this.session(ctx);
-    if (ctx.input.pollFrame().pause) {
+    const input = ctx.input.pollFrame();
+    if (input.pause) {
       ctx.showMenu('levelSelect');
       return;
     }
+    ctx.overlay.padInput(input.menuMove, input.confirm);
     if (this.retryNow && !ctx.testMode) {
       this.retryNow = false;
       session.tick({ moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: true });
@@ -201,6 +207,8 @@ export class LevelCompleteState extends SessionState {
   }
 
   override frame(ctx: GameContext): void {
-    if (ctx.input.pollFrame().pause) ctx.showMenu('levelSelect');
+    const input = ctx.input.pollFrame();
+    if (input.pause) ctx.showMenu('levelSelect');
+    else ctx.overlay.padInput(input.menuMove, input.confirm);
   }
 }
