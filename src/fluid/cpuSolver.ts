@@ -26,8 +26,14 @@ export class FluidUnstableError extends Error {
   }
 }
 
+function grow(list: Uint32Array): Uint32Array {
+  const bigger = new Uint32Array(list.length * 2);
+  bigger.set(list);
+  return bigger;
+}
+
 /** Fraction of the normal velocity kept when the safety net pushes a particle back inside the domain. */
-const SAFETY_NET_RESTITUTION = 0.3;
+export const SAFETY_NET_RESTITUTION = 0.3;
 
 /**
  * Weakly compressible SPH after Müller, Charypar & Gross 2003, in SI units, on the CPU.
@@ -77,6 +83,15 @@ export class CpuSolver {
   private scratchVec4b: Float32Array;
   private scratchIds: Uint32Array;
   private readonly rows = new Int32Array(18);
+  /**
+   * Neighbour lists found by the density pass and reused by the force pass (same positions), so
+   * the ~6× more grid candidates than neighbours are scanned once per step, not twice.
+   * Slot i's fluid neighbours (itself excluded) are fluidNeighbours[fluidNeighbourStarts[i] .. [i+1]).
+   */
+  private fluidNeighbours: Uint32Array = new Uint32Array(1024);
+  private fluidNeighbourStarts: Uint32Array;
+  private boundaryNeighbours: Uint32Array = new Uint32Array(1024);
+  private boundaryNeighbourStarts: Uint32Array;
   private maxAcceleration = 0;
   private maxSpeed = 0;
   /** True once densities/accelerations correspond to the current positions. */
@@ -99,6 +114,8 @@ export class CpuSolver {
     this.scratchVec4b = new Float32Array(4 * n);
     this.scratchIds = new Uint32Array(n);
     this.fluidSort = new CellSort(this.grid, n);
+    this.fluidNeighbourStarts = new Uint32Array(n + 1);
+    this.boundaryNeighbourStarts = new Uint32Array(n + 1);
 
     this.boundaryCount = setup.boundary.length / 4;
     const boundarySort = new CellSort(this.grid, this.boundaryCount);
@@ -133,12 +150,18 @@ export class CpuSolver {
     this.timings.neighbourSearchMs += performance.now() - t0;
   }
 
-  /** ρ and p of every particle; needs sortParticles() first. */
+  /** ρ and p of every particle, and the neighbour lists; needs sortParticles() first. */
   computeDensities(): void {
     const { positions: pos, densities, pressures, boundary, boundaryCellStarts: bStarts, rows, grid } = this;
     const starts = this.fluidSort.cellStarts;
     const { h2, poly6Coefficient } = this.kernels;
     const { particleMass: m, restDensity: rho0, stiffness: k, clampNegativePressure } = this.params;
+    const fluidStarts = this.fluidNeighbourStarts;
+    const boundaryStarts = this.boundaryNeighbourStarts;
+    let fluidList = this.fluidNeighbours;
+    let boundaryList = this.boundaryNeighbours;
+    let fluidCursor = 0;
+    let boundaryCursor = 0;
     for (let i = 0; i < this.count; i++) {
       const xi = pos[4 * i];
       const yi = pos[4 * i + 1];
@@ -149,6 +172,8 @@ export class CpuSolver {
         grid.axisCell(zi, 2),
         rows,
       );
+      fluidStarts[i] = fluidCursor;
+      boundaryStarts[i] = boundaryCursor;
       let fluidSum = 0;
       let boundarySum = 0;
       for (let r = 0; r < rowCount; r++) {
@@ -159,14 +184,24 @@ export class CpuSolver {
           const dy = yi - pos[4 * j + 1];
           const dz = zi - pos[4 * j + 2];
           const q = h2 - (dx * dx + dy * dy + dz * dz);
-          if (q > 0) fluidSum += q * q * q;
+          if (q > 0) {
+            fluidSum += q * q * q;
+            if (j !== i) {
+              if (fluidCursor === fluidList.length) fluidList = grow(fluidList);
+              fluidList[fluidCursor++] = j;
+            }
+          }
         }
         for (let b = bStarts[first], end = bStarts[last]; b < end; b++) {
           const dx = xi - boundary[4 * b];
           const dy = yi - boundary[4 * b + 1];
           const dz = zi - boundary[4 * b + 2];
           const q = h2 - (dx * dx + dy * dy + dz * dz);
-          if (q > 0) boundarySum += boundary[4 * b + 3] * q * q * q;
+          if (q > 0) {
+            boundarySum += boundary[4 * b + 3] * q * q * q;
+            if (boundaryCursor === boundaryList.length) boundaryList = grow(boundaryList);
+            boundaryList[boundaryCursor++] = b;
+          }
         }
       }
       const rho = poly6Coefficient * (m * fluidSum + boundarySum);
@@ -174,13 +209,20 @@ export class CpuSolver {
       const p = k * (rho - rho0);
       pressures[i] = clampNegativePressure && p < 0 ? 0 : p;
     }
+    fluidStarts[this.count] = fluidCursor;
+    boundaryStarts[this.count] = boundaryCursor;
+    this.fluidNeighbours = fluidList;
+    this.boundaryNeighbours = boundaryList;
   }
 
   /** Accelerations from pressure, viscosity, boundaries and gravity; needs computeDensities() first. */
   computeAccelerations(): void {
     const { positions: pos, velocities: vel, accelerations: acc, densities: rho, pressures: p } = this;
-    const { boundary, boundaryCellStarts: bStarts, rows, grid } = this;
-    const starts = this.fluidSort.cellStarts;
+    const { boundary } = this;
+    const fluidStarts = this.fluidNeighbourStarts;
+    const boundaryStarts = this.boundaryNeighbourStarts;
+    const fluidList = this.fluidNeighbours;
+    const boundaryList = this.boundaryNeighbours;
     const { h, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
     const {
       particleMass: m,
@@ -202,12 +244,6 @@ export class CpuSolver {
       const pi = p[i];
       const rhoi = rho[i];
       const piOverRho2 = pi / (rhoi * rhoi);
-      const rowCount = grid.neighbourRows(
-        grid.axisCell(xi, 0),
-        grid.axisCell(yi, 1),
-        grid.axisCell(zi, 2),
-        rows,
-      );
       // Sums without the common factors, applied once at the end.
       let px = 0;
       let py = 0;
@@ -219,43 +255,41 @@ export class CpuSolver {
       let by = 0;
       let bz = 0;
       let boundaryViscosityWeight = 0;
-      for (let r = 0; r < rowCount; r++) {
-        const first = rows[2 * r];
-        const last = rows[2 * r + 1] + 1;
-        for (let j = starts[first], end = starts[last]; j < end; j++) {
-          const dx = xi - pos[4 * j];
-          const dy = yi - pos[4 * j + 1];
-          const dz = zi - pos[4 * j + 2];
-          const r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= h * h || r2 === 0) continue;
-          const dist = Math.sqrt(r2);
-          const q = h - dist;
-          const invRhoj = 1 / rho[j];
-          // (p_i/ρ_i² + p_j/ρ_j²) · ∇W_spiky, ∇W = spikyC (h−r)² r⃗/r.
-          const pressureScale = ((piOverRho2 + p[j] * invRhoj * invRhoj) * q * q) / dist;
-          px += pressureScale * dx;
-          py += pressureScale * dy;
-          pz += pressureScale * dz;
-          const viscScale = q * invRhoj;
-          vx += viscScale * (vel[4 * j] - vxi);
-          vy += viscScale * (vel[4 * j + 1] - vyi);
-          vz += viscScale * (vel[4 * j + 2] - vzi);
-        }
-        for (let b = bStarts[first], end = bStarts[last]; b < end; b++) {
-          const dx = xi - boundary[4 * b];
-          const dy = yi - boundary[4 * b + 1];
-          const dz = zi - boundary[4 * b + 2];
-          const r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= h * h || r2 === 0) continue;
-          const dist = Math.sqrt(r2);
-          const q = h - dist;
-          const psi = boundary[4 * b + 3];
-          const scale = (psi * q * q) / dist;
-          bx += scale * dx;
-          by += scale * dy;
-          bz += scale * dz;
-          boundaryViscosityWeight += psi * q;
-        }
+      for (let s = fluidStarts[i], end = fluidStarts[i + 1]; s < end; s++) {
+        const j = fluidList[s];
+        const dx = xi - pos[4 * j];
+        const dy = yi - pos[4 * j + 1];
+        const dz = zi - pos[4 * j + 2];
+        const r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 === 0) continue; // coincident: the spiky gradient is taken as 0
+        const dist = Math.sqrt(r2);
+        const q = h - dist;
+        const invRhoj = 1 / rho[j];
+        // (p_i/ρ_i² + p_j/ρ_j²) · ∇W_spiky, ∇W = spikyC (h−r)² r⃗/r.
+        const pressureScale = ((piOverRho2 + p[j] * invRhoj * invRhoj) * q * q) / dist;
+        px += pressureScale * dx;
+        py += pressureScale * dy;
+        pz += pressureScale * dz;
+        const viscScale = q * invRhoj;
+        vx += viscScale * (vel[4 * j] - vxi);
+        vy += viscScale * (vel[4 * j + 1] - vyi);
+        vz += viscScale * (vel[4 * j + 2] - vzi);
+      }
+      for (let s = boundaryStarts[i], end = boundaryStarts[i + 1]; s < end; s++) {
+        const b = boundaryList[s];
+        const dx = xi - boundary[4 * b];
+        const dy = yi - boundary[4 * b + 1];
+        const dz = zi - boundary[4 * b + 2];
+        const r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 === 0) continue;
+        const dist = Math.sqrt(r2);
+        const q = h - dist;
+        const psi = boundary[4 * b + 3];
+        const scale = (psi * q * q) / dist;
+        bx += scale * dx;
+        by += scale * dy;
+        bz += scale * dz;
+        boundaryViscosityWeight += psi * q;
       }
       const invRhoi = 1 / rhoi;
       // a = −m·C·Σ(...) + (μ/ρ_i)·m·viscC·Σ(...) − (p_i/ρ_i²)·C·ΣΨ(...) + g,

@@ -20,16 +20,18 @@ describe('momentum conservation', () => {
     const start = totalMomentum(solver, m);
     const h = solver.params.smoothingRadius;
     let maxForce = 0;
+    let closestToWall = Infinity;
     for (let s = 0; s < 500; s++) {
       solver.step();
       for (let i = 0; i < solver.count; i++) {
         maxForce = Math.max(maxForce, Math.abs(solver.accelerations[4 * i]));
         for (let a = 0; a < 3; a++) {
           const x = solver.positions[4 * i + a];
-          expect(x > h && x < 2 - h, 'no particle comes within h of a wall').toBe(true);
+          closestToWall = Math.min(closestToWall, x, 2 - x);
         }
       }
     }
+    expect(closestToWall, 'no particle comes within h of a wall').toBeGreaterThan(h);
     const end = totalMomentum(solver, m);
     const scale = Math.hypot(...start);
     const drift = Math.hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]);
