@@ -23,7 +23,12 @@ export default tseslint.config(
   // The fluid engine and the game rules import nothing from Babylon (ARCHITECTURE.md).
   { files: ['src/fluid/**/*.ts'], rules: { 'no-restricted-imports': ['error', noBabylon] } },
   {
-    files: ['src/game/rules/**/*.ts', 'src/game/levels/**/*.ts', 'src/game/save/**/*.ts', 'src/game/replay/**/*.ts'],
+    files: [
+      'src/game/rules/**/*.ts',
+      'src/game/levels/**/*.ts',
+      'src/game/save/**/*.ts',
+      'src/game/replay/**/*.ts',
+    ],
     rules: { 'no-restricted-imports': ['error', noBabylon] },
   },
 );

@@ -14,7 +14,9 @@ async function main(args: string[]): Promise<void> {
   if (args.includes('--gpu')) {
     // Loaded only here, so the CPU benchmark never touches WebGPU.
     const gpuModule = './gpu';
-    const { runGpuBenchmark } = (await import(gpuModule)) as { runGpuBenchmark: (args: string[]) => Promise<void> };
+    const { runGpuBenchmark } = (await import(gpuModule)) as {
+      runGpuBenchmark: (args: string[]) => Promise<void>;
+    };
     await runGpuBenchmark(args.filter((a) => a !== '--gpu'));
     return;
   }
