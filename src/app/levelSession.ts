@@ -27,6 +27,7 @@ export class LevelSession {
   private currentBall = new Vector3();
   private latest: GameSnapshot;
   private raised = false;
+  private readonly savedBall = new Vector3();
   private readonly events: GameEvent[] = [];
   private readonly ballLook: BallLook;
 
@@ -100,12 +101,19 @@ export class LevelSession {
    * while paused); `alpha` is the fraction of the next tick already banked.
    */
   render(dtSeconds: number, alpha: number): void {
-    if (dtSeconds > 0) {
-      const ball = Vector3.Lerp(this.previousBall, this.currentBall, Math.min(1, Math.max(0, alpha)));
-      this.camera.update(ball, this.latest.viewHeading, this.raised, dtSeconds);
-    }
+    const ball = Vector3.Lerp(this.previousBall, this.currentBall, Math.min(1, Math.max(0, alpha)));
+    if (dtSeconds > 0) this.camera.update(ball, this.latest.viewHeading, this.raised, dtSeconds);
+    // Draw the ball where it is between ticks, then put the mesh back exactly:
+    // the simulation reads the mesh position, so the next tick must see the true one.
+    const mesh = this.simulation.ballMesh;
+    this.savedBall.copyFrom(mesh.position);
+    mesh.position.copyFrom(ball);
     this.ballLook.update(this.latest.ball.opacity);
-    this.scene.render();
+    try {
+      this.scene.render();
+    } finally {
+      mesh.position.copyFrom(this.savedBall);
+    }
   }
 
   dispose(): void {

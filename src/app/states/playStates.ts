@@ -48,7 +48,8 @@ abstract class SessionState implements GameState {
   }
 
   render(ctx: GameContext, dt: number): void {
-    ctx.session?.render(dt, this.loop.alpha);
+    // In test mode no time is banked: draw the latest tick as it is.
+    ctx.session?.render(dt, ctx.testMode ? 1 : this.loop.alpha);
   }
 }
 
