@@ -38,7 +38,7 @@ describe('shipped replays reach the goal in the browser', () => {
       // Frames drawn during playback (every 2nd chunk of 240 ticks) must not change the outcome:
       // drawing shows the ball between ticks and has to leave the simulation's state untouched.
       const result = await page.evaluate((data) => window.eoe!.playReplay(data, { renderEvery: 2 }), replay);
-      expect(result.status).toBe('complete');
+      expect(result.status, JSON.stringify(result)).toBe('complete');
       expect(result.level).toBe(levelId);
       expect(result.screen).toBe('levelComplete');
       const recorded = (replay as { result?: { elapsedSeconds: number } }).result;

@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { launchChromium } from './chromium';
-import { openTestPage, stepWith } from './gameHelpers';
+import { gameState, openTestPage, stepWith } from './gameHelpers';
 import type { EoeState } from '../../src/app/testApi';
 
 /** Steps in chunks with a held input until `done` holds, or fails after `maxTicks`. */
@@ -62,7 +62,10 @@ describe('rules seen from the page', () => {
     const over = await stepUntil(page, { moveX: 1, moveY: -1 }, (s) => s.status === 'gameOver', 1800);
     expect(over.screen).toBe('gameOver');
     await page.waitForSelector('#game-over');
-    const restarted = await stepUntil(page, {}, (s) => s.screen === 'playing', 600);
+    // "Try again" (focused) restarts at once instead of after the few seconds' wait.
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.eoe?.state().screen === 'playing');
+    const restarted = await gameState(page);
     expect(restarted.lives).toBe(3);
     expect(restarted.activeCheckpoint).toBeNull();
     expect(restarted.ball!.position[2]).toBeCloseTo(loaded.ball!.position[2], 0);

@@ -144,7 +144,6 @@ export class PausedState extends SessionState {
  */
 export class GameOverState extends SessionState {
   readonly name = 'gameOver';
-  private retryNow = false;
 
   enter(ctx: GameContext): void {
     ctx.hud.setVisible(true);
@@ -152,7 +151,14 @@ export class GameOverState extends SessionState {
     ctx.overlay.show(
       gameOverScreen(
         this.session(ctx).level.name,
-        { retry: () => (this.retryNow = true), quit: () => ctx.showMenu('levelSelect') },
+        {
+          // A press, not the clock: one tick with the restart input skips the wait (also in test mode).
+          retry: () => {
+            this.session(ctx).tick({ moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: true });
+            this.afterTicks(ctx);
+          },
+          quit: () => ctx.showMenu('levelSelect'),
+        },
         () => ctx.sounds.play('menu'),
       ),
     );
@@ -166,10 +172,6 @@ export class GameOverState extends SessionState {
       return;
     }
     ctx.overlay.padInput(input.menuMove, input.confirm);
-    if (this.retryNow && !ctx.testMode) {
-      this.retryNow = false;
-      session.tick({ moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: true });
-    }
     if (!ctx.testMode) this.loop.advance(dt, () => session.tick({ ...ctx.input.nextTick(), restart: false }));
     this.afterTicks(ctx);
   }
