@@ -58,12 +58,27 @@ async function main(argv: string[]): Promise<void> {
     Presets.shades_classic,
   );
   bar.start(100, 0);
+  let lastRedraw = Date.now();
+  let lastFraction = 0;
   let result: SimulationResult;
   try {
     result = await runOn(parsed.values.solver ?? 'cpu', scene, {
       memoryBudgetBytes: budget,
       setup,
-      onProgress: (fraction) => bar.update(Math.round(fraction * 100)),
+      onProgress: (fraction) => {
+        bar.update(Math.round(fraction * 100));
+        // The solver keeps the event loop busy, so the bar's own redraw timer never fires: redraw here,
+        // twice a second on a terminal, every 10 % in a log.
+        const now = Date.now();
+        const due = process.stderr.isTTY
+          ? now - lastRedraw > 500
+          : Math.floor(fraction * 10) > Math.floor(lastFraction * 10);
+        lastFraction = fraction;
+        if (due) {
+          lastRedraw = now;
+          bar.render();
+        }
+      },
     });
   } finally {
     bar.stop();
