@@ -79,4 +79,19 @@ describe('rules seen from the page', () => {
     expect(await page.evaluate(() => window.eoe!.sounds())).toContain('material-rubber');
     expect(await page.locator('#hud-material').textContent()).toBe('rubber');
   });
+
+  it('paper in water fades out, then a life is lost and the ball respawns as the spawn material', async () => {
+    const text = readFileSync('tests/browser/fixtures/paper-water.json', 'utf8');
+    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/paper-water.json'), text);
+    await stepUntil(page, { moveY: 1 }, (s) => s.material === 'paper', 600);
+    const fading = await stepUntil(page, { moveY: 1 }, (s) => s.status === 'dying', 1200);
+    const faded = await stepWith(page, 60, {});
+    expect(faded.ball!.opacity).toBeLessThan(fading.ball!.opacity);
+    const lost = await stepUntil(page, {}, (s) => s.lives === 2 && s.status === 'playing', 600);
+    expect(lost.material).toBe('wood');
+    expect(lost.ball!.opacity).toBe(1);
+    expect(lost.ball!.position[2]).toBeCloseTo(0, 0);
+    const sounds = await page.evaluate(() => window.eoe!.sounds());
+    expect(sounds).toEqual(expect.arrayContaining(['material-paper', 'dissolve', 'life-lost']));
+  });
 });
