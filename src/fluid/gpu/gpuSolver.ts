@@ -22,6 +22,8 @@ import {
 export interface GpuSolverOptions {
   /** Neighbour-grid sort: counting sort (default, O(n + cells)) or the seed's bitonic sort. */
   sort?: SortMethod;
+  /** Caps workgroups per dispatch dimension below the device's (tests: forces the 2D dispatch path). */
+  maxWorkgroupsPerDimension?: number;
 }
 
 /** A read-back of the solver's current state, in slot order; `ids` maps slots to original particles. */
@@ -103,7 +105,9 @@ export class GpuSolver {
     options: GpuSolverOptions = {},
   ): Promise<GpuSolver> {
     const kernels = await createKernels(ctx.device, ctx.shaders, PASSES, 'GpuSolver');
-    return new GpuSolver(ctx.device, kernels, setup, options.sort ?? 'counting');
+    const deviceMax = ctx.device.limits.maxComputeWorkgroupsPerDimension;
+    const maxDim = Math.min(deviceMax, options.maxWorkgroupsPerDimension ?? deviceMax);
+    return new GpuSolver(ctx.device, kernels, setup, options.sort ?? 'counting', maxDim);
   }
 
   private constructor(
@@ -111,6 +115,7 @@ export class GpuSolver {
     k: Record<(typeof PASSES)[number], ComputeKernel>,
     setup: FluidSetup,
     sort: SortMethod,
+    maxDim: number,
   ) {
     this.device = device;
     this.params = setup.params;
@@ -130,7 +135,6 @@ export class GpuSolver {
     const b = createSolverBuffers(device, setup, this.grid);
     this.buffers = b;
     this.writeParams();
-    const maxDim = device.limits.maxComputeWorkgroupsPerDimension;
     this.scan = new GpuPrefixScan(device, k, b.cellStarts, this.grid.cellCount + 1, maxDim, 'GpuSolver.scan');
     this.sort =
       sort === 'counting'
