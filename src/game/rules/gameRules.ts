@@ -211,6 +211,9 @@ export class GameRules {
   private respawn(reason: 'lifeLost' | 'restart' | 'levelRestart', events: GameEvent[]): void {
     this.status = 'playing';
     this.opacity = 1;
+    // Broken bridges are rebuilt on every respawn (as Ballance resets a sector): crossing a fragile
+    // bridge as the wrong material costs a life, not the level. Opened gates stay open.
+    this.collapsedBridges.clear();
     if (this.material !== this.respawnMaterial) {
       events.push({
         type: 'materialChanged',
@@ -229,7 +232,7 @@ export class GameRules {
     });
   }
 
-  /** Game over: back to the initial spawn with every checkpoint, pickup, gate and bridge reset. */
+  /** Game over: back to the initial spawn with every checkpoint, pickup and gate reset too. */
   private restartLevel(events: GameEvent[]): void {
     this.lives = START_LIVES;
     this.levelTicks = 0;

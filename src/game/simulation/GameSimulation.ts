@@ -161,6 +161,7 @@ export class GameSimulation {
         this.ball.setMaterial(event.material);
         this.ball.teleport(event.position);
         if (event.reason === 'levelRestart') this.heading = this.level.spawn.heading;
+        else for (const entity of this.entities) entity.respawned?.(this.rules);
         break;
       case 'levelRestarted':
         for (const entity of this.entities) entity.reset?.();

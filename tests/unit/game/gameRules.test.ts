@@ -215,4 +215,15 @@ describe('GameRules', () => {
       expect.objectContaining({ type: 'bridgeCollapsed', id: 'bridge-1' }),
     );
   });
+
+  it('a respawn rebuilds collapsed bridges but leaves opened gates open', () => {
+    const rules = make();
+    at(rules, [0, 0.5, 5]); // rock
+    at(rules, [0, 0.5, 28]);
+    at(rules, [0, 0.5, 40]);
+    expect(rules.collapsedBridges.has('bridge-1')).toBe(true);
+    expect(types(at(rules, FALLEN))).toEqual(['lifeLost', 'materialChanged', 'respawn']);
+    expect(rules.collapsedBridges.size).toBe(0);
+    expect(rules.openGates.has('gate-1')).toBe(true);
+  });
 });

@@ -18,6 +18,8 @@ export interface LevelEntity {
   beforeStep?(tick: number): void;
   /** After the rules step: react to rule state (a checkpoint lit, a gate opened). */
   afterRules?(rules: GameRules): void;
+  /** The ball respawned (a life lost, or restart at the checkpoint); the rules have already reacted. */
+  respawned?(rules: GameRules): void;
   /** The level restarted after game over: back to the initial state. */
   reset?(): void;
   dispose(): void;

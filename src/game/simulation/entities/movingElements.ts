@@ -2,7 +2,7 @@ import { CreateBox } from '@babylonjs/core/Meshes/Builders/boxBuilder';
 import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import type { PhysicsBody } from '@babylonjs/core/Physics/v2/physicsBody';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
-import type { ElementOf } from '../../levels/levelSchema';
+import { elementsOfType, type ElementOf } from '../../levels/levelSchema';
 import { GRAVITY } from '../../rules/materials';
 import { TICK_RATE } from '../../rules/tickRate';
 import { lerp } from '../../rules/vec';
@@ -103,6 +103,11 @@ export function buildBridge(el: ElementOf<'bridge'>, ctx: BuildContext): LevelEn
   }
   let collapsedAt: number | null = null;
   let collapsed = false;
+  const rebuild = () => {
+    collapsedAt = null;
+    collapsed = false;
+    for (const plank of planks) teleport(ctx.world, plank.body, plank.home, pose.rotation);
+  };
   return {
     beforeStep: (tick) => {
       planks.forEach((plank, i) => {
@@ -117,13 +122,10 @@ export function buildBridge(el: ElementOf<'bridge'>, ctx: BuildContext): LevelEn
     afterRules: (rules) => {
       const now = rules.collapsedBridges.has(el.id);
       if (now && !collapsed) collapsedAt = rules.tick;
+      if (!now && collapsed) rebuild(); // the rules rebuild bridges on respawn
       collapsed = now;
     },
-    reset: () => {
-      collapsedAt = null;
-      collapsed = false;
-      for (const plank of planks) teleport(ctx.world, plank.body, plank.home, pose.rotation);
-    },
+    reset: () => rebuild(),
     dispose: () => planks.forEach((p) => p.mesh.dispose()),
   };
 }
@@ -146,10 +148,19 @@ export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushB
     friction: el.friction,
   });
   const home = new Vector3(...el.position);
+  const goHome = () => teleport(ctx.world, body, home, Quaternion.Identity());
   return {
     id: el.id,
     position: () => [mesh.position.x, mesh.position.y, mesh.position.z],
-    reset: () => teleport(ctx.world, body, home, Quaternion.Identity()),
+    // A box pushed off the level or into a corner comes back when the ball respawns, unless it
+    // has already opened its gate (then it has done its job and stays on the plate).
+    respawned: (rules) => {
+      const opened = elementsOfType(rules.level, 'gate').some(
+        (g) => g.trigger.blockId === el.id && rules.openGates.has(g.id),
+      );
+      if (!opened) goHome();
+    },
+    reset: goHome,
     dispose: () => mesh.dispose(),
   };
 }
