@@ -20,7 +20,12 @@ export type RouteStep =
   /** Brake until a moving platform of `period` s is at `phase` (0 = at its `from`, 0.5 = at its `to`). */
   | { waitPhase: number; period: number }
   /** Stay on the centre of a moving platform until it reaches `untilPhase`. */
-  | { ride: { from: [number, number]; to: [number, number]; period: number }; untilPhase: number };
+  | { ride: { from: [number, number]; to: [number, number]; period: number }; untilPhase: number }
+  /** Push box `push` until its centre is within `radius` of (x, z), keeping the ball on the line box → target. */
+  | { push: string; to: [number, number]; speed: number; radius?: number };
+
+/** Where each push box's centre is now, (x, z) by id. */
+export type BoxPositions = ReadonlyMap<string, [number, number]>;
 
 /** Where a moving platform's cycle is at a tick, 0..1 (same easing as the game's movingPlatform). */
 function phaseAt(tick: number, period: number): number {
@@ -35,6 +40,7 @@ function platformAt(from: [number, number], to: [number, number], phase: number)
 
 const STEER_GAIN = 0.8; // stick per m/s of velocity error
 const LINE_GAIN = 1.5; // m/s of correction per metre off the leg's line
+const PUSH_LINE_GAIN = 6; // the same while pushing a box: keeping behind its centre matters more
 
 export class Autopilot {
   private index = 0;
@@ -44,7 +50,7 @@ export class Autopilot {
 
   constructor(private readonly route: RouteStep[]) {}
 
-  next(state: GameSnapshot): InputFrame {
+  next(state: GameSnapshot, boxes: BoxPositions = new Map()): InputFrame {
     const input: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
     const step = this.route[this.index];
     const [px, , pz] = state.ball.position;
@@ -83,6 +89,7 @@ export class Autopilot {
       const wantZ = (nz - cz) * TICK_RATE + (cz - pz) * 2;
       return this.steer(input, state, wantX - vx, wantZ - vz);
     }
+    if ('push' in step) return this.push(step, input, state, boxes);
     const [tx, tz] = step.to;
     const [sx, sz] = this.legStart;
     const dx = tx - px;
@@ -103,6 +110,35 @@ export class Autopilot {
     if (step.stop) speed = Math.min(speed, dist * 1.2 + 0.3);
     const wantX = ux * speed + uz * off * LINE_GAIN;
     const wantZ = uz * speed - ux * off * LINE_GAIN;
+    return this.steer(input, state, wantX - vx, wantZ - vz);
+  }
+
+  /**
+   * Like a player pushing a crate: roll along box → target at `speed`, and steer
+   * sideways onto that line through the box's centre, so the push stays central.
+   */
+  private push(
+    step: { push: string; to: [number, number]; speed: number; radius?: number },
+    input: InputFrame,
+    state: GameSnapshot,
+    boxes: BoxPositions,
+  ): InputFrame {
+    const [px, , pz] = state.ball.position;
+    const [vx, , vz] = state.ball.velocity;
+    const box = boxes.get(step.push);
+    if (!box) throw new Error(`route pushes unknown box ${step.push}`);
+    const [cx, cz] = box;
+    const [tx, tz] = step.to;
+    const len = Math.hypot(tx - cx, tz - cz);
+    if (len < (step.radius ?? 0.3)) {
+      this.advance(px, pz);
+      return this.steer(input, state, -vx, -vz);
+    }
+    const ux = (tx - cx) / len;
+    const uz = (tz - cz) / len;
+    const off = (px - cx) * -uz + (pz - cz) * ux; // ball's signed offset from the line through the box
+    const wantX = ux * step.speed + uz * off * PUSH_LINE_GAIN;
+    const wantZ = uz * step.speed - ux * off * PUSH_LINE_GAIN;
     return this.steer(input, state, wantX - vx, wantZ - vz);
   }
 

@@ -16,11 +16,14 @@ export async function recordRoute(
   const recorder = new ReplayRecorder();
   const ghostEvery = 6;
   const ghost: [number, number, number][] = [];
+  // Push boxes are logged too: a route that pushes one needs to see where it went.
+  const boxIds = new Set(level.elements.flatMap((e) => (e.type === 'pushBox' ? [e.id] : [])));
+  const boxes = sim.levelRoot.getChildMeshes().filter((m) => boxIds.has(m.name));
   try {
     for (let t = 0; t < maxTicks; t++) {
       const state = sim.snapshot();
       if (state.status === 'complete') break;
-      const input = pilot.next(state);
+      const input = pilot.next(state, new Map(boxes.map((b) => [b.name, [b.position.x, b.position.z]])));
       recorder.record(input);
       sim.tick(input);
       if (t % ghostEvery === 0)
@@ -29,7 +32,8 @@ export async function recordRoute(
         if (log && event.type !== 'viewRotated') log(JSON.stringify(event));
       if (log && t % 240 === 0)
         log(
-          `t=${t} pos=${state.ball.position.map((v) => v.toFixed(2)).join(',')} ${state.ball.material} ${state.status}`,
+          `t=${t} pos=${state.ball.position.map((v) => v.toFixed(2)).join(',')} ${state.ball.material} ${state.status}` +
+            boxes.map((b) => ` ${b.name}=${b.position.x.toFixed(2)},${b.position.z.toFixed(2)}`).join(''),
         );
     }
     const end = sim.snapshot();

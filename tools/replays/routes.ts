@@ -13,12 +13,24 @@ export const ROUTES: Record<string, RouteStep[]> = {
   'level-2': [
     { to: [0, 12], speed: 4 },
     { to: [0, 22], speed: 4 },
-    { to: [0, 32], speed: 4, stop: true, radius: 0.3 },
-    { wait: 200 },
-    { to: [0, 44], speed: 4 },
-    { to: [0, 48], speed: 3 },
-    { to: [0, 60], speed: 4 },
-    { to: [0, 64], speed: 3, stop: true, radius: 0.3 },
+    { to: [0, 25], speed: 4 },
+    // Off the main line: the rock switcher, then into the slot behind the crate.
+    { to: [-5, 31], speed: 3, stop: true, radius: 0.4 },
+    { to: [1.5, 23.05], speed: 3, stop: true, radius: 0.2 },
+    { to: [4.5, 23.05], speed: 2, stop: true, radius: 0.1 },
+    { wait: 60 },
+    // Push the crate straight onto the plate; the gate sinks.
+    { push: 'crate', to: [4.5, 34], speed: 2.5, radius: 1.2 },
+    // Brake, step left off the crate's line, then on to the sunk gate.
+    { wait: 90 },
+    { to: [1.2, 31.5], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 38], speed: 3 },
+    { to: [0, 43], speed: 3 },
+    // The paper switcher in its niche, then the fragile bridge.
+    { to: [-3, 47.5], speed: 2, stop: true, radius: 0.4 },
+    { to: [0, 50], speed: 3 },
+    { to: [0, 62], speed: 4 },
+    { to: [0, 66], speed: 3, stop: true, radius: 0.3 },
   ],
   'level-3': [
     { to: [0, 16], speed: 4 },
