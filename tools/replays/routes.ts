@@ -33,9 +33,18 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [0, 66], speed: 3, stop: true, radius: 0.3 },
   ],
   'level-3': [
+    // The ball arrives as paper: the wood switcher to the right, not the rock one to the left.
+    { to: [2.8, 3], speed: 3, stop: true, radius: 0.4 },
+    { to: [0, 10], speed: 4 },
     { to: [0, 16], speed: 4 },
     { to: [0, 30], speed: 3 },
-    { to: [0, 44], speed: 4 },
+    { to: [0, 31.5], speed: 3 },
+    // Rock to weigh down the plate, then rubber (it floats) for the second pool.
+    { to: [-3, 33], speed: 3, stop: true, radius: 0.4 },
+    { to: [3, 36], speed: 3, stop: true, radius: 0.3 },
+    { to: [0, 39.5], speed: 3 },
+    { to: [3, 41], speed: 2, stop: true, radius: 0.4 },
+    { to: [0, 43], speed: 3 },
     { to: [0, 60], speed: 3 },
     { to: [0, 64], speed: 3, stop: true, radius: 0.3 },
   ],

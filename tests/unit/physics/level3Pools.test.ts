@@ -1,0 +1,56 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import type { LevelData } from '../../../src/game/levels/levelSchema';
+import { parseLevel } from '../../../src/game/levels/parseLevel';
+import type { BallMaterialName } from '../../../src/game/rules/materials';
+import { TICK_RATE } from '../../../src/game/rules/tickRate';
+import { FORWARD, withSim } from './harness';
+
+/** Level 3 as shipped: only a floating ball crosses a pool; rock (for the plate) sinks, paper dissolves. */
+const LEVEL_3 = parseLevel(readFileSync('levels/level-3.json', 'utf8'), 'levels/level-3.json');
+
+function startingAt(position: [number, number, number], material: BallMaterialName): LevelData {
+  return { ...LEVEL_3, spawn: { ...LEVEL_3.spawn, position, material } };
+}
+
+/** Rolls forward from the first checkpoint into the first pool for 10 s. */
+const crossFirstPool = (material: BallMaterialName) =>
+  withSim(startingAt([0, 0.5, 12], material), ({ tick, events }) => {
+    let s = tick(FORWARD);
+    for (let i = 0; i < 10 * TICK_RATE && !events.some((e) => e.type === 'lifeLost'); i++) s = tick(FORWARD);
+    // Spawned on the first checkpoint: its activation is not what these tests look at.
+    return { z: s.ball.position[2], types: events.map((e) => e.type).filter((t) => t !== 'checkpoint') };
+  });
+
+describe('level 3: crossing the pools needs a floating ball', () => {
+  it('the ball arrives as paper, so the player has to choose', () => {
+    expect(LEVEL_3.spawn.material).toBe('paper');
+  });
+
+  for (const material of ['wood', 'rubber'] as const) {
+    it(`${material} floats across the first pool and climbs out`, async () => {
+      const run = await crossFirstPool(material);
+      expect(run.types).toEqual([]);
+      expect(run.z).toBeGreaterThan(31);
+    });
+  }
+
+  it('paper dissolves in the first pool', async () => {
+    expect((await crossFirstPool('paper')).types).toEqual(['dissolving', 'lifeLost', 'respawn']);
+  });
+
+  it('rock sinks in the first pool', async () => {
+    expect((await crossFirstPool('rock')).types).toEqual(['lifeLost', 'respawn']);
+  });
+
+  const rollOntoPlate = (material: BallMaterialName) =>
+    withSim(startingAt([3, 0.5, 33], material), ({ tick, events }) => {
+      tick(FORWARD, 1.5 * TICK_RATE);
+      return events.some((e) => e.type === 'gateOpened');
+    });
+
+  it('the plate before the second pool opens its gate for rock only', async () => {
+    expect(await rollOntoPlate('wood')).toBe(false);
+    expect(await rollOntoPlate('rock')).toBe(true);
+  });
+});
