@@ -1,4 +1,4 @@
-import type { GameEvent } from '../../game/rules';
+import { TICK_RATE, type GameEvent } from '../../game/rules';
 import type { GameContext } from '../gameContext';
 
 export type SessionTransition =
@@ -12,7 +12,7 @@ export type SessionTransition =
  * sounds) and reports the one event that should change the screen.
  */
 export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTransition {
-  const now = performance.now();
+  const now = gameClockMs(ctx);
   let transition: SessionTransition = null;
   for (const event of events) {
     switch (event.type) {
@@ -63,6 +63,14 @@ export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTra
   return transition;
 }
 
+/**
+ * HUD messages last a span of game time, not wall time: they wait while the
+ * game is paused, and in test mode they follow `step` rather than the clock.
+ */
+function gameClockMs(ctx: GameContext): number {
+  return ((ctx.session?.snapshot().tick ?? 0) / TICK_RATE) * 1000;
+}
+
 /** Refreshes the HUD from the session's latest snapshot. */
 export function refreshHud(ctx: GameContext): void {
   const session = ctx.session;
@@ -75,6 +83,6 @@ export function refreshHud(ctx: GameContext): void {
       elapsedSeconds: snap.elapsedSeconds,
       levelName: session.level.name,
     },
-    performance.now(),
+    gameClockMs(ctx),
   );
 }
