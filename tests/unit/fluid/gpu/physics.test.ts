@@ -106,5 +106,5 @@ describe('GPU solver physics', () => {
     expect(result.nonFinite).toBe(0);
     expect(result.escaped).toBe(0);
     expect(Math.max(...result.series.frontX)).toBeGreaterThan(1.4);
-  });
+  }, 300_000);
 });

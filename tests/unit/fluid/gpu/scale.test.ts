@@ -21,7 +21,7 @@ describe('GPU solver beyond the seed’s 65,535-particle cap', () => {
     expect(state.stats.nonFinite).toBe(0);
     expect(state.stats.escaped).toBe(0);
     expect(state.stats.maxSpeed).toBeGreaterThan(0);
-  });
+  }, 300_000); // about 40 s alone on SwiftShader, twice that beside the other test files
 
   it('reports a particle limit of at least 4,000,000 from this device’s buffer limits', async () => {
     const { device } = await testGpu();
