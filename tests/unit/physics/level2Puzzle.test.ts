@@ -22,6 +22,16 @@ function startingAt(position: [number, number, number], material: BallMaterialNa
 }
 
 describe('level 2: rock opens the gate, paper crosses the fragile bridge', () => {
+  it('the main line does not solve itself: rolling straight on as wood meets no switcher and stops at the gate', async () => {
+    await withSim(LEVEL_2, ({ tick, events }) => {
+      const s = tick(FORWARD, 15 * TICK_RATE);
+      expect(events.map((e) => e.type)).toEqual(['checkpoint']);
+      expect(s.ball.material).toBe('wood');
+      expect(s.ball.position[2]).toBeGreaterThan(38);
+      expect(s.ball.position[2]).toBeLessThan(40);
+    });
+  });
+
   const pushCrate = (material: BallMaterialName) =>
     withSim(startingAt(BEHIND_CRATE, material), ({ sim, tick, events }) => {
       tick(FORWARD, 25 * TICK_RATE);
@@ -94,7 +104,7 @@ describe('level 2: rock opens the gate, paper crosses the fragile bridge', () =>
     });
   }
 
-  it('the fallen bridge is rebuilt at the respawn, so paper can still cross after a mistake', async () => {
+  it('the fallen bridge is back in place after the respawn: a wrong-material try costs a life, not the level', async () => {
     await withSim(startingAt(BEFORE_FRAGILE_BRIDGE, 'wood'), ({ sim, tick, events }) => {
       const plank = sim.levelRoot.getChildMeshes().find((m) => m.name === 'bridge-2-6')!;
       const home = plank.position.y;
