@@ -95,6 +95,7 @@ export class GameApp {
       }
       this.ctx.session = session;
       this.ctx.hud.clearMessage();
+      this.ctx.hud.flash(entry.name, 0, 2); // game time 0: the level's first two seconds
       this.ctx.states.switchTo(new PlayingState());
     } catch (error) {
       console.error(error);
