@@ -2,6 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { launchChromium } from './chromium';
+import { decodePng } from './image';
 import { gameState, openTestPage, stepWith } from './gameHelpers';
 import type { EoeState } from '../../src/app/testApi';
 
@@ -16,6 +17,24 @@ async function stepUntil(
   for (let ticks = 0; ticks < maxTicks && !done(state); ticks += 30) state = await stepWith(page, 30, input);
   if (!done(state)) throw new Error(`condition not met after ${maxTicks} ticks: ${JSON.stringify(state)}`);
   return state;
+}
+
+/** Mean colour of a small patch where the follow camera keeps the ball (just below the centre). */
+function ballColour(png: Buffer): { r: number; g: number; b: number } {
+  const { width, height, channels, pixels } = decodePng(png);
+  const cx = Math.round(width / 2);
+  const cy = Math.round(height * 0.54);
+  const sum = { r: 0, g: 0, b: 0 };
+  let n = 0;
+  for (let y = cy - 4; y <= cy + 4; y++)
+    for (let x = cx - 4; x <= cx + 4; x++) {
+      const i = (y * width + x) * channels;
+      sum.r += pixels[i];
+      sum.g += pixels[i + 1];
+      sum.b += pixels[i + 2];
+      n++;
+    }
+  return { r: sum.r / n, g: sum.g / n, b: sum.b / n };
 }
 
 describe('rules seen from the page', () => {
@@ -78,6 +97,22 @@ describe('rules seen from the page', () => {
     expect(switched.material).toBe('rubber');
     expect(await page.evaluate(() => window.eoe!.sounds())).toContain('material-rubber');
     expect(await page.locator('#hud-material').textContent()).toBe('rubber');
+  });
+
+  it('the switch is visible: the ball on screen turns from wood brown to rubber red', async () => {
+    const text = readFileSync('tests/browser/fixtures/mini-level.json', 'utf8');
+    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/mini.json'), text);
+    await stepWith(page, 10, {});
+    await page.evaluate(() => window.eoe!.render());
+    const before = ballColour(await page.screenshot());
+    await stepUntil(page, { moveY: 1 }, (s) => s.material === 'rubber', 1200);
+    await stepWith(page, 60, {}); // roll on a little, away from the switcher's glass
+    await page.waitForTimeout(700); // the burst around the ball fades in 0.6 s of wall time
+    await page.evaluate(() => window.eoe!.render());
+    const after = ballColour(await page.screenshot());
+    // Wood is brown (green about 2/3 of red), rubber is red (green well under half of red).
+    expect(before.g / before.r).toBeGreaterThan(0.5);
+    expect(after.g / after.r).toBeLessThan(0.4);
   });
 
   it('paper in water fades out, then a life is lost and the ball respawns as the spawn material', async () => {
