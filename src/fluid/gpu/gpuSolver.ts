@@ -1,4 +1,4 @@
-import { FluidUnstableError, type FluidSetup } from '../cpuSolver';
+import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../cpuSolver';
 import type { FluidSnapshot } from '../diagnostics';
 import { GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
@@ -35,8 +35,6 @@ export interface GpuFluidState extends FluidSnapshot {
   stats: StepStats;
 }
 
-/** Fraction of the normal velocity kept by the safety net (CpuSolver's SAFETY_NET_RESTITUTION). */
-const SAFETY_NET_RESTITUTION = 0.3;
 const WORKGROUP_SIZE = 64;
 
 const PASSES = [

@@ -33,7 +33,8 @@ fn forces(
   let rhoi = densities[i];
   let piOverRho2 = pi / (rhoi * rhoi);
   let h = params.h;
-  let h2 = h * h;
+  // The density pass's criterion r^2 < h^2 (the CPU reuses that pass's neighbour lists).
+  let h2 = params.h2;
   let c = cellCoords(xi, params);
   let lo = neighbourLo(c);
   let hi = neighbourHi(c, params);
