@@ -1,4 +1,4 @@
-import { h, menu } from './dom';
+import { menu } from './dom';
 import { Overlay } from './overlay';
 
 export interface SettingsView {
@@ -6,29 +6,47 @@ export interface SettingsView {
   sfxVolume: number;
 }
 
-/** Settings that matter in this build: the R key, and the sound volume. Changes apply at once. */
+const VOLUME_STEP = 0.2;
+
+const restartLabel = (on: boolean) => `R restarts from the last checkpoint: ${on ? 'on' : 'off'}`;
+const volumeLabel = (volume: number) => `Sound volume: ${Math.round(volume * 100)}%`;
+
+/**
+ * Settings that matter in this build: the R key, and the sound volume. Each
+ * is a menu button (so keyboard and gamepad reach it like any other item);
+ * pressing it changes the value at once and saves it.
+ */
 export function settingsScreen(
   current: SettingsView,
   actions: { change: (next: Partial<SettingsView>) => void; back: () => void },
 ): HTMLElement {
-  const restart = h('input', { id: 'setting-restart', attrs: { type: 'checkbox' } });
-  restart.checked = current.restartFromCheckpoint;
-  restart.addEventListener('change', () => actions.change({ restartFromCheckpoint: restart.checked }));
-
-  const volume = h('input', {
-    id: 'setting-volume',
-    attrs: { type: 'range', min: '0', max: '1', step: '0.1' },
-  });
-  volume.value = String(current.sfxVolume);
-  volume.addEventListener('input', () => actions.change({ sfxVolume: Number(volume.value) }));
-
-  const rows = h('div', { class: 'settings' }, [
-    h('label', {}, [restart, ' R restarts from the last checkpoint']),
-    h('label', {}, ['Sound volume ', volume]),
+  const state = { ...current };
+  const list = menu([
+    {
+      id: 'toggle-restart',
+      label: restartLabel(state.restartFromCheckpoint),
+      action: () => {
+        state.restartFromCheckpoint = !state.restartFromCheckpoint;
+        relabel('toggle-restart', restartLabel(state.restartFromCheckpoint));
+        actions.change({ restartFromCheckpoint: state.restartFromCheckpoint });
+      },
+    },
+    {
+      id: 'cycle-volume',
+      label: volumeLabel(state.sfxVolume),
+      action: () => {
+        // 0 → 20 → … → 100 % → 0: one button, no slider to aim at.
+        const next = state.sfxVolume >= 1 - 1e-6 ? 0 : Math.min(1, state.sfxVolume + VOLUME_STEP);
+        state.sfxVolume = Math.round(next * 10) / 10;
+        relabel('cycle-volume', volumeLabel(state.sfxVolume));
+        actions.change({ sfxVolume: state.sfxVolume });
+      },
+    },
+    { id: 'back', label: 'Back', action: actions.back },
   ]);
-  const screen = Overlay.panel('settings', 'Settings', [
-    rows,
-    menu([{ id: 'back', label: 'Back', action: actions.back }]),
-  ]);
-  return screen;
+  const relabel = (id: string, text: string) => {
+    const button = list.querySelector<HTMLButtonElement>(`[data-id="${id}"]`);
+    if (button) button.textContent = text;
+  };
+  return Overlay.panel('settings', 'Settings', [list]);
 }

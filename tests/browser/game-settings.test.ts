@@ -24,12 +24,14 @@ describe('settings and saved data', () => {
     s = await page.evaluate(() => window.eoe!.step(2, { keyboard: true }));
     expect(s.ball!.position[2]).toBeCloseTo(26, 0);
 
-    // Pause → Settings → untick "R restarts from the last checkpoint" → back → resume.
+    // Pause → Settings → switch "R restarts from the last checkpoint" off → back → resume.
     await page.keyboard.press('Escape');
     await page.waitForSelector('#pause-menu');
     await page.click('[data-id="settings"]');
     await page.waitForSelector('#settings');
-    await page.uncheck('#setting-restart');
+    expect(await page.locator('[data-id="toggle-restart"]').textContent()).toContain('on');
+    await page.keyboard.press('Enter'); // the first item has the focus
+    expect(await page.locator('[data-id="toggle-restart"]').textContent()).toContain('off');
     await page.keyboard.press('Escape');
     await page.waitForSelector('#pause-menu');
     await page.keyboard.press('Escape');
