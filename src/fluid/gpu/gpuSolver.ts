@@ -87,6 +87,8 @@ export class GpuSolver {
   private readonly reader: BufferReader;
   private readonly dtScratch = new Float32Array(1);
   private forcesCurrent = false;
+  /** stepCount when the forces (and the stats maxima) were last computed. */
+  private forcesStep = 0;
   private disposed = false;
 
   /** Largest particle count the device's limits allow: the vec4 arrays (16 B each) are the largest bindings; bitonic also pads its 8-byte keys to a power of two. */
@@ -202,6 +204,7 @@ export class GpuSolver {
 
   private encodeForces(encoder: GPUCommandEncoder): void {
     encoder.clearBuffer(this.buffers.stats, 0, 8); // the maxima; escape and NaN counters accumulate
+    this.forcesStep = this.stepCount;
     this.sort.encode(encoder);
     const pass = encoder.beginComputePass({ label: 'GpuSolver.forces' });
     for (const d of this.afterSort) encodeDispatch(pass, d);
@@ -211,7 +214,7 @@ export class GpuSolver {
   private submit(encoder: GPUCommandEncoder): void {
     const slot = this.statsRing.record(encoder, this.buffers.stats);
     this.device.queue.submit([encoder.finish()]);
-    if (slot) this.statsRing.map(slot, this.stepCount);
+    if (slot) this.statsRing.map(slot, this.forcesStep);
   }
 
   /** Sort, densities and accelerations for the current positions (what step() does before integrating). */
@@ -278,10 +281,13 @@ export class GpuSolver {
     return steps;
   }
 
-  /** Waits for every submitted step and stats read (tests, benchmarks). */
+  /** Waits for every submitted step, then reads the stats once more so latestStats is current (tests, benchmarks). */
   async finish(): Promise<void> {
-    await this.device.queue.onSubmittedWorkDone();
     await this.statsRing.settle(0);
+    const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.finish' });
+    this.submit(encoder);
+    await this.statsRing.settle(0);
+    await this.device.queue.onSubmittedWorkDone();
   }
 
   /**
