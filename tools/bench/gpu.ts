@@ -46,6 +46,8 @@ interface Row {
   particles: number;
   sort: SortMethod;
   msPerStep: number;
+  /** Sort + reorder alone. */
+  sortMs: number;
   meanNeighbours: number;
 }
 
@@ -63,10 +65,15 @@ async function measure(
     const dt = solver.stableTimeStep();
     solver.step(dt); // warm-up: first use of each pipeline
     await solver.finish();
-    const t0 = performance.now();
+    let t0 = performance.now();
     for (let s = 0; s < steps; s++) solver.step(dt);
     await solver.finish();
-    return { particles: solver.count, sort, msPerStep: (performance.now() - t0) / steps, meanNeighbours };
+    const msPerStep = (performance.now() - t0) / steps;
+    t0 = performance.now();
+    for (let s = 0; s < steps; s++) solver.sortParticles();
+    await solver.finish();
+    const sortMs = (performance.now() - t0) / steps;
+    return { particles: solver.count, sort, msPerStep, sortMs, meanNeighbours };
   } finally {
     solver.dispose();
   }
@@ -117,10 +124,14 @@ export async function runGpuBenchmark(args: string[]): Promise<void> {
     for (const sort of sorts) {
       const row = await measure(ctx, blockScene(size), sort, steps);
       rows.push(row);
-      console.error(`  measured ${row.particles} particles, ${sort}: ${row.msPerStep.toFixed(1)} ms/step`);
+      console.error(
+        `  measured ${row.particles} particles, ${sort}: ${row.msPerStep.toFixed(1)} ms/step, sort ${row.sortMs.toFixed(1)} ms`,
+      );
     }
   }
-  console.log(`\n${label}: ms per step over ${steps} steps after one warm-up step`);
+  console.log(
+    `\n${label}: ms per step over ${steps} steps after one warm-up step; sort ms: sort + reorder alone`,
+  );
   printTable(
     [
       'particles',
@@ -130,11 +141,15 @@ export async function runGpuBenchmark(args: string[]): Promise<void> {
       'ns/particle-step',
       'neighbours',
       'ns/neighbour',
-      'bitonic/counting',
+      'sort ms',
+      'bitonic/counting (step, sort)',
     ],
     rows.map((r) => {
       const counting = rows.find((o) => o.particles === r.particles && o.sort === 'counting');
-      const ratio = r.sort === 'bitonic' && counting ? (r.msPerStep / counting.msPerStep).toFixed(2) : '';
+      const ratio =
+        r.sort === 'bitonic' && counting
+          ? `${(r.msPerStep / counting.msPerStep).toFixed(2)}, ${(r.sortMs / counting.sortMs).toFixed(2)}`
+          : '';
       const ns = (r.msPerStep * 1e6) / r.particles;
       return [
         r.particles,
@@ -144,6 +159,7 @@ export async function runGpuBenchmark(args: string[]): Promise<void> {
         ns.toFixed(1),
         r.meanNeighbours.toFixed(1),
         (ns / r.meanNeighbours).toFixed(2),
+        r.sortMs.toFixed(2),
         ratio,
       ];
     }),

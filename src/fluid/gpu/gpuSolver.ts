@@ -217,6 +217,17 @@ export class GpuSolver {
     if (slot) this.statsRing.map(slot, this.forcesStep);
   }
 
+  /** Neighbour sort and reorder only, as CpuSolver.sortParticles (benchmarks time the two sorts with it). */
+  sortParticles(): void {
+    const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.sortParticles' });
+    this.sort.encode(encoder);
+    const pass = encoder.beginComputePass({ label: 'GpuSolver.reorder' });
+    encodeDispatch(pass, this.afterSort[0]);
+    pass.end();
+    this.device.queue.submit([encoder.finish()]);
+    this.forcesCurrent = false; // sorted* are current, densities are not: step() sorts again
+  }
+
   /** Sort, densities and accelerations for the current positions (what step() does before integrating). */
   updateForces(): void {
     const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.updateForces' });
