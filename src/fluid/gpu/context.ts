@@ -32,12 +32,13 @@ export async function requestGpuContext(gpu: GPU | undefined, shaders: ShaderFil
   const requiredLimits: Record<string, number> = {};
   for (const name of RAISED_LIMITS) requiredLimits[name] = adapter.limits[name];
   const device = await adapter.requestDevice({ label: 'GpuSolver.device', requiredLimits });
-  const info = adapter.info;
+  // adapter.info is missing in browsers that predate it (they had requestAdapterInfo()).
+  const info: Partial<GPUAdapterInfo> = adapter.info ?? {};
   const adapterName =
     [info.description, info.device, info.vendor && `(${info.vendor})`].filter(Boolean).join(' ') ||
     'unknown adapter';
   const emulated =
-    /swiftshader|llvmpipe|warp|software/i.test(`${adapterName} ${info.architecture}`) ||
+    /swiftshader|llvmpipe|warp|software/i.test(`${adapterName} ${info.architecture ?? ''}`) ||
     (info as { isFallbackAdapter?: boolean }).isFallbackAdapter === true;
   return { device, shaders, adapterName, emulated, gpu, adapter };
 }
