@@ -3,11 +3,20 @@ import { buildScene, parseScene, type SceneDescription } from '../../src/fluid/s
 import { bruteForceNeighbours } from '../../tests/unit/fluid/bruteForce';
 import { printTable } from './machine';
 
-/** A 0.5 × 0.8 × 0.5 m column in a 1 m box at spacing chosen for about `target` particles. */
+/** A 0.5 × 0.8 × 0.5 m column in a 1 m box at the largest spacing that gives at least `target` particles. */
 export function columnScene(target: number): SceneDescription {
-  const spacing = Math.cbrt((0.5 * 0.8 * 0.5) / target);
+  let spacing = Math.cbrt((0.5 * 0.8 * 0.5) / target);
+  let scene = column(spacing);
+  while (buildScene(scene).positions.length / 4 < target) {
+    spacing *= 0.99;
+    scene = column(spacing);
+  }
+  return scene;
+}
+
+function column(spacing: number): SceneDescription {
   return parseScene({
-    name: `column-${target}`,
+    name: `column-${spacing.toFixed(5)}`,
     domain: { min: [0, 0, 0], max: [1, 1, 1] },
     spacing,
     fluid: [{ min: [0, 0, 0], max: [0.5, 0.8, 0.5] }],
@@ -40,7 +49,8 @@ export function timeCpuSolver(scene: SceneDescription, steps: number): CpuTiming
   for (let s = 0; s < steps; s++) solver.step();
   const wallMs = performance.now() - t0;
   const cpu = process.cpuUsage(cpu0);
-  solver.updateForces();
+  const { neighbourSearchMs, restMs } = solver.timings;
+  solver.updateForces(); // for the neighbour count only, after the timed steps
   const counts = solver.neighbourCounts();
   let sum = 0;
   for (let i = 0; i < counts.length; i++) sum += counts[i];
@@ -49,8 +59,8 @@ export function timeCpuSolver(scene: SceneDescription, steps: number): CpuTiming
     particles: n,
     steps,
     msPerStep: wallMs / steps,
-    neighbourMsPerStep: solver.timings.neighbourSearchMs / steps,
-    restMsPerStep: solver.timings.restMs / steps,
+    neighbourMsPerStep: neighbourSearchMs / steps,
+    restMsPerStep: restMs / steps,
     nsPerParticleStep: (wallMs * 1e6) / (steps * n),
     cpuNsPerParticleStep: ((cpu.user + cpu.system) * 1e3) / (steps * n),
     meanNeighbours: sum / n,
