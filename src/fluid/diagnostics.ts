@@ -1,4 +1,4 @@
-import type { CpuSolver } from './cpuSolver';
+import type { GridGeometry } from './grid';
 import type { Vec3 } from './vec';
 
 /** What the reference solver exposes for measuring: the CPU solver, or a GPU solver's read-back. */
@@ -65,14 +65,19 @@ export function countNonFinite(s: FluidSnapshot): number {
   return bad;
 }
 
+/** A sorted particle state with its cell starts: the CPU solver itself, or a GPU solver's read-back. */
+export interface SortedFluidState extends FluidSnapshot {
+  /** Cell c holds slots [cellStarts[c], cellStarts[c + 1]) of the grid the state was sorted on. */
+  cellStarts: Uint32Array;
+}
+
 /**
  * Pressure at a point: the Shepard-normalised kernel average Σ V_j p_j W / Σ V_j W with
  * V_j = m/ρ_j, so a probe near a wall or the surface is not biased by missing neighbours.
- * NaN when no particle is within h (the probe is in air).
+ * NaN when no particle is within h (the probe is in air). Needs densities of the sorted state.
  */
-export function probePressure(solver: CpuSolver, point: Vec3): number {
-  const { positions: pos, densities, pressures, grid, cellStarts } = solver;
-  const { h2 } = solver.kernels;
+export function probePressure(state: SortedFluidState, grid: GridGeometry, h2: number, point: Vec3): number {
+  const { positions: pos, densities, pressures, cellStarts } = state;
   const rows = new Int32Array(18);
   const rowCount = grid.neighbourRows(
     grid.axisCell(point[0], 0),

@@ -63,7 +63,7 @@ export function runSceneOnCpu(scene: SceneDescription, options: RunOptions = {})
     series.densityErrorMax.push(errors.max);
     series.densityErrorMean.push(errors.mean);
     probes.forEach((p, k) => {
-      const value = probePressure(solver, p);
+      const value = probePressure(solver, solver.grid, solver.kernels.h2, p);
       series.pressure[k].push(Number.isFinite(value) ? value : null);
     });
     const counts = solver.neighbourCounts();

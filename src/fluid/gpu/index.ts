@@ -8,4 +8,3 @@ export { requestGpuContext, type GpuContext } from './context';
 export { browserShaderFiles } from './browserShaders';
 export type { SortMethod } from './cellSorts';
 export type { StepStats } from './readback';
-export { probePressureOf } from './probes';

@@ -1,11 +1,10 @@
 import { FluidUnstableError } from '../cpuSolver';
-import { countNonFinite, densityErrors, frontX, kineticEnergy } from '../diagnostics';
+import { countNonFinite, densityErrors, frontX, kineticEnergy, probePressure } from '../diagnostics';
 import type { RunOptions, SimulationResult } from '../run';
 import { buildScene, type SceneDescription } from '../scene';
 import type { SortMethod } from './cellSorts';
 import type { GpuContext } from './context';
 import { GpuSolver } from './gpuSolver';
-import { probePressureOf } from './probes';
 
 export interface GpuRunOptions extends RunOptions {
   /** Neighbour sort (default counting). */
@@ -51,7 +50,7 @@ export async function runSceneOnGpu(
     series.densityErrorMax.push(errors.max);
     series.densityErrorMean.push(errors.mean);
     probes.forEach((p, k) => {
-      const value = probePressureOf(state, solver.grid, solver.kernels.h2, p);
+      const value = probePressure(state, solver.grid, solver.kernels.h2, p);
       series.pressure[k].push(Number.isFinite(value) ? value : null);
     });
     const { counts } = await solver.readNeighbourCounts();

@@ -23,7 +23,7 @@ describe('hydrostatics (CPU reference)', () => {
       solver.updateForces();
       peakKinetic = Math.max(peakKinetic, kineticEnergy(solver, particleMass));
       if (solver.time > settle) {
-        probes.forEach((p, k) => (sums[k] += probePressure(solver, p)));
+        probes.forEach((p, k) => (sums[k] += probePressure(solver, solver.grid, solver.kernels.h2, p)));
         let top = -Infinity;
         for (let i = 0; i < solver.count; i++) top = Math.max(top, solver.positions[4 * i + 1]);
         topSum += top;

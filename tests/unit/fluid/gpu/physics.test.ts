@@ -2,7 +2,6 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../../src/fluid/cpuSolver';
 import { kineticEnergy, probePressure } from '../../../../src/fluid/diagnostics';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
-import { probePressureOf } from '../../../../src/fluid/gpu/probes';
 import { runSceneOnGpu } from '../../../../src/fluid/gpu/run';
 import { buildScene } from '../../../../src/fluid/scene';
 import type { Vec3 } from '../../../../src/fluid/vec';
@@ -51,7 +50,7 @@ describe('GPU solver physics', () => {
       finalKinetic = kineticEnergy(state, particleMass);
       peakKinetic = Math.max(peakKinetic, finalKinetic);
       if (solver.time > settle) {
-        probes.forEach((p, k) => (sums[k] += probePressureOf(state, solver.grid, solver.kernels.h2, p)));
+        probes.forEach((p, k) => (sums[k] += probePressure(state, solver.grid, solver.kernels.h2, p)));
         let top = -Infinity;
         for (let i = 0; i < state.count; i++) top = Math.max(top, state.positions[4 * i + 1]);
         topSum += top;
@@ -84,7 +83,7 @@ describe('GPU solver physics', () => {
       cpu.advance(0.02);
       cpu.updateForces();
       if (cpu.time > settle) {
-        probes.forEach((p, k) => (cpuSums[k] += probePressure(cpu, p)));
+        probes.forEach((p, k) => (cpuSums[k] += probePressure(cpu, cpu.grid, cpu.kernels.h2, p)));
         cpuSamples++;
       }
     }
