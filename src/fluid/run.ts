@@ -1,5 +1,15 @@
 import { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
-import { countNonFinite, densityErrors, frontX, kineticEnergy, probePressure } from './diagnostics';
+import {
+  countNonFinite,
+  densityErrors,
+  frontX,
+  kineticEnergy,
+  probePressure,
+  type SortedFluidState,
+} from './diagnostics';
+import type { GridGeometry } from './grid';
+import type { FluidParams } from './params';
+import type { Vec3 } from './vec';
 import { buildScene, type BuildOptions, type SceneDescription } from './scene';
 
 /** The result format of `npm run sim` (docs/scene-format.md). */
@@ -40,36 +50,64 @@ export interface RunOptions extends BuildOptions {
   onProgress?: (fraction: number) => void;
 }
 
+/** What a recorder needs of a solver: its parameters and the grid its state is sorted on. */
+interface RecordedSolver {
+  params: FluidParams;
+  grid: GridGeometry;
+  kernels: { h2: number };
+}
+
+/** Records the result series of one run, for either solver, from sorted states. */
+export class SeriesRecorder {
+  readonly series: SimulationResult['series'];
+  private readonly probes: Vec3[];
+  private neighbourSum = 0;
+  private neighbourSamples = 0;
+
+  constructor(
+    scene: SceneDescription,
+    private readonly solver: RecordedSolver,
+  ) {
+    this.probes = (scene.probes?.pressure ?? []) as Vec3[];
+    this.series = {
+      t: [],
+      frontX: [],
+      kineticEnergy: [],
+      densityErrorMax: [],
+      densityErrorMean: [],
+      pressure: this.probes.map(() => []),
+    };
+  }
+
+  /** One frame: `state` must hold densities and pressures of its positions. */
+  record(time: number, state: SortedFluidState, neighbourCounts: Uint32Array): void {
+    const { params, grid, kernels } = this.solver;
+    const errors = densityErrors(state, params.restDensity);
+    this.series.t.push(time);
+    this.series.frontX.push(frontX(state));
+    this.series.kineticEnergy.push(kineticEnergy(state, params.particleMass));
+    this.series.densityErrorMax.push(errors.max);
+    this.series.densityErrorMean.push(errors.mean);
+    this.probes.forEach((p, k) => {
+      const value = probePressure(state, grid, kernels.h2, p);
+      this.series.pressure[k].push(Number.isFinite(value) ? value : null);
+    });
+    for (let i = 0; i < neighbourCounts.length; i++) this.neighbourSum += neighbourCounts[i];
+    this.neighbourSamples += neighbourCounts.length;
+  }
+
+  /** Mean fluid neighbours within h (itself included) over the recorded frames. */
+  get meanNeighbours(): number {
+    return this.neighbourSamples > 0 ? this.neighbourSum / this.neighbourSamples : 0;
+  }
+}
+
 /** Runs a scene on the CPU reference solver and records the series the result format names. */
 export function runSceneOnCpu(scene: SceneDescription, options: RunOptions = {}): SimulationResult {
   const setup = options.setup ?? buildScene(scene, options);
   const solver = new CpuSolver(setup);
-  const probes = scene.probes?.pressure ?? [];
-  const series: SimulationResult['series'] = {
-    t: [],
-    frontX: [],
-    kineticEnergy: [],
-    densityErrorMax: [],
-    densityErrorMean: [],
-    pressure: probes.map(() => []),
-  };
-  let neighbourSum = 0;
-  let neighbourSamples = 0;
-  const record = (): void => {
-    const errors = densityErrors(solver, solver.params.restDensity);
-    series.t.push(solver.time);
-    series.frontX.push(frontX(solver));
-    series.kineticEnergy.push(kineticEnergy(solver, solver.params.particleMass));
-    series.densityErrorMax.push(errors.max);
-    series.densityErrorMean.push(errors.mean);
-    probes.forEach((p, k) => {
-      const value = probePressure(solver, solver.grid, solver.kernels.h2, p);
-      series.pressure[k].push(Number.isFinite(value) ? value : null);
-    });
-    const counts = solver.neighbourCounts();
-    for (let i = 0; i < counts.length; i++) neighbourSum += counts[i];
-    neighbourSamples += counts.length;
-  };
+  const recorder = new SeriesRecorder(scene, solver);
+  const record = (): void => recorder.record(solver.time, solver, solver.neighbourCounts());
 
   const frames = Math.round(scene.duration / scene.recordEvery);
   const started = performance.now();
@@ -103,9 +141,9 @@ export function runSceneOnCpu(scene: SceneDescription, options: RunOptions = {})
         ? ((solver.timings.neighbourSearchMs + solver.timings.restMs) * 1e6) / (steps * solver.count)
         : 0,
     timings: { ...solver.timings },
-    meanNeighbours: neighbourSamples > 0 ? neighbourSum / neighbourSamples : 0,
+    meanNeighbours: recorder.meanNeighbours,
     params: solver.params,
-    series,
+    series: recorder.series,
     nonFinite: solver.nonFinite + countNonFinite(solver),
     escaped: solver.escaped,
     error,

@@ -1,6 +1,6 @@
 import { FluidUnstableError } from '../cpuSolver';
-import { countNonFinite, densityErrors, frontX, kineticEnergy, probePressure } from '../diagnostics';
-import type { RunOptions, SimulationResult } from '../run';
+import { countNonFinite } from '../diagnostics';
+import { SeriesRecorder, type RunOptions, type SimulationResult } from '../run';
 import { buildScene, type SceneDescription } from '../scene';
 import type { SortMethod } from './cellSorts';
 import type { GpuContext } from './context';
@@ -29,33 +29,12 @@ export async function runSceneOnGpu(
   const ownContext = !options.context;
   const ctx = options.context ?? (await (await import('./node')).createNodeGpu());
   const solver = await GpuSolver.create(ctx, setup, { sort: options.sort });
-  const probes = scene.probes?.pressure ?? [];
-  const series: SimulationResult['series'] = {
-    t: [],
-    frontX: [],
-    kineticEnergy: [],
-    densityErrorMax: [],
-    densityErrorMean: [],
-    pressure: probes.map(() => []),
-  };
-  let neighbourSum = 0;
-  let neighbourSamples = 0;
+  const recorder = new SeriesRecorder(scene, solver);
   let nonFiniteInState = 0;
   const record = async (): Promise<void> => {
     const state = await solver.readState();
-    const errors = densityErrors(state, solver.params.restDensity);
-    series.t.push(solver.time);
-    series.frontX.push(frontX(state));
-    series.kineticEnergy.push(kineticEnergy(state, solver.params.particleMass));
-    series.densityErrorMax.push(errors.max);
-    series.densityErrorMean.push(errors.mean);
-    probes.forEach((p, k) => {
-      const value = probePressure(state, solver.grid, solver.kernels.h2, p);
-      series.pressure[k].push(Number.isFinite(value) ? value : null);
-    });
     const { counts } = await solver.readNeighbourCounts();
-    for (let i = 0; i < counts.length; i++) neighbourSum += counts[i];
-    neighbourSamples += counts.length;
+    recorder.record(solver.time, state, counts);
     nonFiniteInState = countNonFinite(state);
   };
 
@@ -94,9 +73,9 @@ export async function runSceneOnGpu(
     wallSeconds,
     nsPerParticleStep: steps > 0 ? (solveMs * 1e6) / (steps * solver.count) : 0,
     timings: { neighbourSearchMs: 0, restMs: solveMs },
-    meanNeighbours: neighbourSamples > 0 ? neighbourSum / neighbourSamples : 0,
+    meanNeighbours: recorder.meanNeighbours,
     params: solver.params,
-    series,
+    series: recorder.series,
     nonFinite: finalState.stats.nonFinite + countNonFinite(finalState),
     escaped: finalState.stats.escaped,
     error,
