@@ -35,8 +35,10 @@ export async function requestGpuContext(gpu: GPU | undefined, shaders: ShaderFil
   // adapter.info is missing in browsers that predate it (they had requestAdapterInfo()).
   const info: Partial<GPUAdapterInfo> = adapter.info ?? {};
   const adapterName =
-    [info.description, info.device, info.vendor && `(${info.vendor})`].filter(Boolean).join(' ') ||
-    'unknown adapter';
+    // Browsers often leave description empty and name the emulator only as the architecture.
+    [info.description, info.device, info.architecture, info.vendor && `(${info.vendor})`]
+      .filter(Boolean)
+      .join(' ') || 'unknown adapter';
   const emulated =
     /swiftshader|llvmpipe|warp|software/i.test(`${adapterName} ${info.architecture ?? ''}`) ||
     (info as { isFallbackAdapter?: boolean }).isFallbackAdapter === true;
