@@ -11,7 +11,7 @@ import { createKernels, type ComputeKernel } from './kernels';
 import { SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
 import { BufferReader, StatsRing, type StepStats } from './readback';
-import type { PassName } from './shaderSources';
+import { PASS_NAMES } from './shaderSources';
 import {
   createSolverBuffers,
   destroySolverBuffers,
@@ -37,21 +37,8 @@ export interface GpuFluidState extends FluidSnapshot {
 
 const WORKGROUP_SIZE = 64;
 
-const PASSES = [
-  'cellCount',
-  'scanBlocks',
-  'scanAddBlockSums',
-  'scatter',
-  'bitonicKeys',
-  'bitonicStep',
-  'findCellRanges',
-  'reorder',
-  'density',
-  'forces',
-  'stepStats',
-  'integrate',
-  'neighbourCount',
-] as const satisfies readonly PassName[];
+/** The solver uses every pass there is. */
+const PASSES = PASS_NAMES;
 
 /**
  * The CPU reference's SPH (CpuSolver) in WGSL, resident on the GPU. Passes of one step:
