@@ -1,6 +1,6 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { Scene } from '@babylonjs/core/scene';
-import { Vector3 } from '@babylonjs/core/Maths/math.vector';
+import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { GameSimulation, type GameSnapshot } from '../game/simulation';
 import type { GameEvent } from '../game/rules';
 import type { LevelData } from '../game/levels';
@@ -28,6 +28,9 @@ export class LevelSession {
   private latest: GameSnapshot;
   private raised = false;
   private readonly savedBall = new Vector3();
+  private readonly previousSpin = Quaternion.Identity();
+  private readonly currentSpin = Quaternion.Identity();
+  private readonly savedSpin = Quaternion.Identity();
   private readonly events: GameEvent[] = [];
   private readonly ballLook: BallLook;
 
@@ -40,6 +43,8 @@ export class LevelSession {
     this.latest = simulation.snapshot();
     this.currentBall = toVector(this.latest.ball.position);
     this.previousBall.copyFrom(this.currentBall);
+    this.readSpin(this.currentSpin);
+    this.previousSpin.copyFrom(this.currentSpin);
     this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material);
     camera.snapTo(this.currentBall, this.latest.viewHeading);
   }
@@ -71,15 +76,25 @@ export class LevelSession {
     this.latest = this.simulation.snapshot();
     this.previousBall.copyFrom(this.currentBall);
     this.currentBall = toVector(this.latest.ball.position);
+    this.previousSpin.copyFrom(this.currentSpin);
+    this.readSpin(this.currentSpin);
     for (const event of this.simulation.drainEvents()) {
       this.events.push(event);
       // A respawn moves the ball across the level: cut, do not ease.
       if (event.type === 'respawn') {
         this.previousBall.copyFrom(this.currentBall);
+        this.previousSpin.copyFrom(this.currentSpin);
         this.camera.snapTo(this.currentBall, this.latest.viewHeading);
       }
       if (event.type === 'materialChanged') this.ballLook.setMaterial(event.to, true);
     }
+  }
+
+  /** The ball's orientation after the last tick (identity before physics has set one). */
+  private readSpin(target: Quaternion): void {
+    const q = this.simulation.ballMesh.rotationQuaternion;
+    if (q) target.copyFrom(q);
+    else target.copyFrom(Quaternion.Identity());
   }
 
   /** Puts the camera on the ball at once (respawns, test screenshots). */
@@ -103,16 +118,22 @@ export class LevelSession {
   render(dtSeconds: number, alpha: number): void {
     const ball = Vector3.Lerp(this.previousBall, this.currentBall, Math.min(1, Math.max(0, alpha)));
     if (dtSeconds > 0) this.camera.update(ball, this.latest.viewHeading, this.raised, dtSeconds);
-    // Draw the ball where it is between ticks, then put the mesh back exactly:
-    // the simulation reads the mesh position, so the next tick must see the true one.
+    // Draw the ball where (and as turned as) it is between ticks, then put the mesh back exactly:
+    // the simulation reads the mesh transform, so the next tick must see the true one.
     const mesh = this.simulation.ballMesh;
+    const spin = mesh.rotationQuaternion;
     this.savedBall.copyFrom(mesh.position);
     mesh.position.copyFrom(ball);
+    if (spin) {
+      this.savedSpin.copyFrom(spin);
+      Quaternion.SlerpToRef(this.previousSpin, this.currentSpin, Math.min(1, Math.max(0, alpha)), spin);
+    }
     this.ballLook.update(this.latest.ball.opacity);
     try {
       this.scene.render();
     } finally {
       mesh.position.copyFrom(this.savedBall);
+      if (spin) spin.copyFrom(this.savedSpin);
     }
   }
 
