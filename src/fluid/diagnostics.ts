@@ -101,18 +101,3 @@ export function probePressure(state: SortedFluidState, grid: GridGeometry, h2: n
   }
   return weights > 0 ? weighted / weights : NaN;
 }
-
-/** Fluid particles outside the box (should be none). */
-export function countOutside(s: FluidSnapshot, min: Vec3, max: Vec3): number {
-  let out = 0;
-  for (let i = 0; i < s.count; i++) {
-    for (let a = 0; a < 3; a++) {
-      const x = s.positions[4 * i + a];
-      if (x < min[a] || x > max[a]) {
-        out++;
-        break;
-      }
-    }
-  }
-  return out;
-}
