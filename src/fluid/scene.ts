@@ -3,6 +3,7 @@ import { createBoundaryParticles, sampleBoxSurface, wallRestOffset } from './bou
 import type { FluidSetup } from './cpuSolver';
 import { defaultSmoothingRadius, resolveParams, type FluidParams } from './params';
 import type { Box, Vec3 } from './vec';
+import { xorshift32 } from './random';
 
 /**
  * The scene format of `npm run sim` (documented in docs/scene-format.md).
@@ -186,19 +187,6 @@ function inside(p: Vec3, b: Box): boolean {
   );
 }
 
-/** xorshift32: a small deterministic generator, so jittered scenes are reproducible bit for bit. */
-function rng(seed: number): () => number {
-  let s = seed >>> 0 || 1;
-  return () => {
-    s ^= s << 13;
-    s >>>= 0;
-    s ^= s >>> 17;
-    s ^= s << 5;
-    s >>>= 0;
-    return s / 4294967296;
-  };
-}
-
 /**
  * Turns a scene into solver input: the fluid lattice (one lattice anchored at the wall rest
  * offset from domain.min, so overlapping boxes do not double particles and walls start at rest), boundary particles on the domain walls and
@@ -238,7 +226,7 @@ export function buildScene(
   const counts = [0, 1, 2].map(
     (a) => Math.floor((domain.max[a] - domain.min[a] - 2 * offset) / d + 1e-9) + 1,
   );
-  const random = rng(0x9e3779b9);
+  const random = xorshift32(0x9e3779b9);
   const jitter = (scene.jitter ?? 0) * d;
   const points: number[] = [];
   const lattice: number[] = [];

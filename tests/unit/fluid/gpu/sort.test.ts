@@ -6,23 +6,11 @@ import { GridGeometry } from '../../../../src/fluid/grid';
 import { resolveParams } from '../../../../src/fluid/params';
 import type { Box } from '../../../../src/fluid/vec';
 import { compareForces, testGpu } from './gpuContext';
-
-/** xorshift32, so the clouds are the same every run. */
-function rng(seed: number): () => number {
-  let s = seed;
-  return () => {
-    s ^= s << 13;
-    s >>>= 0;
-    s ^= s >>> 17;
-    s ^= s << 5;
-    s >>>= 0;
-    return s / 4294967296;
-  };
-}
+import { xorshift32 } from '../../../../src/fluid/random';
 
 /** Random points, plus points on cell faces, on the domain's corners and 300 in one cell. */
 function cloud(domain: Box, h: number, n: number): Float32Array {
-  const r = rng(12345);
+  const r = xorshift32(12345);
   const points: number[] = [];
   const ext = [0, 1, 2].map((a) => domain.max[a] - domain.min[a]);
   for (let i = 0; i < n; i++) points.push(...[0, 1, 2].map((a) => domain.min[a] + r() * ext[a]), 0);
