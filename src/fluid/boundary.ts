@@ -1,26 +1,6 @@
 import { CellSort, GridGeometry } from './grid';
 import { SphKernels } from './kernels';
-import type { Box, Vec3 } from './vec';
-
-/**
- * Points on the surface of a box, about `spacing` apart, edges and corners once each.
- * Each axis is divided evenly so the samples land exactly on the edges.
- */
-export function sampleBoxSurface(box: Box, spacing: number): Vec3[] {
-  const n = [0, 1, 2].map((a) => Math.max(1, Math.round((box.max[a] - box.min[a]) / spacing)));
-  const step = [0, 1, 2].map((a) => (box.max[a] - box.min[a]) / n[a]);
-  const points: Vec3[] = [];
-  for (let k = 0; k <= n[2]; k++) {
-    for (let j = 0; j <= n[1]; j++) {
-      const onYZFace = k === 0 || k === n[2] || j === 0 || j === n[1];
-      for (let i = 0; i <= n[0]; i++) {
-        if (!onYZFace && i !== 0 && i !== n[0]) continue;
-        points.push([box.min[0] + i * step[0], box.min[1] + j * step[1], box.min[2] + k * step[2]]);
-      }
-    }
-  }
-  return points;
-}
+import type { Vec3 } from './vec';
 
 /**
  * Boundary particles in the manner of Akinci et al. 2012: one layer of samples on every
@@ -76,21 +56,37 @@ export function createBoundaryParticles(
 }
 
 /**
+ * Boundary samples per fluid spacing along a surface. A sheet sampled at d corrugates the wall on
+ * the kernel's scale: fluid layers lock into its rows, and the side walls of a narrow tank then
+ * carry a fifth of the column's weight (measured: −20% pressure 4 columns across). At d/2 the
+ * corrugation is far smaller, for 4× the samples per area.
+ */
+export const BOUNDARY_SAMPLES_PER_SPACING = 2;
+
+/**
  * Distance from a flat, Akinci-sampled wall at which a lattice layer of fluid has exactly the
  * density of the lattice's interior. A single boundary layer with Ψ = ρ0/ΣW stands for the whole
  * half-space behind the wall, so fluid at the usual d/2 from it reads ~1.5·ρ0 and explodes on the
  * first step; started at this offset (≈ 1.1·d for h = 1.9·d) the tank begins at rest.
  */
-export function wallRestOffset(smoothingRadius: number, spacing: number): number {
+export function wallRestOffset(
+  smoothingRadius: number,
+  spacing: number,
+  sampleSpacing = spacing / BOUNDARY_SAMPLES_PER_SPACING,
+): number {
   const kernels = new SphKernels(smoothingRadius);
   const reach = Math.ceil(smoothingRadius / spacing);
+  const sampleReach = Math.ceil(smoothingRadius / sampleSpacing);
   let sheet = 0;
   let interior = 0;
   let halfSpace = 0;
+  for (let i = -sampleReach; i <= sampleReach; i++) {
+    for (let j = -sampleReach; j <= sampleReach; j++)
+      sheet += kernels.poly6((i * i + j * j) * sampleSpacing ** 2);
+  }
   for (let i = -reach; i <= reach; i++) {
     for (let j = -reach; j <= reach; j++) {
       const r2 = (i * i + j * j) * spacing * spacing;
-      sheet += kernels.poly6(r2);
       for (let k = -reach; k <= reach; k++) {
         const w = kernels.poly6(r2 + k * k * spacing * spacing);
         interior += w;
@@ -101,14 +97,15 @@ export function wallRestOffset(smoothingRadius: number, spacing: number): number
   const volume = 1 / sheet;
   const wallDensity = (delta: number): number => {
     let sum = 0;
-    for (let i = -reach; i <= reach; i++) {
-      for (let j = -reach; j <= reach; j++)
-        sum += kernels.poly6((i * i + j * j) * spacing * spacing + delta * delta);
+    for (let i = -sampleReach; i <= sampleReach; i++) {
+      for (let j = -sampleReach; j <= sampleReach; j++)
+        sum += kernels.poly6((i * i + j * j) * sampleSpacing ** 2 + delta * delta);
     }
-    return (volume * sum) / spacing ** 3;
+    return volume * sum;
   };
-  // Wall density falls with distance; find where fluid + wall = interior, by bisection.
-  const missing = interior - halfSpace;
+  // Wall density falls with distance; find where fluid + wall = ρ0, by bisection. The fluid's mass
+  // is calibrated to the lattice (m = ρ0/interior), so its half space gives ρ0·halfSpace/interior.
+  const missing = (interior - halfSpace) / interior;
   let lo = 0;
   let hi = smoothingRadius;
   if (wallDensity(hi) >= missing) return hi;
@@ -118,4 +115,61 @@ export function wallRestOffset(smoothingRadius: number, spacing: number): number
     else hi = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+/**
+ * How far a single Akinci sheet sits behind the surface it stands for: fluid next to a sheet
+ * rests at δ = wallRestOffset from it, and the first fluid layer of a lattice that fills a box
+ * exactly lies d/2 inside the box. Sheets moved out by δ − d/2 make the fluid's effective surface
+ * meet the nominal wall, so a box holds N·d³ of its volume (Adami 2012's layered walls place the
+ * first fluid layer at d/2 for the same reason).
+ */
+export function boundarySheetInset(smoothingRadius: number, spacing: number): number {
+  return Math.max(0, wallRestOffset(smoothingRadius, spacing) - spacing / 2);
+}
+
+/**
+ * β on the Akinci boundary pressure −β Ψ_b (p_i/ρ_i²) ∇W, so that a wall holds the first fluid layer
+ * where its density is right (δ = wallRestOffset), not closer. For uniform pressure p the missing
+ * fluid behind a wall would push the layer with 2·m·p/ρ²·Σ_missing ∇W (both pair terms, p_i and
+ * p_j); the sheet pushes with Ψ·p/ρ²·Σ_sheet ∇W. Without β the layer settled 0.36·d from the wall
+ * instead of 0.5·d; with it at 0.53·d, but a 6-column tank then read 10% high and rang, so it is not
+ * the default (params.ts): an option for scenes that need the layer exactly at d/2.
+ */
+export function boundaryPressureCorrection(
+  smoothingRadius: number,
+  spacing: number,
+  sampleSpacing = spacing / BOUNDARY_SAMPLES_PER_SPACING,
+): number {
+  const h = smoothingRadius;
+  const kernels = new SphKernels(h);
+  const delta = wallRestOffset(h, spacing, sampleSpacing);
+  const normalGradient = (u2: number, z: number): number => {
+    const r = Math.sqrt(u2 + z * z);
+    return r > 0 && r < h ? ((h - r) ** 2 * z) / r : 0;
+  };
+  const sampleReach = Math.ceil(h / sampleSpacing);
+  let sheetDensity = 0;
+  let sheetGradient = 0;
+  for (let i = -sampleReach; i <= sampleReach; i++) {
+    for (let j = -sampleReach; j <= sampleReach; j++) {
+      const u2 = (i * i + j * j) * sampleSpacing ** 2;
+      sheetDensity += kernels.poly6(u2);
+      sheetGradient += normalGradient(u2, delta);
+    }
+  }
+  const reach = Math.ceil(h / spacing);
+  let lattice = 0;
+  let missingGradient = 0;
+  for (let i = -reach; i <= reach; i++) {
+    for (let j = -reach; j <= reach; j++) {
+      const u2 = (i * i + j * j) * spacing ** 2;
+      for (let k = -reach; k <= reach; k++) {
+        lattice += kernels.poly6(u2 + k * k * spacing ** 2);
+        if (k >= 1) missingGradient += normalGradient(u2, k * spacing);
+      }
+    }
+  }
+  // Ψ = ρ0/ΣW_sheet, m = ρ0/ΣW_lattice: ρ0 cancels.
+  return (2 * missingGradient * sheetDensity) / (lattice * sheetGradient);
 }

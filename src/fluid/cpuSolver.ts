@@ -1,7 +1,11 @@
+import { RigidBody, type BodyForce, type RigidBodySetup, type RigidBodyState } from './bodies';
+import { boundarySheetInset } from './boundary';
+import { Emitter, pickRecycled, type EmitterSetup } from './emitters';
+import { openFaceMask, respawnPoint, type OpenDomain } from './recycle';
 import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
 import type { FluidParams } from './params';
-import type { Box } from './vec';
+import type { Box, Vec3 } from './vec';
 
 /** Everything a solver needs to start: the same input for the CPU and the GPU solver. */
 export interface FluidSetup {
@@ -13,6 +17,18 @@ export interface FluidSetup {
   velocities?: Float32Array;
   /** vec4 per boundary particle (x, y, z, Ψ), e.g. from createBoundaryParticles. */
   boundary: Float32Array;
+  /** Lattice spacing d (m): body sampling; default h / 1.9. */
+  spacing?: number;
+  /** Rigid bodies coupled both ways with the fluid (Akinci et al. 2012). */
+  bodies?: RigidBodySetup[];
+  /** Integrate free bodies here (headless; default true). The game drives them through setBodyState. */
+  integrateBodies?: boolean;
+  /** The nominal walls bodies collide with (default: domain). */
+  walls?: Box;
+  /** Nozzles that inject recycled particles (the game's geysers). */
+  emitters?: EmitterSetup[];
+  /** Open faces (no wall) and where particles leaving through them re-enter. */
+  open?: OpenDomain;
 }
 
 /** Thrown when a value goes non-finite: the state is kept as it was before the bad step. */
@@ -74,6 +90,10 @@ export class CpuSolver {
   lastTimeStep = 0;
   /** Particle-steps the safety net had to catch outside the domain: the boundary failed there. */
   escaped = 0;
+  /** Particles that left through an open face and re-entered at the respawn box. */
+  recycled = 0;
+  readonly open: OpenDomain | null;
+  private readonly openMask: number;
   nonFinite = 0;
   /** Accumulated wall time (ms) of the neighbour search (sort + reorder) and of everything else. */
   readonly timings = { neighbourSearchMs: 0, restMs: 0 };
@@ -92,6 +112,20 @@ export class CpuSolver {
   private fluidNeighbourStarts: Uint32Array;
   private boundaryNeighbours: Uint32Array = new Uint32Array(1024);
   private boundaryNeighbourStarts: Uint32Array;
+  /** Rigid bodies, each a boundary model owning its samples and the fluid's force on it. */
+  readonly bodies: RigidBody[];
+  readonly integrateBodies: boolean;
+  readonly emitters: Emitter[];
+  private readonly walls: Box;
+  private readonly spacing: number;
+  /** Body samples in world space sorted by cell: vec4 (x, y, z, Ψ) and (vx, vy, vz, body index). */
+  private bodySamples: Float32Array;
+  private bodySampleVelocities: Float32Array;
+  private sortedBodySamples: Float32Array;
+  private sortedBodySampleVelocities: Float32Array;
+  private readonly bodySort: CellSort;
+  private bodyNeighbours: Uint32Array = new Uint32Array(256);
+  private bodyNeighbourStarts: Uint32Array;
   private maxAcceleration = 0;
   private maxSpeed = 0;
   /** True once densities/accelerations correspond to the current positions. */
@@ -116,6 +150,25 @@ export class CpuSolver {
     this.fluidSort = new CellSort(this.grid, n);
     this.fluidNeighbourStarts = new Uint32Array(n + 1);
     this.boundaryNeighbourStarts = new Uint32Array(n + 1);
+
+    const spacing = setup.spacing ?? setup.params.smoothingRadius / 1.9;
+    const inset = boundarySheetInset(setup.params.smoothingRadius, spacing);
+    this.bodies = (setup.bodies ?? []).map(
+      (b) => new RigidBody(b, spacing, inset, setup.params.smoothingRadius, setup.params.restDensity),
+    );
+    this.integrateBodies = setup.integrateBodies ?? true;
+    this.spacing = spacing;
+    this.open = setup.open ?? null;
+    this.openMask = this.open ? openFaceMask(this.open.faces) : 0;
+    this.emitters = (setup.emitters ?? []).map((e) => new Emitter(e, spacing));
+    this.walls = setup.walls ?? setup.domain;
+    const samples = this.bodies.reduce((sum, b) => sum + b.sampleCount, 0);
+    this.bodySamples = new Float32Array(4 * samples);
+    this.bodySampleVelocities = new Float32Array(4 * samples);
+    this.sortedBodySamples = new Float32Array(4 * samples);
+    this.sortedBodySampleVelocities = new Float32Array(4 * samples);
+    this.bodySort = new CellSort(this.grid, samples);
+    this.bodyNeighbourStarts = new Uint32Array(n + 1);
 
     this.boundaryCount = setup.boundary.length / 4;
     const boundarySort = new CellSort(this.grid, this.boundaryCount);
@@ -147,7 +200,32 @@ export class CpuSolver {
     [this.positions, this.scratchVec4a] = [this.scratchVec4a, this.positions];
     [this.velocities, this.scratchVec4b] = [this.scratchVec4b, this.velocities];
     [this.ids, this.scratchIds] = [this.scratchIds, this.ids];
+    if (this.bodies.length > 0) this.placeBodySamples();
     this.timings.neighbourSearchMs += performance.now() - t0;
+  }
+
+  /** Moves every body's samples to its current pose and sorts them by cell (they move every step). */
+  private placeBodySamples(): void {
+    let offset = 0;
+    this.bodies.forEach((body, k) => {
+      body.writeWorldSamples(this.bodySamples, this.bodySampleVelocities, offset);
+      for (let s = 0; s < body.sampleCount; s++) this.bodySampleVelocities[4 * (offset + s) + 3] = k;
+      offset += body.sampleCount;
+    });
+    this.bodySort.sort(this.bodySamples, offset);
+    gather(this.bodySamples, this.sortedBodySamples, this.bodySort.order, offset, 4);
+    gather(this.bodySampleVelocities, this.sortedBodySampleVelocities, this.bodySort.order, offset, 4);
+  }
+
+  /** The game's tick: the body's pose and velocity from its own physics (Havok). */
+  setBodyState(k: number, state: RigidBodyState): void {
+    this.bodies[k].setState(state);
+    this.forcesCurrent = false;
+  }
+
+  /** The fluid's force and torque on each body over the last step. */
+  bodyForces(): BodyForce[] {
+    return this.bodies.map((b) => ({ force: [...b.force], torque: [...b.torque] }));
   }
 
   /** ρ and p of every particle, and the neighbour lists; needs sortParticles() first. */
@@ -158,10 +236,16 @@ export class CpuSolver {
     const { particleMass: m, restDensity: rho0, stiffness: k, clampNegativePressure } = this.params;
     const fluidStarts = this.fluidNeighbourStarts;
     const boundaryStarts = this.boundaryNeighbourStarts;
+    const bodyStarts = this.bodyNeighbourStarts;
+    const bodySamples = this.sortedBodySamples;
+    const bodyCells = this.bodySort.cellStarts;
+    const hasBodies = this.bodies.length > 0;
     let fluidList = this.fluidNeighbours;
     let boundaryList = this.boundaryNeighbours;
+    let bodyList = this.bodyNeighbours;
     let fluidCursor = 0;
     let boundaryCursor = 0;
+    let bodyCursor = 0;
     for (let i = 0; i < this.count; i++) {
       const xi = pos[4 * i];
       const yi = pos[4 * i + 1];
@@ -174,6 +258,7 @@ export class CpuSolver {
       );
       fluidStarts[i] = fluidCursor;
       boundaryStarts[i] = boundaryCursor;
+      bodyStarts[i] = bodyCursor;
       let fluidSum = 0;
       let boundarySum = 0;
       for (let r = 0; r < rowCount; r++) {
@@ -203,6 +288,18 @@ export class CpuSolver {
             boundaryList[boundaryCursor++] = b;
           }
         }
+        if (!hasBodies) continue;
+        for (let b = bodyCells[first], end = bodyCells[last]; b < end; b++) {
+          const dx = xi - bodySamples[4 * b];
+          const dy = yi - bodySamples[4 * b + 1];
+          const dz = zi - bodySamples[4 * b + 2];
+          const q = h2 - (dx * dx + dy * dy + dz * dz);
+          if (q > 0) {
+            boundarySum += bodySamples[4 * b + 3] * q * q * q;
+            if (bodyCursor === bodyList.length) bodyList = grow(bodyList);
+            bodyList[bodyCursor++] = b;
+          }
+        }
       }
       const rho = poly6Coefficient * (m * fluidSum + boundarySum);
       densities[i] = rho;
@@ -211,8 +308,10 @@ export class CpuSolver {
     }
     fluidStarts[this.count] = fluidCursor;
     boundaryStarts[this.count] = boundaryCursor;
+    bodyStarts[this.count] = bodyCursor;
     this.fluidNeighbours = fluidList;
     this.boundaryNeighbours = boundaryList;
+    this.bodyNeighbours = bodyList;
   }
 
   /** Accelerations from pressure, viscosity, boundaries and gravity; needs computeDensities() first. */
@@ -223,17 +322,27 @@ export class CpuSolver {
     const boundaryStarts = this.boundaryNeighbourStarts;
     const fluidList = this.fluidNeighbours;
     const boundaryList = this.boundaryNeighbours;
-    const { h, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
+    const { h, h2, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
     const {
       particleMass: m,
       restDensity: rho0,
       viscosity: mu,
+      artificialViscosity: alpha,
       gravity,
       pressureGradientCorrection,
+      boundaryPressureCorrection,
     } = this.params;
     const pressureC = spikyC * pressureGradientCorrection;
+    const noSlip = this.params.wallSlip === 'no-slip';
+    const epsilonH2 = 0.01 * h2;
+    // Monaghan: a_i += −Σ m Π_ij ∇W, Π_ij = −α c h (v_ij·r_ij) / ((r² + 0.01h²) ρ̄_ij), ρ̄ = (ρ_i + ρ_j)/2.
+    const artificialFactor = 2 * m * alpha * this.speedOfSound * h * spikyC;
     let maxA2 = 0;
     let maxV2 = 0;
+    for (const body of this.bodies) {
+      body.force.fill(0);
+      body.torque.fill(0);
+    }
     for (let i = 0; i < this.count; i++) {
       const xi = pos[4 * i];
       const yi = pos[4 * i + 1];
@@ -251,10 +360,13 @@ export class CpuSolver {
       let vx = 0;
       let vy = 0;
       let vz = 0;
+      let ax = 0;
+      let ay = 0;
+      let az = 0;
       let bx = 0;
       let by = 0;
       let bz = 0;
-      let boundaryViscosityWeight = 0;
+      let wallViscosityWeight = 0;
       for (let s = fluidStarts[i], end = fluidStarts[i + 1]; s < end; s++) {
         const j = fluidList[s];
         const dx = xi - pos[4 * j];
@@ -264,16 +376,29 @@ export class CpuSolver {
         if (r2 === 0) continue; // coincident: the spiky gradient is taken as 0
         const dist = Math.sqrt(r2);
         const q = h - dist;
-        const invRhoj = 1 / rho[j];
+        const rhoj = rho[j];
+        const invRhoj = 1 / rhoj;
+        const gradient = (q * q) / dist; // |∇W| / |spikyC| per unit r⃗
         // (p_i/ρ_i² + p_j/ρ_j²) · ∇W_spiky, ∇W = spikyC (h−r)² r⃗/r.
-        const pressureScale = ((piOverRho2 + p[j] * invRhoj * invRhoj) * q * q) / dist;
+        const pressureScale = (piOverRho2 + p[j] * invRhoj * invRhoj) * gradient;
         px += pressureScale * dx;
         py += pressureScale * dy;
         pz += pressureScale * dz;
+        const dvx = vel[4 * j] - vxi;
+        const dvy = vel[4 * j + 1] - vyi;
+        const dvz = vel[4 * j + 2] - vzi;
         const viscScale = q * invRhoj;
-        vx += viscScale * (vel[4 * j] - vxi);
-        vy += viscScale * (vel[4 * j + 1] - vyi);
-        vz += viscScale * (vel[4 * j + 2] - vzi);
+        vx += viscScale * dvx;
+        vy += viscScale * dvy;
+        vz += viscScale * dvz;
+        // v_ij·r_ij with v_ij = v_i − v_j: negative while the pair approaches.
+        const approach = -(dvx * dx + dvy * dy + dvz * dz);
+        if (approach < 0) {
+          const artificialScale = (approach * gradient) / ((r2 + epsilonH2) * (rhoi + rhoj));
+          ax += artificialScale * dx;
+          ay += artificialScale * dy;
+          az += artificialScale * dz;
+        }
       }
       for (let s = boundaryStarts[i], end = boundaryStarts[i + 1]; s < end; s++) {
         const b = boundaryList[s];
@@ -289,33 +414,127 @@ export class CpuSolver {
         bx += scale * dx;
         by += scale * dy;
         bz += scale * dz;
-        boundaryViscosityWeight += psi * q;
+        wallViscosityWeight += psi * q;
       }
       const invRhoi = 1 / rhoi;
-      // a = −m·C·Σ(...) + (μ/ρ_i)·m·viscC·Σ(...) − (p_i/ρ_i²)·C·ΣΨ(...) + g,
+      // a = −m·C·Σ(...) + (μ/ρ_i)·m·viscC·Σ(...) + artificial − (p_i/ρ_i²)·C·ΣΨ(...) + g,
       // C = spikyC · pressureGradientCorrection.
       const pressureFactor = -m * pressureC;
       const viscosityFactor = mu * invRhoi * m * viscC;
-      const boundaryFactor = -piOverRho2 * pressureC;
-      // Boundary friction: the viscosity term with static boundary particles (v_b = 0, ρ_b = ρ0).
-      // It damps particles rattling against walls, which fluid-fluid viscosity alone cannot.
-      const boundaryDrag = ((mu * invRhoi) / rho0) * viscC * boundaryViscosityWeight;
-      const ax =
-        pressureFactor * px + viscosityFactor * vx + boundaryFactor * bx - boundaryDrag * vxi + gravity[0];
-      const ay =
-        pressureFactor * py + viscosityFactor * vy + boundaryFactor * by - boundaryDrag * vyi + gravity[1];
-      const az =
-        pressureFactor * pz + viscosityFactor * vz + boundaryFactor * bz - boundaryDrag * vzi + gravity[2];
-      acc[4 * i] = ax;
-      acc[4 * i + 1] = ay;
-      acc[4 * i + 2] = az;
-      const a2 = ax * ax + ay * ay + az * az;
+      const boundaryFactor = -piOverRho2 * pressureC * boundaryPressureCorrection;
+      // No-slip walls: the physical viscosity against wall samples at rest (v_b = 0, ρ_b = ρ0).
+      const wallDrag = noSlip ? ((mu * invRhoi) / rho0) * viscC * wallViscosityWeight : 0;
+      const axi =
+        pressureFactor * px +
+        viscosityFactor * vx +
+        artificialFactor * ax +
+        boundaryFactor * bx -
+        wallDrag * vxi +
+        gravity[0];
+      const ayi =
+        pressureFactor * py +
+        viscosityFactor * vy +
+        artificialFactor * ay +
+        boundaryFactor * by -
+        wallDrag * vyi +
+        gravity[1];
+      const azi =
+        pressureFactor * pz +
+        viscosityFactor * vz +
+        artificialFactor * az +
+        boundaryFactor * bz -
+        wallDrag * vzi +
+        gravity[2];
+      let bax = 0;
+      let bay = 0;
+      let baz = 0;
+      if (this.bodyNeighbourStarts[i + 1] > this.bodyNeighbourStarts[i]) {
+        [bax, bay, baz] = this.bodyAcceleration(
+          i,
+          piOverRho2 * pressureC * boundaryPressureCorrection,
+          artificialFactor / m,
+          invRhoi,
+        );
+      }
+      acc[4 * i] = axi + bax;
+      acc[4 * i + 1] = ayi + bay;
+      acc[4 * i + 2] = azi + baz;
+      const a2 = (axi + bax) ** 2 + (ayi + bay) ** 2 + (azi + baz) ** 2;
       if (a2 > maxA2) maxA2 = a2;
       const v2 = vxi * vxi + vyi * vyi + vzi * vzi;
       if (v2 > maxV2) maxV2 = v2;
     }
     this.maxAcceleration = Math.sqrt(maxA2);
     this.maxSpeed = Math.sqrt(maxV2);
+    for (const body of this.bodies) this.maxSpeed = Math.max(this.maxSpeed, body.maxPointSpeed);
+  }
+
+  /**
+   * Fluid particle i's acceleration from body samples (Akinci 2012): the boundary pressure
+   * −Ψ_b (p_i/ρ_i²) C ∇W, Monaghan's viscosity and the physical one against the sample's own
+   * velocity (v + ω × r). Each pair's reaction −m_i·a_ib goes to the sample's body, as a force
+   * and a torque about its centre of mass, so the body feels exactly what the fluid feels.
+   */
+  private bodyAcceleration(
+    i: number,
+    pressureScale: number,
+    artificialPerMass: number,
+    invRhoi: number,
+  ): Vec3 {
+    const { positions: pos, velocities: vel, densities } = this;
+    const samples = this.sortedBodySamples;
+    const sampleVelocities = this.sortedBodySampleVelocities;
+    const { h, h2, viscosityLaplacianCoefficient: viscC } = this.kernels;
+    const { particleMass: m, restDensity: rho0, viscosity: mu } = this.params;
+    const epsilonH2 = 0.01 * h2;
+    const xi = pos[4 * i];
+    const yi = pos[4 * i + 1];
+    const zi = pos[4 * i + 2];
+    const rhoi = densities[i];
+    const physical = (mu * invRhoi * viscC) / rho0;
+    let ax = 0;
+    let ay = 0;
+    let az = 0;
+    for (let s = this.bodyNeighbourStarts[i], end = this.bodyNeighbourStarts[i + 1]; s < end; s++) {
+      const b = this.bodyNeighbours[s];
+      const dx = xi - samples[4 * b];
+      const dy = yi - samples[4 * b + 1];
+      const dz = zi - samples[4 * b + 2];
+      const r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 === 0) continue;
+      const dist = Math.sqrt(r2);
+      const q = h - dist;
+      const psi = samples[4 * b + 3];
+      const gradient = (q * q) / dist;
+      const dvx = sampleVelocities[4 * b] - vel[4 * i];
+      const dvy = sampleVelocities[4 * b + 1] - vel[4 * i + 1];
+      const dvz = sampleVelocities[4 * b + 2] - vel[4 * i + 2];
+      let radial = -pressureScale * psi * gradient;
+      const approach = -(dvx * dx + dvy * dy + dvz * dz);
+      if (approach < 0)
+        radial += (artificialPerMass * psi * approach * gradient) / ((r2 + epsilonH2) * (rhoi + rho0));
+      const viscous = physical * psi * q;
+      const pax = radial * dx + viscous * dvx;
+      const pay = radial * dy + viscous * dvy;
+      const paz = radial * dz + viscous * dvz;
+      ax += pax;
+      ay += pay;
+      az += paz;
+      const body = this.bodies[sampleVelocities[4 * b + 3]];
+      const fx = -m * pax;
+      const fy = -m * pay;
+      const fz = -m * paz;
+      body.force[0] += fx;
+      body.force[1] += fy;
+      body.force[2] += fz;
+      const rx = samples[4 * b] - body.position[0];
+      const ry = samples[4 * b + 1] - body.position[1];
+      const rz = samples[4 * b + 2] - body.position[2];
+      body.torque[0] += ry * fz - rz * fy;
+      body.torque[1] += rz * fx - rx * fz;
+      body.torque[2] += rx * fy - ry * fx;
+    }
+    return [ax, ay, az];
   }
 
   /** Sort, densities and accelerations for the current positions (what step() does before integrating). */
@@ -350,6 +569,9 @@ export class CpuSolver {
     const t0 = performance.now();
     const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
     this.integrate(chosen);
+    if (this.integrateBodies)
+      for (const body of this.bodies) body.integrate(chosen, this.params.gravity, this.walls);
+    if (this.emitters.length > 0) this.runEmitters(chosen, this.time + chosen);
     this.timings.restMs += performance.now() - t0;
     this.forcesCurrent = false;
     this.time += chosen;
@@ -392,16 +614,20 @@ export class CpuSolver {
       this.nonFinite += nonFinite;
       throw new FluidUnstableError(this.stepCount, nonFinite);
     }
+    const open = this.open;
     for (let i = 0; i < n; i++) {
       let outside = false;
+      let leaving = false;
       for (let a = 0; a < 3; a++) {
         let v = vel[4 * i + a] + acc[4 * i + a] * dt;
         let x = pos[4 * i + a] + v * dt;
         if (x < min[a]) {
+          if (this.openMask & (1 << (2 * a))) leaving = true;
           x = min[a];
           v = v < 0 ? -v * SAFETY_NET_RESTITUTION : v;
           outside = true;
         } else if (x > max[a]) {
+          if (this.openMask & (1 << (2 * a + 1))) leaving = true;
           x = max[a];
           v = v > 0 ? -v * SAFETY_NET_RESTITUTION : v;
           outside = true;
@@ -409,7 +635,49 @@ export class CpuSolver {
         vel[4 * i + a] = v;
         pos[4 * i + a] = x;
       }
+      if (leaving && open) {
+        // Out through an open face: back in at rest, never clamped into a wall layer.
+        respawnPoint(open.respawn, this.ids[i], this.stepCount, pos, 4 * i);
+        vel[4 * i] = vel[4 * i + 1] = vel[4 * i + 2] = 0;
+        this.recycled++;
+        continue;
+      }
       if (outside) this.escaped++;
+    }
+  }
+
+  /**
+   * Emitters after a step at time `time`: particles in each active nozzle's piston take the
+   * jet's velocity; every spacing the jet moves, one disk of recycled particles enters.
+   */
+  private runEmitters(dt: number, time: number): void {
+    const { positions: pos, velocities: vel } = this;
+    for (const e of this.emitters) {
+      if (!e.isOn(time)) continue;
+      const r2 = e.radius * e.radius;
+      const piston = new Set<number>();
+      const [dx, dy, dz] = e.direction;
+      for (let i = 0; i < this.count; i++) {
+        const [along, radial2] = e.axial(pos, 4 * i);
+        if (along < 0 || along >= e.pistonLength || radial2 > r2) continue;
+        piston.add(i);
+        vel[4 * i] = e.speed * dx;
+        vel[4 * i + 1] = e.speed * dy;
+        vel[4 * i + 2] = e.speed * dz;
+      }
+      e.travelled += e.speed * dt;
+      while (e.travelled >= this.spacing) {
+        e.travelled -= this.spacing;
+        const slots = pickRecycled(pos, this.count, e.disk.length, e.position, e.sink, piston);
+        slots.forEach((i, k) => {
+          for (let a = 0; a < 3; a++) {
+            pos[4 * i + a] = e.position[a] + e.disk[k][a] + e.direction[a] * e.travelled;
+            vel[4 * i + a] = e.speed * e.direction[a];
+          }
+          piston.add(i);
+        });
+        e.emitted += slots.length;
+      }
     }
   }
 

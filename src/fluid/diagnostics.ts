@@ -37,6 +37,17 @@ export function frontX(s: FluidSnapshot): number {
 }
 
 /**
+ * The `fraction` quantile of the particles' x (0.99: frontX99). The largest x follows single
+ * droplets thrown ahead; Martin & Moyce measured the surge's leading edge.
+ */
+export function frontPercentile(s: FluidSnapshot, fraction: number): number {
+  const xs = new Float32Array(s.count);
+  for (let i = 0; i < s.count; i++) xs[i] = s.positions[4 * i];
+  xs.sort();
+  return xs[Math.min(s.count - 1, Math.max(0, Math.floor(fraction * (s.count - 1))))] ?? NaN;
+}
+
+/**
  * Compression error (ρ − ρ0)/ρ0, counted as 0 where ρ < ρ0: particles at a free surface
  * have incomplete neighbourhoods and read low without being wrong.
  */

@@ -5,7 +5,15 @@
 export { SphKernels } from './kernels';
 export * from './params';
 export { GridGeometry, CellSort, gather } from './grid';
-export { sampleBoxSurface, createBoundaryParticles } from './boundary';
+export { createBoundaryParticles, boundarySheetInset, wallRestOffset } from './boundary';
+export {
+  sampleOrientedBoxSurface,
+  sampleSphereSurface,
+  rampBox,
+  type OrientedBox,
+  type Quat,
+} from './geometry';
+export { RigidBody, type RigidBodySetup, type RigidBodyState, type BodyForce } from './bodies';
 export { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
 export * from './diagnostics';
 export * from './scene';

@@ -6,8 +6,18 @@ export interface FluidParams {
   restDensity: number;
   /** k in p = k(ρ − ρ0) (m²/s², i.e. c²). */
   stiffness: number;
-  /** Dynamic viscosity μ (Pa·s) of Müller's Laplacian term; an artificial viscosity, see defaultViscosity. */
+  /** Dynamic viscosity μ (Pa·s) of Müller's Laplacian term: physical, water's 1.0e-3 by default. */
   viscosity: number;
+  /**
+   * Monaghan's α: artificial viscosity between approaching pairs only, Π = −α c h μ_ij / ρ̄
+   * (h the kernel's support radius). As little as a stable flow needs; see ARTIFICIAL_VISCOSITY_ALPHA.
+   */
+  artificialViscosity: number;
+  /**
+   * Static walls: 'free' (default) takes no tangential momentum from the fluid; 'no-slip' adds
+   * the physical viscosity against wall samples at rest (μ, never an artificial damper).
+   */
+  wallSlip: 'free' | 'no-slip';
   /** Gravity (m/s²). */
   gravity: [number, number, number];
   /** Fixed time step (s); null = CFL-adaptive. */
@@ -27,6 +37,8 @@ export interface FluidParams {
    * A global constant keeps the force pairwise antisymmetric (momentum is still conserved).
    */
   pressureGradientCorrection: number;
+  /** β on the Akinci boundary pressure; boundaryPressureCorrection() in boundary.ts computes the value that holds the first layer at d/2. */
+  boundaryPressureCorrection: number;
 }
 
 /** Default h = 1.9·d: the poly6 sum over a full cubic lattice is then 0.998 (27 neighbours), see defaultSmoothingRadius. */
@@ -47,18 +59,48 @@ export function speedOfSoundFor(fluidHeight: number, gravityMagnitude: number): 
   return 10 * vMax;
 }
 
-/** Monaghan's α for the default viscosity (see defaultViscosity). */
-export const ARTIFICIAL_VISCOSITY_ALPHA = 0.05;
+/** Water's kinematic viscosity at 20 °C (m²/s). */
+export const WATER_KINEMATIC_VISCOSITY = 1.0e-6;
 
 /**
- * Viscosity default: Monaghan's artificial viscosity α·h·c/(2(d+2)) read as a kinematic viscosity
- * (3D: ν = α·h·c/10), with α = 0.05, times ρ0. Physical water (1e-3 Pa·s) is far too little to damp
- * the pressure waves of a stiff equation of state at these resolutions; α = 0.1 (the common upper
- * choice) made a dam-break surge crawl like honey; at α = 0.02 a resting tank rang for seconds; α = 0.05
- * settles a tank within 1.5 s. The viscous step limit 0.125·h²/ν = 25·h/c stays far above the CFL one.
+ * Monaghan's α (on approaching pairs only, h = support radius) as small as stability allows:
+ * measured in docs/scene-format.md. The literature uses 0.01–0.1 for water.
  */
-export function defaultViscosity(restDensity: number, smoothingRadius: number, speedOfSound: number): number {
-  return (restDensity * ARTIFICIAL_VISCOSITY_ALPHA * smoothingRadius * speedOfSound) / 10;
+export const ARTIFICIAL_VISCOSITY_ALPHA = 0.05;
+
+/** Physical viscosity μ = ρ0·ν, with water's ν. */
+export function defaultViscosity(restDensity: number): number {
+  return restDensity * WATER_KINEMATIC_VISCOSITY;
+}
+
+/** Σ_j W_poly6(x_i − x_j) over a full cubic lattice of spacing d (1/m³), itself included. */
+export function latticeDensitySum(smoothingRadius: number, spacing: number): number {
+  const h2 = smoothingRadius * smoothingRadius;
+  const reach = Math.ceil(smoothingRadius / spacing);
+  const coefficient = 315 / (64 * Math.PI * smoothingRadius ** 9);
+  let sum = 0;
+  for (let i = -reach; i <= reach; i++) {
+    for (let j = -reach; j <= reach; j++) {
+      for (let k = -reach; k <= reach; k++) {
+        const q = h2 - spacing * spacing * (i * i + j * j + k * k);
+        if (q > 0) sum += coefficient * q * q * q;
+      }
+    }
+  }
+  return sum;
+}
+
+/**
+ * m = ρ0 / Σ_j W_ij on the rest lattice, so the lattice sits exactly at ρ0 (sph.md). With m = ρ0·d³
+ * it sits at 0.998·ρ0 at h = 1.9·d: −0.2% is −k·0.002·ρ0 of pressure, the weight of 7 cm of water at
+ * c = 20 m/s, and a tank started so falls onto its own pressure and rings.
+ */
+export function calibratedParticleMass(
+  restDensity: number,
+  smoothingRadius: number,
+  spacing: number,
+): number {
+  return restDensity / latticeDensitySum(smoothingRadius, spacing);
 }
 
 /** 1/M of the spiky gradient on a cubic lattice of spacing d (see FluidParams.pressureGradientCorrection). */
@@ -94,20 +136,25 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
   const smoothingRadius = overrides.smoothingRadius ?? defaultSmoothingRadius(context.spacing);
   const g = Math.hypot(gravity[0], gravity[1], gravity[2]);
   const stiffness = overrides.stiffness ?? speedOfSoundFor(context.fluidHeight, g) ** 2;
-  const viscosity =
-    overrides.viscosity ?? defaultViscosity(restDensity, smoothingRadius, Math.sqrt(stiffness));
+  const viscosity = overrides.viscosity ?? defaultViscosity(restDensity);
   return {
     smoothingRadius,
     restDensity,
     stiffness,
     viscosity,
+    artificialViscosity: overrides.artificialViscosity ?? ARTIFICIAL_VISCOSITY_ALPHA,
+    wallSlip: overrides.wallSlip ?? 'free',
     gravity: [gravity[0], gravity[1], gravity[2]],
     timeStep: overrides.timeStep ?? null,
-    particleMass: overrides.particleMass ?? restDensity * context.spacing ** 3,
+    particleMass:
+      overrides.particleMass ?? calibratedParticleMass(restDensity, smoothingRadius, context.spacing),
     cflFactor: overrides.cflFactor ?? 0.4,
     maxTimeStep: overrides.maxTimeStep ?? 5e-3,
     clampNegativePressure: overrides.clampNegativePressure ?? true,
     pressureGradientCorrection:
       overrides.pressureGradientCorrection ?? latticeGradientCorrection(smoothingRadius, context.spacing),
+    // boundary.ts's β (1.87 at h = 1.9·d) puts the layer at 0.53·d but made a 6-column tank read
+    // 10% high and ring (KE 0.3 of its peak after 1.1 s); the default stays at Akinci's 1 (layer at 0.37·d).
+    boundaryPressureCorrection: overrides.boundaryPressureCorrection ?? 1,
   };
 }

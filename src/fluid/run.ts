@@ -2,6 +2,7 @@ import { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
 import {
   countNonFinite,
   densityErrors,
+  frontPercentile,
   frontX,
   kineticEnergy,
   probePressure,
@@ -30,7 +31,14 @@ export interface SimulationResult {
   params: CpuSolver['params'];
   series: {
     t: number[];
+    /** Largest x of any particle (follows single droplets thrown ahead). */
     frontX: number[];
+    /** 99th percentile of the particles' x: the surge's leading edge, as Martin & Moyce measured it. */
+    frontX99: number[];
+    /** Fluid particles in the domain (conserved: emitters and open faces recycle, never add or drop). */
+    particleCount: number[];
+    /** Per body, per record: pose, velocity, and the fluid's force and torque on it. */
+    bodies: BodySeries[];
     kineticEnergy: number[];
     densityErrorMax: number[];
     densityErrorMean: number[];
@@ -50,11 +58,19 @@ export interface RunOptions extends BuildOptions {
   onProgress?: (fraction: number) => void;
 }
 
+export interface BodySeries {
+  position: Vec3[];
+  velocity: Vec3[];
+  force: Vec3[];
+  torque: Vec3[];
+}
+
 /** What a recorder needs of a solver: its parameters and the grid its state is sorted on. */
 interface RecordedSolver {
   params: FluidParams;
   grid: GridGeometry;
   kernels: { h2: number };
+  bodies?: readonly { position: Vec3; velocity: Vec3; force: Vec3; torque: Vec3 }[];
 }
 
 /** Records the result series of one run, for either solver, from sorted states. */
@@ -72,6 +88,9 @@ export class SeriesRecorder {
     this.series = {
       t: [],
       frontX: [],
+      frontX99: [],
+      particleCount: [],
+      bodies: (solver.bodies ?? []).map(() => ({ position: [], velocity: [], force: [], torque: [] })),
       kineticEnergy: [],
       densityErrorMax: [],
       densityErrorMean: [],
@@ -85,6 +104,15 @@ export class SeriesRecorder {
     const errors = densityErrors(state, params.restDensity);
     this.series.t.push(time);
     this.series.frontX.push(frontX(state));
+    this.series.frontX99.push(frontPercentile(state, 0.99));
+    this.series.particleCount.push(state.count);
+    this.solver.bodies?.forEach((b, k) => {
+      const series = this.series.bodies[k];
+      series.position.push([...b.position]);
+      series.velocity.push([...b.velocity]);
+      series.force.push([...b.force]);
+      series.torque.push([...b.torque]);
+    });
     this.series.kineticEnergy.push(kineticEnergy(state, params.particleMass));
     this.series.densityErrorMax.push(errors.max);
     this.series.densityErrorMean.push(errors.mean);

@@ -1,124 +1,23 @@
-import { z } from 'zod';
-import { createBoundaryParticles, sampleBoxSurface, wallRestOffset } from './boundary';
+import { boundarySheetInset, BOUNDARY_SAMPLES_PER_SPACING, createBoundaryParticles } from './boundary';
 import type { FluidSetup } from './cpuSolver';
+import {
+  boxSignedDistance,
+  normalizeQuat,
+  orientedFromBox,
+  rampBox,
+  sampleOrientedBoxSurface,
+  yawQuat,
+  type OrientedBox,
+  type Quat,
+} from './geometry';
+import { balanceDensityAtWalls } from './initialBalance';
 import { defaultSmoothingRadius, resolveParams, type FluidParams } from './params';
-import type { Box, Vec3 } from './vec';
 import { xorshift32 } from './random';
+import { SceneError, type BodyDescription, type Obstacle, type SceneDescription } from './sceneSchema';
+import type { RigidBodySetup } from './bodies';
+import type { Box, Vec3 } from './vec';
 
-/**
- * The scene format of `npm run sim` (documented in docs/scene-format.md).
- * Lengths in metres, times in seconds, SI throughout.
- */
-const vec3 = z.tuple([z.number(), z.number(), z.number()], { error: 'expected an array of 3 numbers' });
-const finiteVec3 = vec3.refine((v) => v.every(Number.isFinite), 'every component must be finite');
-const box = z.object(
-  { min: finiteVec3, max: finiteVec3 },
-  { error: 'expected an object { "min": [x,y,z], "max": [x,y,z] }' },
-);
-const positive = z.number({ error: 'expected a number' }).positive('must be greater than 0').finite();
-
-const paramsSchema = z
-  .object({
-    smoothingRadius: positive,
-    restDensity: positive,
-    stiffness: positive,
-    viscosity: z.number({ error: 'expected a number' }).nonnegative('must be 0 or more').finite(),
-    gravity: finiteVec3,
-    timeStep: positive.nullable(),
-    particleMass: positive,
-    cflFactor: positive.max(1, 'must be at most 1'),
-    maxTimeStep: positive,
-    clampNegativePressure: z.boolean({ error: 'expected true or false' }),
-    pressureGradientCorrection: positive,
-  })
-  .partial()
-  .strict();
-
-export const sceneSchema = z
-  .object({
-    name: z.string().optional(),
-    description: z.string().optional(),
-    domain: box,
-    spacing: positive,
-    fluid: z.array(box, { error: 'expected a list of boxes' }).min(1, 'needs at least one box'),
-    obstacles: z.array(box, { error: 'expected a list of boxes' }).optional(),
-    /** Random displacement of the initial lattice, as a fraction of spacing (deterministic). */
-    jitter: z.number().min(0).max(0.5, 'must be at most 0.5').optional(),
-    initialVelocity: finiteVec3.optional(),
-    params: paramsSchema.optional(),
-    duration: positive,
-    recordEvery: positive,
-    probes: z
-      .object({ pressure: z.array(finiteVec3).optional() })
-      .strict()
-      .optional(),
-  })
-  .strict();
-
-export type SceneDescription = z.infer<typeof sceneSchema>;
-
-/** A scene the user must fix: names the field and the reason, never a stack trace. */
-export class SceneError extends Error {
-  constructor(
-    readonly field: string,
-    readonly reason: string,
-  ) {
-    super(`field ${field}: ${reason}`);
-    this.name = 'SceneError';
-  }
-}
-
-function pathToField(path: readonly PropertyKey[]): string {
-  let out = '';
-  for (const key of path) out += typeof key === 'number' ? `[${key}]` : out ? `.${String(key)}` : String(key);
-  return out || '(root)';
-}
-
-function hasPath(json: unknown, path: readonly PropertyKey[]): boolean {
-  let node: unknown = json;
-  for (const key of path) {
-    if (
-      node === null ||
-      typeof node !== 'object' ||
-      !(key in node) ||
-      (node as Record<PropertyKey, unknown>)[key] === undefined
-    )
-      return false;
-    node = (node as Record<PropertyKey, unknown>)[key];
-  }
-  return true;
-}
-
-/** Validates parsed JSON as a scene; throws SceneError with the first problem. */
-export function parseScene(json: unknown): SceneDescription {
-  const result = sceneSchema.safeParse(json);
-  if (!result.success) {
-    const issue = result.error.issues[0];
-    let reason = issue.message;
-    if (issue.code === 'unrecognized_keys')
-      reason = `unknown field(s) ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
-    if (issue.code === 'invalid_type' && !hasPath(json, issue.path)) reason = 'is required';
-    throw new SceneError(pathToField(issue.path), reason);
-  }
-  const scene = result.data;
-  checkBox(scene.domain, 'domain');
-  scene.fluid.forEach((b, i) => checkBox(b, `fluid[${i}]`));
-  scene.obstacles?.forEach((b, i) => checkBox(b, `obstacles[${i}]`));
-  if (scene.recordEvery > scene.duration)
-    throw new SceneError('recordEvery', `must not exceed duration (${scene.duration} s)`);
-  return scene;
-}
-
-function checkBox(b: Box, field: string): void {
-  for (let a = 0; a < 3; a++) {
-    if (b.min[a] >= b.max[a]) {
-      throw new SceneError(
-        `${field}.min`,
-        `min[${a}] = ${b.min[a]} is not less than max[${a}] = ${b.max[a]}`,
-      );
-    }
-  }
-}
+export { parseScene, sceneSchema, SceneError, type SceneDescription } from './sceneSchema';
 
 /** Bytes the CPU solver holds per fluid particle (vec4 state and scratch, sort arrays), rounded up. */
 export const BYTES_PER_PARTICLE = 128;
@@ -126,6 +25,8 @@ export const BYTES_PER_PARTICLE = 128;
 export interface BuildOptions {
   /** Memory the particles may use (bytes); more particles than fit is a SceneError. */
   memoryBudgetBytes?: number;
+  /** Newton-balance the particles beside walls to their hydrostatic density (default true; costs a few density passes). */
+  balanceAtWalls?: boolean;
 }
 
 /**
@@ -133,22 +34,25 @@ export interface BuildOptions {
  * pressure: layer spacing along gravity shrinks by the compression p/k = |g|·depth/k. Without it a
  * tank at rest begins with p = 0 everywhere, drops, and rings with a pressure wave of ±ρ0·g·H for
  * seconds. Applies when gravity lies along one axis; each lattice column keeps its lowest particle.
+ * Returns each particle's hydrostatic target density (NaN within h of its column's surface, where
+ * the kernel is short of neighbours), for balanceDensityAtWalls.
  */
 function precompressHydrostatically(
   positions: Float32Array,
   lattice: number[],
   d: number,
   params: FluidParams,
-): void {
+): Float64Array {
+  const n = positions.length / 4;
+  const targets = new Float64Array(n).fill(NaN);
   const g = params.gravity;
   const axes = [0, 1, 2].filter((a) => g[a] !== 0);
-  if (axes.length !== 1) return;
+  if (axes.length !== 1) return targets;
   const up = axes[0];
   const sign = g[up] < 0 ? 1 : -1; // +1 when "up" is +axis
   const [u, v] = [0, 1, 2].filter((a) => a !== up);
   const a = Math.abs(g[up]) / params.stiffness;
   const columns = new Map<number, { low: number; high: number }>();
-  const n = positions.length / 4;
   const key = (p: number): number => lattice[3 * p + u] * 1_000_003 + lattice[3 * p + v];
   for (let p = 0; p < n; p++) {
     const layer = sign * lattice[3 * p + up];
@@ -166,7 +70,10 @@ function precompressHydrostatically(
     // ∫₀^height a·(surface − s) ds: how much the layers below this one have shrunk.
     const shrink = a * (surface * height - 0.5 * height * height);
     positions[4 * p + up] -= sign * shrink;
+    const depth = surface - height;
+    if (depth > params.smoothingRadius) targets[p] = params.restDensity * (1 + a * depth);
   }
+  return targets;
 }
 
 function expandBox(b: Box, by: number): Box {
@@ -176,21 +83,61 @@ function expandBox(b: Box, by: number): Box {
   };
 }
 
-function inside(p: Vec3, b: Box): boolean {
-  return (
-    p[0] >= b.min[0] &&
-    p[0] <= b.max[0] &&
-    p[1] >= b.min[1] &&
-    p[1] <= b.max[1] &&
-    p[2] >= b.min[2] &&
-    p[2] <= b.max[2]
-  );
+/** Half-open in every axis, so a box n·d long holds exactly n lattice points wherever it sits. */
+function insideHalfOpen(p: Vec3, b: Box, tolerance: number): boolean {
+  for (let a = 0; a < 3; a++) if (p[a] < b.min[a] - tolerance || p[a] >= b.max[a] - tolerance) return false;
+  return true;
+}
+
+function rotationQuat(rotation: number | readonly number[] | undefined): Quat {
+  if (rotation === undefined) return [0, 0, 0, 1];
+  return typeof rotation === 'number' ? yawQuat(rotation) : normalizeQuat(rotation);
+}
+
+/** Every kind of obstacle as an oriented box. */
+export function obstacleBox(o: Obstacle): OrientedBox {
+  if ('min' in o) return orientedFromBox(o);
+  if ('from' in o) return rampBox(o.from, o.to, o.width, o.thickness);
+  return {
+    center: [...o.center],
+    halfSize: o.size.map((s) => s / 2) as Vec3,
+    rotation: rotationQuat(o.rotation),
+  };
+}
+
+/** A slab one spacing thick, one spacing above the initial water, over its horizontal extent. */
+function defaultRespawn(domain: Box, lo: Vec3, hi: Vec3, d: number): Box {
+  const y0 = Math.min(hi[1] + 1.5 * d, domain.max[1] - 1.5 * d);
+  return {
+    min: [Math.max(lo[0], domain.min[0] + d), y0, Math.max(lo[2], domain.min[2] + d)],
+    max: [Math.min(hi[0], domain.max[0] - d), y0 + d, Math.min(hi[2], domain.max[2] - d)],
+  };
+}
+
+/** A scene body as the solver's RigidBodySetup. */
+export function bodySetup(b: BodyDescription): RigidBodySetup {
+  const common = {
+    density: b.density,
+    position: [...b.position] as Vec3,
+    velocity: b.velocity && ([...b.velocity] as Vec3),
+    angularVelocity: b.angularVelocity && ([...b.angularVelocity] as Vec3),
+    fixed: b.fixed,
+  };
+  if (b.shape === 'sphere')
+    return { shape: 'sphere', radius: b.radius, orientation: [0, 0, 0, 1], ...common };
+  return {
+    shape: 'box',
+    halfSize: b.size.map((v) => v / 2) as Vec3,
+    orientation: rotationQuat(b.rotation),
+    ...common,
+  };
 }
 
 /**
- * Turns a scene into solver input: the fluid lattice (one lattice anchored at the wall rest
- * offset from domain.min, so overlapping boxes do not double particles and walls start at rest), boundary particles on the domain walls and
- * on every obstacle, and the parameters resolved from the physical defaults.
+ * Turns a scene into solver input: the fluid lattice (one lattice at d/2 from domain.min, so
+ * overlapping boxes do not double particles and a box filling the domain holds N·d³ of it),
+ * boundary particles on the domain walls and on every obstacle, each sheet set back by
+ * boundarySheetInset, and the parameters resolved from the physical defaults.
  */
 export function buildScene(
   scene: SceneDescription,
@@ -198,15 +145,13 @@ export function buildScene(
 ): FluidSetup & { spacing: number } {
   const d = scene.spacing;
   const { domain } = scene;
-  const lo: Vec3 = [0, 0, 0];
-  const hi: Vec3 = [0, 0, 0];
   let upperBound = 0;
   for (const b of scene.fluid) {
     let cells = 1;
     for (let a = 0; a < 3; a++)
       cells *= Math.max(
         0,
-        Math.floor((Math.min(b.max[a], domain.max[a]) - Math.max(b.min[a], domain.min[a])) / d) + 1,
+        Math.ceil((Math.min(b.max[a], domain.max[a]) - Math.max(b.min[a], domain.min[a])) / d),
       );
     upperBound += cells;
   }
@@ -221,29 +166,39 @@ export function buildScene(
 
   // The parameters depend on the fluid height, which depends on the lattice: resolve h first.
   const smoothingRadius = scene.params?.smoothingRadius ?? defaultSmoothingRadius(d);
-  const offset = wallRestOffset(smoothingRadius, d);
-  const solids = (scene.obstacles ?? []).map((b) => expandBox(b, offset - 1e-9 * d));
-  const counts = [0, 1, 2].map(
-    (a) => Math.floor((domain.max[a] - domain.min[a] - 2 * offset) / d + 1e-9) + 1,
-  );
+  const inset = boundarySheetInset(smoothingRadius, d);
+  const solids = (scene.obstacles ?? []).map(obstacleBox);
+  const bodies = (scene.bodies ?? []).map(bodySetup);
+  // Bodies displace the fluid at the start too: as oriented boxes, or spheres by distance.
+  const bodyDistance = (p: Vec3): number =>
+    Math.min(
+      Infinity,
+      ...bodies.map((b) =>
+        b.shape === 'sphere'
+          ? Math.hypot(p[0] - b.position[0], p[1] - b.position[1], p[2] - b.position[2]) - (b.radius ?? 0)
+          : boxSignedDistance({ center: b.position, halfSize: b.halfSize!, rotation: b.orientation! }, p),
+      ),
+    );
+  const counts = [0, 1, 2].map((a) => Math.floor((domain.max[a] - domain.min[a]) / d + 1e-9));
   const random = xorshift32(0x9e3779b9);
   const jitter = (scene.jitter ?? 0) * d;
+  const tolerance = 1e-6 * d;
   const points: number[] = [];
   const lattice: number[] = [];
-  for (let a = 0; a < 3; a++) {
-    lo[a] = Infinity;
-    hi[a] = -Infinity;
-  }
+  const lo: Vec3 = [Infinity, Infinity, Infinity];
+  const hi: Vec3 = [-Infinity, -Infinity, -Infinity];
   for (let k = 0; k < counts[2]; k++) {
     for (let j = 0; j < counts[1]; j++) {
       for (let i = 0; i < counts[0]; i++) {
         const p: Vec3 = [
-          domain.min[0] + offset + i * d,
-          domain.min[1] + offset + j * d,
-          domain.min[2] + offset + k * d,
+          domain.min[0] + (i + 0.5) * d,
+          domain.min[1] + (j + 0.5) * d,
+          domain.min[2] + (k + 0.5) * d,
         ];
-        if (!scene.fluid.some((b) => inside(p, b))) continue;
-        if (solids.some((b) => inside(p, b))) continue;
+        if (!scene.fluid.some((b) => insideHalfOpen(p, b, tolerance))) continue;
+        // A particle stands for the cube of side d around it: keep it where that cube is outside every solid.
+        if (solids.some((b) => boxSignedDistance(b, p) < d / 2 - tolerance)) continue;
+        if (bodies.length > 0 && bodyDistance(p) < d / 2 - tolerance) continue;
         for (let a = 0; a < 3; a++) {
           if (jitter > 0) p[a] += (random() * 2 - 1) * jitter;
           lo[a] = Math.min(lo[a], p[a]);
@@ -257,24 +212,48 @@ export function buildScene(
   if (points.length === 0)
     throw new SceneError('fluid', 'the boxes hold no particle inside the domain at this spacing');
 
-  // Fluid height for the speed of sound: the lattice's extent plus its wall gap and a half layer on top.
-  const fluidHeight = hi[1] - lo[1] + offset + 0.5 * d;
+  // Fluid height for the speed of sound: the lattice's extent plus half a layer below and above.
+  const fluidHeight = hi[1] - lo[1] + d;
   const params: FluidParams = resolveParams(scene.params ?? {}, { spacing: d, fluidHeight });
-  const surfaces = [domain, ...(scene.obstacles ?? [])].flatMap((b) => sampleBoxSurface(b, d));
+  const walls = orientedFromBox(expandBox(domain, inset));
+  const sampleSpacing = d / BOUNDARY_SAMPLES_PER_SPACING;
+  const surfaces = [
+    ...sampleOrientedBoxSurface(walls, sampleSpacing, domain.open ?? []),
+    ...solids.flatMap((b) =>
+      sampleOrientedBoxSurface(
+        { ...b, halfSize: b.halfSize.map((s) => Math.max(0, s - inset)) as Vec3 },
+        sampleSpacing,
+      ),
+    ),
+  ];
   const boundary = createBoundaryParticles(surfaces, params.smoothingRadius, params.restDensity);
   const positions = new Float32Array(points);
-  precompressHydrostatically(positions, lattice, d, params);
+  const targets = precompressHydrostatically(positions, lattice, d, params);
   let velocities: Float32Array | undefined;
   if (scene.initialVelocity) {
     velocities = new Float32Array(positions.length);
     for (let i = 0; i < positions.length; i += 4) velocities.set(scene.initialVelocity, i);
   }
-  return {
-    domain: { min: [...domain.min], max: [...domain.max] },
+  const setup = {
+    // The solver's domain reaches the wall sheets: particle centres may come that close.
+    domain: expandBox(domain, inset),
     params,
     positions,
     velocities,
     boundary,
     spacing: d,
+    bodies,
+    emitters: (scene.emitters ?? []).map((e) => ({
+      ...e,
+      position: [...e.position] as Vec3,
+      direction: [...e.direction] as Vec3,
+      sink: e.sink && { min: [...e.sink.min] as Vec3, max: [...e.sink.max] as Vec3 },
+    })),
+    walls: { min: [...domain.min], max: [...domain.max] } as Box,
+    open: domain.open?.length
+      ? { faces: [...domain.open], respawn: domain.respawn ?? defaultRespawn(domain, lo, hi, d) }
+      : undefined,
   };
+  if (options.balanceAtWalls ?? true) balanceDensityAtWalls(setup, targets, d);
+  return setup;
 }

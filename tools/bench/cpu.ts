@@ -127,6 +127,69 @@ export function runCpuBenchmark(quick: boolean): void {
   }
 }
 
+/** A pool of at least `target` particles, 4 sphere radii wide and deep, with or without a 700 kg/m³ sphere afloat. */
+export function poolScene(target: number, withSphere: boolean): SceneDescription {
+  // Pool W × W/2 × W, sphere radius W/8: particles ≈ W³/2 / d³.
+  let spacing = Math.cbrt(0.5 / target);
+  const make = (d: number): SceneDescription =>
+    parseScene({
+      name: `pool-${d.toFixed(5)}${withSphere ? '-sphere' : ''}`,
+      domain: { min: [0, 0, 0], max: [1, 0.75, 1] },
+      spacing: d,
+      fluid: [{ min: [0, 0, 0], max: [1, 0.5, 1] }],
+      bodies: withSphere
+        ? [{ shape: 'sphere', radius: 0.125, density: 700, position: [0.5, 0.5 + 0.125 * 0.2, 0.5] }]
+        : [],
+      duration: 1,
+      recordEvery: 1,
+    });
+  let scene = make(spacing);
+  while (buildScene(scene, { balanceAtWalls: false }).positions.length / 4 < target) {
+    spacing *= 0.99;
+    scene = make(spacing);
+  }
+  return scene;
+}
+
+/** The pool with a floating sphere beside the same pool without it: the bodies' share of a step. */
+export function runBodiesBenchmark(quick: boolean): void {
+  const sizes: [number, number][] = quick
+    ? [[32_000, 3]]
+    : [
+        [32_000, 10],
+        [128_000, 4],
+      ];
+  const rows: (string | number)[][] = [];
+  for (const [target, steps] of sizes) {
+    const plain = timeCpuSolver(poolScene(target, false), steps);
+    const sphere = timeCpuSolver(poolScene(target, true), steps);
+    rows.push([
+      sphere.particles,
+      sphere.meanNeighbours.toFixed(1),
+      plain.msPerStep.toFixed(1),
+      sphere.msPerStep.toFixed(1),
+      (sphere.msPerStep - plain.msPerStep).toFixed(1),
+      `${(((sphere.msPerStep - plain.msPerStep) / sphere.msPerStep) * 100).toFixed(1)}%`,
+      sphere.nsPerParticleStep.toFixed(0),
+    ]);
+  }
+  console.log(
+    '\nA pool with a 700 kg/m³ sphere afloat (radius = pool width / 8), against the same pool without it',
+  );
+  printTable(
+    [
+      'particles',
+      'neighbours',
+      'ms/step no body',
+      'ms/step sphere',
+      'bodies ms',
+      'bodies share',
+      'ns/p/step',
+    ],
+    rows,
+  );
+}
+
 /** NVIDIA Warp's example_sph.py parameters (scenes/warp-example-sph.json), beside Warp's CPU figure. */
 export function runWarpComparison(warpScene: SceneDescription, steps: number): void {
   const t = timeCpuSolver(warpScene, steps);

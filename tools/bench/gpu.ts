@@ -1,18 +1,21 @@
 /**
  * npm run bench -- --gpu [--sizes 16k,65k,262k,1M] [--steps N] [--sort counting|bitonic|both]
+ *   [--adapter auto|swiftshader|system]
  * The GPU solver's ms per step and particle-steps per second for each size and each neighbour
  * sort, on a dam-break block (fluid 1:2:1 against the wall of a tank 3× as long). Steps use one
  * fixed dt so both sorts do the same work; ms per step is wall time over N submitted steps until
- * the queue drains. On a CPU emulation (SwiftShader) the figures are labelled as such.
+ * the queue drains. The adapter that ran is named above the table and in its header line; on a
+ * CPU emulation (SwiftShader) the figures are labelled as such.
  */
 import { GpuSolver } from '../../src/fluid/gpu/gpuSolver';
 import type { SortMethod } from '../../src/fluid/gpu/cellSorts';
 import type { GpuContext } from '../../src/fluid/gpu/context';
-import { createNodeGpu } from '../../src/fluid/gpu/node';
+import { ADAPTER_CHOICES, createNodeGpu } from '../../src/fluid/gpu/node';
 import { GPU_BYTES_PER_PARTICLE } from '../../src/fluid/gpu/solverBuffers';
 import { BufferReader } from '../../src/fluid/gpu/readback';
 import { buildScene, type SceneDescription } from '../../src/fluid/scene';
 import { describeMachine, printTable } from './machine';
+import { poolScene } from './cpu';
 
 const SIZE_NAMES: Record<string, number> = {
   '16k': 16_384,
@@ -99,9 +102,13 @@ async function latency(ctx: GpuContext): Promise<{ smallMs: number; stateMs: num
 }
 
 export async function runGpuBenchmark(args: string[]): Promise<void> {
-  const ctx = await createNodeGpu();
-  const label = ctx.emulated ? 'CPU emulation (SwiftShader), not a GPU' : 'GPU';
+  const adapterArg = option(args, '--adapter') ?? 'auto';
+  const adapter = ADAPTER_CHOICES.find((c) => c === adapterArg);
+  if (!adapter) throw new Error(`--adapter: expected ${ADAPTER_CHOICES.join(', ')}; got "${adapterArg}"`);
+  const ctx = await createNodeGpu({ adapter });
+  const label = ctx.emulated ? 'CPU emulation, not a GPU' : 'GPU';
   console.log(`GPU benchmark · adapter: ${ctx.adapterName} · ${label}`);
+  console.log(`adapter choice: --adapter ${adapter} → ${ctx.selection.used} (${ctx.selection.reason})`);
   console.log(`machine: ${describeMachine()}`);
   console.log(`command: npm run bench -- --gpu ${args.join(' ')}`.trimEnd());
   const limits = ctx.device.limits;
@@ -130,7 +137,8 @@ export async function runGpuBenchmark(args: string[]): Promise<void> {
     }
   }
   console.log(
-    `\n${label}: ms per step over ${steps} steps after one warm-up step; sort ms: sort + reorder alone`,
+    `\n${ctx.adapterName} (${label}): ms per step over ${steps} steps after one warm-up step; ` +
+      'sort ms: sort + reorder alone',
   );
   printTable(
     [
@@ -163,6 +171,29 @@ export async function runGpuBenchmark(args: string[]): Promise<void> {
         ratio,
       ];
     }),
+  );
+  const poolSizes = ctx.emulated ? [32_000] : [32_000, 128_000];
+  const poolRows: (string | number)[][] = [];
+  for (const size of poolSizes) {
+    const plain = await measure(ctx, poolScene(size, false), 'counting', steps);
+    const sphere = await measure(ctx, poolScene(size, true), 'counting', steps);
+    const share = (sphere.msPerStep - plain.msPerStep) / sphere.msPerStep;
+    poolRows.push([
+      sphere.particles,
+      sphere.meanNeighbours.toFixed(1),
+      plain.msPerStep.toFixed(2),
+      sphere.msPerStep.toFixed(2),
+      (sphere.msPerStep - plain.msPerStep).toFixed(2),
+      `${(share * 100).toFixed(1)}%`,
+    ]);
+  }
+  console.log(
+    `\n${ctx.adapterName}: a pool with a 700 kg/m³ sphere afloat against the same pool without it ` +
+      '(samples placed and uploaded by the CPU, bodyForces + bodyForceReduce on the GPU)',
+  );
+  printTable(
+    ['particles', 'neighbours', 'ms/step no body', 'ms/step sphere', 'bodies ms', 'bodies share'],
+    poolRows,
   );
   const lat = await latency(ctx);
   console.log(

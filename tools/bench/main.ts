@@ -1,16 +1,18 @@
 /**
- * npm run bench [-- --quick] [-- --gpu]
+ * npm run bench [-- --quick] [-- --gpu [--adapter auto|swiftshader|system]] (GPU options: tools/bench/gpu.ts)
  * Timings are not tests: this prints tables with the machine and the command, and compares
  * variants as ratios measured in the same run.
  */
 import { readFileSync } from 'node:fs';
 import { parseScene } from '../../src/fluid/scene';
-import { runCpuBenchmark, runWarpComparison } from './cpu';
+import { runBodiesBenchmark, runCpuBenchmark, runWarpComparison } from './cpu';
 import { describeMachine } from './machine';
 
 async function main(args: string[]): Promise<void> {
   console.log(`command: npm run bench -- ${args.join(' ')}`.trimEnd());
   console.log(`machine: ${describeMachine()}`);
+  if (args.includes('--adapter') && !args.includes('--gpu'))
+    throw new Error('--adapter applies to --gpu only');
   if (args.includes('--gpu')) {
     // Loaded only here, so the CPU benchmark never touches WebGPU.
     const gpuModule = './gpu';
@@ -22,6 +24,7 @@ async function main(args: string[]): Promise<void> {
   }
   const quick = args.includes('--quick');
   runCpuBenchmark(quick);
+  runBodiesBenchmark(quick);
   const warp = parseScene(
     JSON.parse(readFileSync(new URL('../../scenes/warp-example-sph.json', import.meta.url), 'utf8')),
   );

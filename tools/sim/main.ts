@@ -1,26 +1,40 @@
 /**
- * npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu]
+ * npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu] [--adapter auto|swiftshader|system]
  * Runs a scene headless, shows progress on stderr, writes the JSON result (docs/scene-format.md).
  * Bad input: one line on stderr naming the file, the field and the reason, exit code 2.
  */
 import { writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { Presets, SingleBar } from 'cli-progress';
+import type { GpuContext } from '../../src/fluid/gpu/context';
+import type { AdapterChoice } from '../../src/fluid/gpu/node';
 import { runSceneOnCpu, type RunOptions, type SimulationResult } from '../../src/fluid/run';
 import { buildScene, SceneError, type SceneDescription } from '../../src/fluid/scene';
 import { UsageError, loadSceneFile, memoryBudgetBytes } from './loadScene';
 
-const USAGE = 'usage: npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu]';
+const USAGE =
+  'usage: npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu] [--adapter auto|swiftshader|system]';
+
+/** --adapter: the GPU solver's adapter (default auto); an error with --solver cpu. */
+function adapterChoice(solver: string, adapter: string | undefined): AdapterChoice | undefined {
+  if (adapter === undefined) return solver === 'gpu' ? 'auto' : undefined;
+  if (solver !== 'gpu') throw new UsageError('--adapter applies to --solver gpu only');
+  const choices: AdapterChoice[] = ['auto', 'swiftshader', 'system'];
+  const choice = choices.find((c) => c === adapter);
+  if (!choice) throw new UsageError(`--adapter: expected ${choices.join(', ')}; got "${adapter}"`);
+  return choice;
+}
 
 async function runOn(
   solver: string,
+  context: GpuContext | undefined,
   scene: SceneDescription,
   options: RunOptions,
 ): Promise<SimulationResult> {
   if (solver === 'cpu') return runSceneOnCpu(scene, options);
   if (solver === 'gpu') {
     const { runSceneOnGpu } = await import('../../src/fluid/gpu/run');
-    return runSceneOnGpu(scene, options);
+    return runSceneOnGpu(scene, { ...options, context });
   }
   throw new UsageError(`--solver: expected "cpu" or "gpu", got "${solver}"`);
 }
@@ -31,14 +45,24 @@ async function main(argv: string[]): Promise<void> {
     parsed = parseArgs({
       args: argv,
       allowPositionals: true,
-      options: { out: { type: 'string' }, solver: { type: 'string', default: 'cpu' } },
+      options: {
+        out: { type: 'string' },
+        solver: { type: 'string', default: 'cpu' },
+        adapter: { type: 'string' },
+      },
     });
   } catch (e) {
     throw new UsageError(`${(e as Error).message}\n${USAGE}`);
   }
   const [file, ...extra] = parsed.positionals;
   if (!file || extra.length > 0) throw new UsageError(USAGE);
+  const solver = parsed.values.solver ?? 'cpu';
+  const adapter = adapterChoice(solver, parsed.values.adapter);
   const scene = loadSceneFile(file);
+  if (solver === 'gpu' && (scene.emitters?.length ?? 0) > 0)
+    throw new UsageError(
+      `${file}: field emitters: the GPU solver has no emitters yet; run it with --solver cpu`,
+    );
   const budget = memoryBudgetBytes();
   let setup;
   try {
@@ -46,6 +70,15 @@ async function main(argv: string[]): Promise<void> {
   } catch (e) {
     if (e instanceof SceneError) throw new UsageError(`${file}: ${e.message}`);
     throw e;
+  }
+
+  let context: GpuContext | undefined;
+  if (adapter) {
+    // Made here, not by runSceneOnGpu, to honour --adapter and to name the adapter before the bar starts.
+    const { createNodeGpu } = await import('../../src/fluid/gpu/node');
+    const ctx = await createNodeGpu({ adapter });
+    process.stderr.write(`adapter: ${ctx.adapterName} (${ctx.selection.reason})\n`);
+    context = ctx;
   }
 
   const bar = new SingleBar(
@@ -62,7 +95,7 @@ async function main(argv: string[]): Promise<void> {
   let lastFraction = 0;
   let result: SimulationResult;
   try {
-    result = await runOn(parsed.values.solver ?? 'cpu', scene, {
+    result = await runOn(solver, context, scene, {
       memoryBudgetBytes: budget,
       setup,
       onProgress: (fraction) => {
@@ -82,6 +115,7 @@ async function main(argv: string[]): Promise<void> {
     });
   } finally {
     bar.stop();
+    context?.device.destroy();
   }
   const json = JSON.stringify(result, null, 1);
   if (parsed.values.out) writeFileSync(parsed.values.out, json + '\n');

@@ -1,6 +1,9 @@
+import { RigidBody, type BodyForce, type RigidBodyState } from '../bodies';
+import { boundarySheetInset } from '../boundary';
+import { openFaceMask, type OpenDomain } from '../recycle';
 import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../cpuSolver';
 import type { FluidSnapshot } from '../diagnostics';
-import { GridGeometry } from '../grid';
+import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
 import type { FluidParams } from '../params';
 import type { Box } from '../vec';
@@ -10,7 +13,7 @@ import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import { createKernels, type ComputeKernel } from './kernels';
 import { SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
-import { BufferReader, StatsRing, type StepStats } from './readback';
+import { BufferReader, parseBodyResults, STATS_BYTES, StatsRing, type StepStats } from './readback';
 import { PASS_NAMES } from './shaderSources';
 import {
   createSolverBuffers,
@@ -36,6 +39,9 @@ export interface GpuFluidState extends FluidSnapshot {
 }
 
 const WORKGROUP_SIZE = 64;
+
+/** Bodies per solver on the GPU: the bodyForces pass keeps one force and torque per body per thread. */
+export const MAX_GPU_BODIES = 8;
 
 /** The solver uses every pass there is. */
 const PASSES = PASS_NAMES;
@@ -64,6 +70,16 @@ export class GpuSolver {
   stepCount = 0;
   lastTimeStep = 0;
 
+  /** Rigid bodies, as on the CPU; their samples are placed on the CPU and uploaded every step. */
+  readonly bodies: RigidBody[];
+  readonly integrateBodies: boolean;
+  readonly open: OpenDomain | null;
+  private readonly walls: Box;
+  private readonly bodySort: CellSort;
+  private readonly bodyWorld: Float32Array;
+  private readonly bodyMotion: Float32Array;
+  private readonly bodyUpload: Float32Array<ArrayBuffer>;
+  private readonly bodyDispatches: Dispatch[];
   private readonly device: GPUDevice;
   private readonly sort: GpuSort;
   private readonly scan: GpuPrefixScan;
@@ -73,6 +89,7 @@ export class GpuSolver {
   private readonly statsRing: StatsRing;
   private readonly reader: BufferReader;
   private readonly dtScratch = new Float32Array(1);
+  private readonly stepScratch = new Uint32Array(1);
   private forcesCurrent = false;
   /** stepCount when the forces (and the stats maxima) were last computed. */
   private forcesStep = 0;
@@ -119,7 +136,33 @@ export class GpuSolver {
     if (4 * (this.grid.cellCount + 1) > binding)
       throw new RangeError(`${this.grid.cellCount} grid cells exceed this device's buffer limit`);
 
-    const b = createSolverBuffers(device, setup, this.grid);
+    const spacing = setup.spacing ?? setup.params.smoothingRadius / 1.9;
+    const inset = boundarySheetInset(setup.params.smoothingRadius, spacing);
+    this.bodies = (setup.bodies ?? []).map(
+      (body) => new RigidBody(body, spacing, inset, setup.params.smoothingRadius, setup.params.restDensity),
+    );
+    if (this.bodies.length > MAX_GPU_BODIES)
+      throw new RangeError(
+        `${this.bodies.length} bodies exceed the GPU solver's ${MAX_GPU_BODIES} per solver`,
+      );
+    this.integrateBodies = setup.integrateBodies ?? true;
+    this.walls = setup.walls ?? setup.domain;
+    this.open = setup.open ?? null;
+    if ((setup.emitters ?? []).length > 0)
+      throw new RangeError(
+        `${setup.emitters!.length} emitter(s): the GPU solver has no emitters yet (the CPU solver runs them)`,
+      );
+    const samples = this.bodies.reduce((sum, body) => sum + body.sampleCount, 0);
+    this.bodySort = new CellSort(this.grid, samples);
+    this.bodyWorld = new Float32Array(4 * samples);
+    this.bodyMotion = new Float32Array(4 * samples);
+    this.bodyUpload = new Float32Array(12 * samples);
+    const groups = workgroupGrid(this.count / WORKGROUP_SIZE, maxDim);
+    const b = createSolverBuffers(device, setup, this.grid, {
+      bodies: this.bodies.length,
+      samples,
+      partialGroups: groups[0] * groups[1],
+    });
     this.buffers = b;
     this.writeParams();
     this.scan = new GpuPrefixScan(device, k, b.cellStarts, this.grid.cellCount + 1, maxDim, 'GpuSolver.scan');
@@ -133,10 +176,27 @@ export class GpuSolver {
       bindGroup: kernel.bind(b),
       grid,
     });
-    this.afterSort = [dispatch(k.reorder), dispatch(k.density), dispatch(k.forces), dispatch(k.stepStats)];
+    const withBodies = this.bodies.length > 0 ? [dispatch(k.bodyForces)] : [];
+    this.afterSort = [
+      dispatch(k.reorder),
+      dispatch(k.density),
+      dispatch(k.forces),
+      ...withBodies,
+      dispatch(k.stepStats),
+    ];
+    this.bodyDispatches =
+      this.bodies.length > 0
+        ? [
+            {
+              pipeline: k.bodyForceReduce.pipeline,
+              bindGroup: k.bodyForceReduce.bind({ ...b, bodyResults: b.stats }),
+              grid: [this.bodies.length, 1],
+            },
+          ]
+        : [];
     this.integrateDispatch = dispatch(k.integrate);
     this.neighbourDispatch = dispatch(k.neighbourCount);
-    this.statsRing = new StatsRing(device);
+    this.statsRing = new StatsRing(device, 3, this.bodies.length);
     this.reader = new BufferReader(device, 'GpuSolver');
   }
 
@@ -166,6 +226,26 @@ export class GpuSolver {
       viscosityLaplacianCoefficient: kn.viscosityLaplacianCoefficient,
       timeStep: p.timeStep ?? 0,
       restitution: SAFETY_NET_RESTITUTION,
+      bodyCount: this.bodies.length,
+      openFaces: this.open ? openFaceMask(this.open.faces) : 0,
+      respawnMin: this.open?.respawn.min ?? [0, 0, 0],
+      respawnMax: this.open?.respawn.max ?? [0, 0, 0],
+      bodyPartialCount: workgroupGrid(
+        this.count / WORKGROUP_SIZE,
+        this.device.limits.maxComputeWorkgroupsPerDimension,
+      ).reduce((a, c) => a * c, 1),
+      artificialViscosityFactor:
+        2 *
+        p.particleMass *
+        p.artificialViscosity *
+        Math.sqrt(p.stiffness) *
+        kn.h *
+        kn.spikyGradientCoefficient,
+      noSlip: p.wallSlip === 'no-slip' ? 1 : 0,
+      boundaryPressureCoefficient:
+        kn.spikyGradientCoefficient *
+        (p.pressureGradientCorrection ?? 1) *
+        (p.boundaryPressureCorrection ?? 1),
     });
     this.device.queue.writeBuffer(this.buffers.params, 0, data);
   }
@@ -192,10 +272,63 @@ export class GpuSolver {
   private encodeForces(encoder: GPUCommandEncoder): void {
     encoder.clearBuffer(this.buffers.stats, 0, 8); // the maxima; escape and NaN counters accumulate
     this.forcesStep = this.stepCount;
+    if (this.bodies.length > 0) this.uploadBodySamples();
     this.sort.encode(encoder);
     const pass = encoder.beginComputePass({ label: 'GpuSolver.forces' });
     for (const d of this.afterSort) encodeDispatch(pass, d);
+    for (const d of this.bodyDispatches) encodeDispatch(pass, d);
     pass.end();
+  }
+
+  /** Body samples at the bodies' current poses, sorted by cell on the CPU (a few thousand), uploaded. */
+  private uploadBodySamples(): void {
+    let offset = 0;
+    this.bodies.forEach((body, k) => {
+      body.writeWorldSamples(this.bodyWorld, this.bodyMotion, offset);
+      for (let s = 0; s < body.sampleCount; s++) this.bodyMotion[4 * (offset + s) + 3] = k;
+      offset += body.sampleCount;
+    });
+    this.bodySort.sort(this.bodyWorld, offset);
+    const order = this.bodySort.order;
+    const up = this.bodyUpload;
+    for (let s = 0; s < offset; s++) {
+      const o = order[s];
+      const body = this.bodies[this.bodyMotion[4 * o + 3]];
+      for (let a = 0; a < 4; a++) {
+        up[12 * s + a] = this.bodyWorld[4 * o + a];
+        up[12 * s + 4 + a] = this.bodyMotion[4 * o + a];
+      }
+      for (let a = 0; a < 3; a++) up[12 * s + 8 + a] = this.bodyWorld[4 * o + a] - body.position[a];
+      up[12 * s + 11] = 0;
+    }
+    this.device.queue.writeBuffer(this.buffers.bodySamples, 0, up);
+    const starts = this.bodySort.cellStarts;
+    this.device.queue.writeBuffer(
+      this.buffers.bodyCellStarts,
+      0,
+      starts.buffer,
+      starts.byteOffset,
+      starts.byteLength,
+    );
+  }
+
+  /** The game's tick: the body's pose and velocity from its own physics (Havok). */
+  setBodyState(k: number, state: RigidBodyState): void {
+    this.bodies[k].setState(state);
+    this.forcesCurrent = false;
+  }
+
+  /**
+   * The fluid's force and torque on each body, from the latest read-back: the step
+   * `latestStats.step`, one or two steps old in advance(), older if the caller never waits.
+   * Zero before the first read-back resolves.
+   */
+  bodyForces(): BodyForce[] {
+    const s = this.statsRing.latest;
+    return this.bodies.map((_, k) => ({
+      force: [...(s?.bodies[k]?.force ?? [0, 0, 0])],
+      torque: [...(s?.bodies[k]?.torque ?? [0, 0, 0])],
+    }));
   }
 
   private submit(encoder: GPUCommandEncoder): void {
@@ -243,6 +376,8 @@ export class GpuSolver {
     const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
     this.dtScratch[0] = chosen;
     this.device.queue.writeBuffer(this.buffers.params, SIM_PARAMS.offsets.timeStep, this.dtScratch);
+    this.stepScratch[0] = this.stepCount;
+    this.device.queue.writeBuffer(this.buffers.params, SIM_PARAMS.offsets.stepIndex, this.stepScratch);
     const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.step' });
     if (!this.forcesCurrent) this.encodeForces(encoder);
     const pass = encoder.beginComputePass({ label: 'GpuSolver.integrate' });
@@ -251,6 +386,17 @@ export class GpuSolver {
     encoder.copyBufferToBuffer(this.buffers.sortedIds, 0, this.buffers.ids, 0, this.buffers.ids.size);
     this.submit(encoder);
     this.forcesCurrent = false;
+    if (this.integrateBodies && this.bodies.length > 0) {
+      // Headless: free bodies move under gravity and the latest fluid force read back.
+      const forces = this.bodyForces();
+      this.bodies.forEach((body, k) => {
+        for (let a = 0; a < 3; a++) {
+          body.force[a] = forces[k].force[a];
+          body.torque[a] = forces[k].torque[a];
+        }
+        body.integrate(chosen, this.params.gravity, this.walls);
+      });
+    }
     this.time += chosen;
     this.stepCount++;
     this.lastTimeStep = chosen;
@@ -305,7 +451,7 @@ export class GpuSolver {
       { buffer: b.accelerations, size: 16 * n },
       { buffer: current ? b.sortedIds : b.ids, size: 4 * n },
       { buffer: b.cellStarts, size: 4 * (this.grid.cellCount + 1) },
-      { buffer: b.stats, size: 16 },
+      { buffer: b.stats, size: STATS_BYTES + 32 * this.bodies.length },
     ]);
     const u = new Uint32Array(stats);
     const f = new Float32Array(stats);
@@ -324,6 +470,8 @@ export class GpuSolver {
         maxAcceleration: Math.sqrt(f[1]),
         escaped: u[2],
         nonFinite: u[3],
+        recycled: u[4],
+        bodies: parseBodyResults(f, this.bodies.length),
       },
     };
   }

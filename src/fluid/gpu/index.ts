@@ -4,7 +4,8 @@
  * imported directly where needed (tests, CLI, benchmark).
  */
 export { GpuSolver, type GpuSolverOptions, type GpuFluidState } from './gpuSolver';
-export { requestGpuContext, type GpuContext } from './context';
+export { gpuContextFromDevice, requestGpuContext, solverDeviceLimits, type GpuContext } from './context';
+export { GpuLimitError, passNeeds, solverNeeds, storageBufferCount, type PassNeeds } from './limits';
 export { browserShaderFiles } from './browserShaders';
 export type { SortMethod } from './cellSorts';
 export type { StepStats } from './readback';

@@ -1,3 +1,5 @@
+import { checkPassLimits, passNeeds } from './limits';
+import { cachedPass, type CompiledPass } from './pipelineCache';
 import { assemblePass, bindingNames, type PassName, type ShaderFiles } from './shaderSources';
 
 export type Resource = GPUBuffer | GPUBufferBinding;
@@ -16,6 +18,12 @@ export class ComputeKernel {
     private readonly owner: string,
   ) {}
 
+  /**
+   * The pass `name` for `owner`'s bind groups. The pipeline comes from the device's cache
+   * (pipelineCache.ts): compiled once per device and WGSL source, shared by every solver on it.
+   * A pass that declares more bindings, threads or workgroup memory than the device allows
+   * fails here with a GpuLimitError naming the pass and the limit.
+   */
   static async create(
     device: GPUDevice,
     files: ShaderFiles,
@@ -23,22 +31,10 @@ export class ComputeKernel {
     owner: string,
   ): Promise<ComputeKernel> {
     const code = assemblePass(files, name);
-    const label = `${owner}.${name}`;
-    const module = device.createShaderModule({ label, code });
-    const info = await module.getCompilationInfo();
-    const errors = info.messages.filter((m) => m.type === 'error');
-    if (errors.length > 0) {
-      const text = errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('\n');
-      throw new Error(`WGSL pass ${name} failed to compile:\n${text}`);
-    }
-    // Synchronous on purpose: in Dawn's Node binding createComputePipelineAsync may never
-    // resolve for larger shaders (the process then exits with nothing pending).
-    const pipeline = device.createComputePipeline({
-      label,
-      layout: 'auto',
-      compute: { module, entryPoint: name },
-    });
-    return new ComputeKernel(name, pipeline, bindingNames(code), device, owner);
+    const compiled = await cachedPass(device, `${name}\n${code}`, () =>
+      compilePass(device, name, code, `${owner}.${name}`),
+    );
+    return new ComputeKernel(name, compiled.pipeline, compiled.bindings, device, owner);
   }
 
   /** A bind group from buffers named as in the WGSL; a missing name is an error, not a silent gap. */
@@ -53,14 +49,39 @@ export class ComputeKernel {
   }
 }
 
-/** Compiles the passes. */
+/** Checks a pass against the device's limits, then compiles it (what the cache calls once per device and source). */
+async function compilePass(
+  device: GPUDevice,
+  name: PassName,
+  code: string,
+  label: string,
+): Promise<CompiledPass> {
+  checkPassLimits(device.limits, { [name]: passNeeds(code) });
+  const module = device.createShaderModule({ label, code });
+  const info = await module.getCompilationInfo();
+  const errors = info.messages.filter((m) => m.type === 'error');
+  if (errors.length > 0) {
+    const text = errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('\n');
+    throw new Error(`WGSL pass ${name} failed to compile:\n${text}`);
+  }
+  // Synchronous on purpose: in Dawn's Node binding createComputePipelineAsync may never
+  // resolve for larger shaders (the process then exits with nothing pending).
+  const pipeline = device.createComputePipeline({
+    label,
+    layout: 'auto',
+    compute: { module, entryPoint: name },
+  });
+  return { module, pipeline, bindings: bindingNames(code) };
+}
+
+/** The passes, from the device's pipeline cache (compiled on first use; bind groups stay per caller). */
 export async function createKernels<N extends PassName>(
   device: GPUDevice,
   files: ShaderFiles,
   names: readonly N[],
   owner: string,
 ): Promise<Record<N, ComputeKernel>> {
-  // One after another: Dawn's Node binding aborted (mutex assertion) on concurrent creation.
+  // One after another (the cache also serialises compilations per device).
   const kernels: Partial<Record<N, ComputeKernel>> = {};
   for (const n of names) kernels[n] = await ComputeKernel.create(device, files, n, owner);
   return kernels as Record<N, ComputeKernel>;

@@ -113,6 +113,15 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['viscosityLaplacianCoefficient', 'f32', '45 / (pi h^6)'],
   ['timeStep', 'f32', 'dt of this step, written every step'],
   ['restitution', 'f32', 'safety net: normal velocity kept'],
+  ['artificialViscosityFactor', 'f32', '2 m alpha c h C_spiky (Monaghan, approaching pairs)'],
+  ['noSlip', 'u32', '1: physical viscosity against resting wall samples'],
+  ['boundaryPressureCoefficient', 'f32', 'pressureGradientCoefficient * boundaryPressureCorrection'],
+  ['bodyCount', 'u32', 'rigid bodies (at most 8)'],
+  ['bodyPartialCount', 'u32', 'workgroups of the bodyForces pass: partials per body'],
+  ['respawnMin', 'vec3f', 'open domains: recycled particles re-enter in this box'],
+  ['openFaces', 'u32', 'bit 2a (min side) / 2a+1 (max side) of axis a: no wall there'],
+  ['respawnMax', 'vec3f', 'open domains: respawn box'],
+  ['stepIndex', 'u32', 'steps so far, written every step (the respawn hash)'],
 ]);
 
 /** One level of the multi-level prefix scan. */

@@ -55,7 +55,7 @@ export class BufferReader {
   }
 }
 
-/** What stepStats.wgsl and integrate.wgsl leave in the 16-byte stats buffer. */
+/** What stepStats.wgsl and integrate.wgsl leave in the stats buffer (bodyForceReduce appends the bodies). */
 export interface StepStats {
   /** Step whose forces these are (the state before that step's integration). */
   step: number;
@@ -65,9 +65,22 @@ export interface StepStats {
   escaped: number;
   /** Non-finite components met, since the start. */
   nonFinite: number;
+  /** Particles recycled through open faces, since the start. */
+  recycled: number;
+  /** The fluid's force and torque on each body in that step. */
+  bodies: { force: [number, number, number]; torque: [number, number, number] }[];
 }
 
-export const STATS_BYTES = 16;
+/** maxV², maxA², escaped, nonFinite, recycled, 3 words of padding: bodies start on a vec4. */
+export const STATS_BYTES = 32;
+
+/** (force, torque) of each body from the stats buffer's floats, after the 8 words of statistics. */
+export function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] {
+  return Array.from({ length: bodies }, (_, k) => ({
+    force: [f[8 + 8 * k], f[9 + 8 * k], f[10 + 8 * k]],
+    torque: [f[12 + 8 * k], f[13 + 8 * k], f[14 + 8 * k]],
+  }));
+}
 
 /**
  * A ring of small mappable buffers for the adaptive time step's v_max and a_max: each step
@@ -81,11 +94,19 @@ export class StatsRing {
   private readonly pending: Promise<void>[] = [];
   private readonly all: GPUBuffer[] = [];
 
-  constructor(device: GPUDevice, slots = 3) {
+  private readonly bytes: number;
+
+  /** `bodies`: rigid bodies whose (force, torque) follow the 16 bytes of statistics. */
+  constructor(
+    device: GPUDevice,
+    slots = 3,
+    private readonly bodies = 0,
+  ) {
+    this.bytes = STATS_BYTES + 32 * bodies;
     for (let s = 0; s < slots; s++) {
       const b = device.createBuffer({
         label: `GpuSolver.statsReadback${s}`,
-        size: STATS_BYTES,
+        size: this.bytes,
         usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST,
       });
       this.free.push(b);
@@ -96,7 +117,7 @@ export class StatsRing {
   /** Records a copy into a free slot; returns the slot to map after submit, or null. */
   record(encoder: GPUCommandEncoder, stats: GPUBuffer): GPUBuffer | null {
     const slot = this.free.pop() ?? null;
-    if (slot) encoder.copyBufferToBuffer(stats, 0, slot, 0, STATS_BYTES);
+    if (slot) encoder.copyBufferToBuffer(stats, 0, slot, 0, this.bytes);
     return slot;
   }
 
@@ -114,6 +135,8 @@ export class StatsRing {
           maxAcceleration: Math.sqrt(f[1]),
           escaped: u[2],
           nonFinite: u[3],
+          recycled: u[4],
+          bodies: parseBodyResults(f, this.bodies),
         };
       }
     };

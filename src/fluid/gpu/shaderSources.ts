@@ -20,6 +20,8 @@ export const PASS_NAMES = [
   'reorder',
   'density',
   'forces',
+  'bodyForces',
+  'bodyForceReduce',
   'stepStats',
   'integrate',
   'neighbourCount',

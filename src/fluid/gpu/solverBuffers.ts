@@ -26,14 +26,32 @@ export interface SolverBuffers {
   boundary: GPUBuffer;
   boundaryCellStarts: GPUBuffer;
   neighbourCounts: GPUBuffer;
+  /** Step statistics (16 bytes), then (force, torque) as two vec4 per body: one read-back brings both. */
   stats: GPUBuffer;
+  /** Body samples sorted by cell, 3 vec4 each: (x, y, z, Ψ), (v + ω × r, body index), (r, 0); written every step. */
+  bodySamples: GPUBuffer;
+  bodyCellStarts: GPUBuffer;
+  /** Per workgroup of the bodyForces pass and per body: (force, torque). */
+  bodyPartials: GPUBuffer;
+}
+
+/** What the solver's bodies need in buffers. */
+export interface BodyBufferSizes {
+  bodies: number;
+  samples: number;
+  partialGroups: number;
 }
 
 /** Bytes per fluid particle of SolverBuffers plus the counting sort's cells and ranks. */
 export const GPU_BYTES_PER_PARTICLE = 5 * 16 + 8 * 4;
 
 /** Creates and fills every buffer; the boundary is sorted by cell once, on the CPU (it never moves). */
-export function createSolverBuffers(device: GPUDevice, setup: FluidSetup, grid: GridGeometry): SolverBuffers {
+export function createSolverBuffers(
+  device: GPUDevice,
+  setup: FluidSetup,
+  grid: GridGeometry,
+  bodies: BodyBufferSizes = { bodies: 0, samples: 0, partialGroups: 0 },
+): SolverBuffers {
   const n = setup.positions.length / 4;
   const cells = grid.cellCount + 1;
   // GPUBufferUsage is read here, not at module scope: in Node it exists only after createNodeGpu().
@@ -57,7 +75,10 @@ export function createSolverBuffers(device: GPUDevice, setup: FluidSetup, grid: 
     boundary: make('boundary', setup.boundary.length * 4),
     boundaryCellStarts: make('boundaryCellStarts', 4 * cells),
     neighbourCounts: make('neighbourCounts', 4 * n),
-    stats: make('stats', STATS_BYTES),
+    stats: make('stats', STATS_BYTES + 32 * bodies.bodies),
+    bodySamples: make('bodySamples', 48 * bodies.samples),
+    bodyCellStarts: make('bodyCellStarts', 4 * cells),
+    bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),
   };
   const q = device.queue;
   q.writeBuffer(b.positions, 0, new Float32Array(setup.positions));

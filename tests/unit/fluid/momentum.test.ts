@@ -6,7 +6,8 @@ import { buildScene, parseScene } from '../../../src/fluid/scene';
 describe('momentum conservation', () => {
   it('with no gravity and no wall contact, total linear momentum is conserved to 1e-5 relative over 500 steps', () => {
     const scene = parseScene({
-      domain: { min: [0, 0, 0], max: [2, 2, 2] },
+      // Room for the jittered blob to burst outward without reaching a wall.
+      domain: { min: [-3, -3, -3], max: [5, 5, 5] },
       spacing: 0.05,
       fluid: [{ min: [0.8, 0.8, 0.8], max: [1.2, 1.1, 1.25] }],
       jitter: 0.3, // disordered, so pressure forces are far from zero
@@ -27,7 +28,7 @@ describe('momentum conservation', () => {
         maxForce = Math.max(maxForce, Math.abs(solver.accelerations[4 * i]));
         for (let a = 0; a < 3; a++) {
           const x = solver.positions[4 * i + a];
-          closestToWall = Math.min(closestToWall, x, 2 - x);
+          closestToWall = Math.min(closestToWall, x + 3, 5 - x);
         }
       }
     }

@@ -70,6 +70,44 @@ const badScenes: [string, string | object, RegExp][] = [
     { ...valid, params: { stifness: 3 } },
     /unknown-param\.json: field params: unknown field\(s\) "stifness"/,
   ],
+  [
+    'bad-body.json',
+    { ...valid, bodies: [{ shape: 'sphere', radius: -1, density: 700, position: [0.1, 0.1, 0.1] }] },
+    /bad-body\.json: field bodies\[0\]\.radius: must be greater than 0/,
+  ],
+  [
+    'body-shape.json',
+    { ...valid, bodies: [{ shape: 'cone', radius: 0.02, density: 700, position: [0.1, 0.1, 0.1] }] },
+    /body-shape\.json: field bodies\[0\]\.shape: expected "shape": "sphere" or "box"/,
+  ],
+  [
+    'body-outside.json',
+    { ...valid, bodies: [{ shape: 'box', size: [0.02, 0.02, 0.02], density: 700, position: [1, 0.1, 0.1] }] },
+    /body-outside\.json: field bodies\[0\]\.position: lies outside the domain/,
+  ],
+  [
+    'bad-emitter.json',
+    { ...valid, emitters: [{ position: [0.1, 0, 0.1], direction: [0, 0, 0], radius: 0.02, speed: 1 }] },
+    /bad-emitter\.json: field emitters\[0\]\.direction: must not be the zero vector/,
+  ],
+  [
+    'emitter-duty.json',
+    {
+      ...valid,
+      emitters: [{ position: [0.1, 0, 0.1], direction: [0, 1, 0], radius: 0.02, speed: 1, duty: 2 }],
+    },
+    /emitter-duty\.json: field emitters\[0\]\.duty: must be at most 1/,
+  ],
+  [
+    'bad-ramp.json',
+    { ...valid, obstacles: [{ shape: 'ramp', from: [0, 0, 0], to: [0.1, 0.05, 0], width: 0.05 }] },
+    /bad-ramp\.json: field obstacles\[0\]\.thickness: is required/,
+  ],
+  [
+    'bad-open.json',
+    { ...valid, domain: { ...valid.domain, open: ['top'] } },
+    /bad-open\.json: field domain\.open\[0\]: expected one of -x, \+x, -y, \+y, -z, \+z/,
+  ],
 ];
 
 describe('npm run sim (CLI)', () => {
@@ -109,5 +147,38 @@ describe('npm run sim (CLI)', () => {
     expect(result.series.pressure).toHaveLength(1);
     expect(result.particleCount).toBeGreaterThan(0);
     expect(result.nonFinite).toBe(0);
+  });
+
+  it('reads bodies and emitters; the result has series.bodies, particleCount and frontX99 per record', async () => {
+    const out = join(dir, 'bodies.json');
+    const scene = {
+      ...valid,
+      bodies: [{ shape: 'sphere', radius: 0.04, density: 700, position: [0.1, 0.12, 0.1] }],
+      emitters: [{ position: [0.1, 0, 0.1], direction: [0, 1, 0], radius: 0.03, speed: 1 }],
+    };
+    const { code } = await sim(sceneFile('with-bodies.json', scene), '--out', out);
+    expect(code).toBe(0);
+    const { series } = JSON.parse(readFileSync(out, 'utf8'));
+    expect(series.bodies).toHaveLength(1);
+    for (const key of ['position', 'velocity', 'force', 'torque'])
+      expect(series.bodies[0][key]).toHaveLength(3);
+    expect(new Set(series.particleCount).size).toBe(1);
+    expect(series.frontX99).toHaveLength(3);
+  });
+
+  it('the GPU solver refuses emitters with exit code 2, naming the field', async () => {
+    const scene = {
+      ...valid,
+      emitters: [{ position: [0.1, 0, 0.1], direction: [0, 1, 0], radius: 0.03, speed: 1 }],
+    };
+    const { code, stderr } = await sim(
+      sceneFile('gpu-emitters.json', scene),
+      '--solver',
+      'gpu',
+      '--adapter',
+      'swiftshader',
+    );
+    expect(code).toBe(2);
+    expect(stderr.trim()).toMatch(/^error: .*gpu-emitters\.json: field emitters: .*--solver cpu/);
   });
 });

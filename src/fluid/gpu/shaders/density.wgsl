@@ -1,6 +1,6 @@
 // Density and pressure (CpuSolver.computeDensities): rho_i = W0 (m sum_j (h^2 - r^2)^3
 // + sum_b Psi_b (h^2 - r^2)^3), the fluid sum including i itself, the boundary term Akinci's
-// Psi-weighted poly6; p_i = k (rho_i - rho0), clamped at 0 when clampNegativePressure.
+// Psi-weighted poly6 over wall and body samples; p_i = k (rho_i - rho0), clamped at 0 when clampNegativePressure.
 // The neighbourhood is 9 contiguous x-rows of cells; the same cellStarts bound every row.
 
 @group(0) @binding(0) var<uniform> params: SimParams;
@@ -10,6 +10,9 @@
 @group(0) @binding(4) var<storage, read> boundaryCellStarts: array<u32>;
 @group(0) @binding(5) var<storage, read_write> densities: array<f32>;
 @group(0) @binding(6) var<storage, read_write> pressures: array<f32>;
+// Rigid bodies' samples, 3 vec4 each (x, Psi; velocity, body; arm), sorted by cell every step.
+@group(0) @binding(7) var<storage, read> bodySamples: array<vec4f>;
+@group(0) @binding(8) var<storage, read> bodyCellStarts: array<u32>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn density(
@@ -42,6 +45,14 @@ fn density(
       }
       for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
         let s = boundary[b];
+        let d = xi - s.xyz;
+        let q = h2 - dot(d, d);
+        if (q > 0.0) {
+          boundarySum += s.w * q * q * q;
+        }
+      }
+      for (var b = bodyCellStarts[first]; b < bodyCellStarts[end]; b++) {
+        let s = bodySamples[3u * b];
         let d = xi - s.xyz;
         let q = h2 - dot(d, d);
         if (q > 0.0) {

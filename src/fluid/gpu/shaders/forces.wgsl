@@ -1,9 +1,12 @@
 // Accelerations (CpuSolver.computeAccelerations), with the common factors applied once:
 //   a_i = -m C sum_j (p_i/rho_i^2 + p_j/rho_j^2) (h - r)^2 r/|r|     pressure (symmetric)
-//       + (mu / rho_i) m C_visc sum_j (v_j - v_i) (h - r) / rho_j     viscosity
-//       - (p_i/rho_i^2) C sum_b Psi_b (h - r)^2 r/|r|                 boundary pressure (Akinci)
-//       - (mu / rho_i) / rho0 C_visc sum_b Psi_b (h - r) v_i           boundary friction (v_b = 0)
+//       + (mu / rho_i) m C_visc sum_j (v_j - v_i) (h - r) / rho_j     physical viscosity
+//       + A sum_{j: v_ij.r_ij < 0} v_ij.r_ij (h - r)^2 / (|r| (r^2 + 0.01 h^2) (rho_i + rho_j)) r
+//                                                                     Monaghan, approaching pairs only
+//       - (p_i/rho_i^2) C beta sum_b Psi_b (h - r)^2 r/|r|            boundary pressure (Akinci, beta: boundary.ts)
+//       - (mu / rho_i) / rho0 C_visc sum_b Psi_b (h - r) v_i           no-slip walls only (v_b = 0)
 //       + g,
+// A = 2 m alpha c h C_spiky (artificialViscosityFactor).
 // C = C_spiky * pressureGradientCorrection (computed on the CPU: pressureGradientCoefficient).
 // Pairs at r = 0 (i itself) or r >= h are skipped, as on the CPU.
 
@@ -40,6 +43,8 @@ fn forces(
   let hi = neighbourHi(c, params);
   var pressureSum = vec3f(0.0);
   var viscositySum = vec3f(0.0);
+  var artificialSum = vec3f(0.0);
+  let epsilonH2 = 0.01 * params.h2;
   var boundarySum = vec3f(0.0);
   var boundaryViscosityWeight = 0.0;
   for (var z = lo.z; z <= hi.z; z++) {
@@ -55,9 +60,16 @@ fn forces(
         }
         let dist = sqrt(r2);
         let q = h - dist;
-        let invRhoj = 1.0 / densities[j];
-        pressureSum += (((piOverRho2 + pressures[j] * invRhoj * invRhoj) * q * q) / dist) * d;
-        viscositySum += (q * invRhoj) * (sortedVelocities[j].xyz - vi);
+        let rhoj = densities[j];
+        let invRhoj = 1.0 / rhoj;
+        let gradient = (q * q) / dist;
+        pressureSum += ((piOverRho2 + pressures[j] * invRhoj * invRhoj) * gradient) * d;
+        let dv = sortedVelocities[j].xyz - vi;
+        viscositySum += (q * invRhoj) * dv;
+        let approach = -dot(dv, d);
+        if (approach < 0.0) {
+          artificialSum += ((approach * gradient) / ((r2 + epsilonH2) * (rhoi + rhoj))) * d;
+        }
       }
       for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
         let s = boundary[b];
@@ -79,9 +91,11 @@ fn forces(
   let muOverRhoi = params.viscosity / rhoi;
   let pressureFactor = -m * pressureC;
   let viscosityFactor = muOverRhoi * m * params.viscosityLaplacianCoefficient;
-  let boundaryFactor = -piOverRho2 * pressureC;
-  let boundaryDrag = (muOverRhoi / rho0) * params.viscosityLaplacianCoefficient * boundaryViscosityWeight;
-  let a = pressureFactor * pressureSum + viscosityFactor * viscositySum + boundaryFactor * boundarySum
-    - boundaryDrag * vi + params.gravity;
+  let boundaryFactor = -piOverRho2 * params.boundaryPressureCoefficient;
+  let wallDrag = select(0.0, (muOverRhoi / rho0) * params.viscosityLaplacianCoefficient * boundaryViscosityWeight,
+    params.noSlip != 0u);
+  let a = pressureFactor * pressureSum + viscosityFactor * viscositySum
+    + params.artificialViscosityFactor * artificialSum + boundaryFactor * boundarySum - wallDrag * vi
+    + params.gravity;
   accelerations[i] = vec4f(a, 0.0);
 }

@@ -5,9 +5,12 @@ import { createNodeGpu } from '../../../../src/fluid/gpu/node';
 
 let shared: Promise<GpuContext> | null = null;
 
-/** One device per test file (Vitest forks a process per file). No adapter is a failure, never a skip. */
+/**
+ * One device per test file (Vitest forks a process per file), always SwiftShader so results do
+ * not depend on the machine's GPU. No adapter is a failure, never a skip.
+ */
 export function testGpu(): Promise<GpuContext> {
-  shared ??= createNodeGpu().catch((e: unknown) => {
+  shared ??= createNodeGpu({ adapter: 'swiftshader' }).catch((e: unknown) => {
     throw new Error(
       `GPU tests need a WebGPU adapter: in Node, the webgpu package with Chromium's SwiftShader ` +
         `(/usr/lib/chromium/vk_swiftshader_icd.json, apt install chromium libvulkan1). Cause: ${String(e)}`,
@@ -23,8 +26,15 @@ export function slotsById(ids: Uint32Array): Uint32Array {
   return slots;
 }
 
-/** Largest relative differences of densities and of acceleration vectors, matched by particle id. */
-export function compareForces(cpu: CpuSolver, gpu: GpuFluidState): { density: number; acceleration: number } {
+/**
+ * Largest relative differences of densities and of acceleration vectors, matched by particle id.
+ * `floor` (m/s²) bounds the acceleration scale from below, for particles at rest whose forces cancel.
+ */
+export function compareForces(
+  cpu: CpuSolver,
+  gpu: GpuFluidState,
+  floor = 0,
+): { density: number; acceleration: number } {
   const cpuSlot = slotsById(cpu.ids);
   let density = 0;
   let acceleration = 0;
@@ -37,7 +47,7 @@ export function compareForces(cpu: CpuSolver, gpu: GpuFluidState): { density: nu
       diff2 += (gpu.accelerations[4 * k + a] - cpu.accelerations[4 * j + a]) ** 2;
       norm2 += cpu.accelerations[4 * j + a] ** 2;
     }
-    acceleration = Math.max(acceleration, Math.sqrt(diff2 / norm2));
+    acceleration = Math.max(acceleration, Math.sqrt(diff2 / Math.max(norm2, floor * floor)));
   }
   return { density, acceleration };
 }

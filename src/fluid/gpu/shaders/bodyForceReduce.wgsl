@@ -1,0 +1,36 @@
+// The fluid's force and torque on each body: one workgroup per body adds the bodyForces pass's
+// per-workgroup partials (strided, then a tree in shared memory) and writes them after the step
+// statistics, so one read-back ring brings both (at most two steps old, never awaited in a frame).
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> bodyPartials: array<vec4f>;
+@group(0) @binding(2) var<storage, read_write> bodyResults: array<vec4f>;
+
+var<workgroup> sharedForces: array<vec3f, WORKGROUP_SIZE>;
+var<workgroup> sharedTorques: array<vec3f, WORKGROUP_SIZE>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn bodyForceReduce(@builtin(workgroup_id) wid: vec3u, @builtin(local_invocation_index) lid: u32) {
+  let k = wid.x;
+  var force = vec3f(0.0);
+  var torque = vec3f(0.0);
+  for (var g = lid; g < params.bodyPartialCount; g += WORKGROUP_SIZE) {
+    force += bodyPartials[2u * (g * params.bodyCount + k)].xyz;
+    torque += bodyPartials[2u * (g * params.bodyCount + k) + 1u].xyz;
+  }
+  sharedForces[lid] = force;
+  sharedTorques[lid] = torque;
+  workgroupBarrier();
+  for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
+    if (lid < stride) {
+      sharedForces[lid] += sharedForces[lid + stride];
+      sharedTorques[lid] += sharedTorques[lid + stride];
+    }
+    workgroupBarrier();
+  }
+  if (lid == 0u) {
+    // bodyResults[0..1] are the 32 bytes of step statistics; body k follows as (force, torque).
+    bodyResults[2u + 2u * k] = vec4f(sharedForces[0], 0.0);
+    bodyResults[3u + 2u * k] = vec4f(sharedTorques[0], 0.0);
+  }
+}

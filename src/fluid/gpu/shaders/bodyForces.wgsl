@@ -1,0 +1,98 @@
+// Rigid bodies (CpuSolver.bodyAcceleration): each fluid particle's acceleration from the body
+// samples around it, added to what the forces pass wrote, and the reaction -m a_ib of every pair
+// summed per body as a force and a torque about the body's centre. WGSL has no float atomics, so
+// each workgroup reduces its threads' sums in shared memory and writes one partial per body;
+// bodyForceReduce adds the partials. Per pair (samples hold x, Psi; v + w x r, body; r):
+//   a_ib = -beta C (p_i/rho_i^2) Psi (h - r)^2 r/|r|                      boundary pressure
+//        + A/m Psi v_ib.r_ib (h - r)^2 / (|r| (r^2 + 0.01 h^2) (rho_i + rho0)) r   approaching only
+//        + (mu / rho_i) C_visc Psi (v_b - v_i) (h - r) / rho0             physical viscosity
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> sortedPositions: array<vec4f>;
+@group(0) @binding(2) var<storage, read> sortedVelocities: array<vec4f>;
+@group(0) @binding(3) var<storage, read> densities: array<f32>;
+@group(0) @binding(4) var<storage, read> pressures: array<f32>;
+@group(0) @binding(5) var<storage, read> bodySamples: array<vec4f>;
+@group(0) @binding(6) var<storage, read> bodyCellStarts: array<u32>;
+@group(0) @binding(7) var<storage, read_write> accelerations: array<vec4f>;
+@group(0) @binding(8) var<storage, read_write> bodyPartials: array<vec4f>;
+
+const MAX_BODIES: u32 = 8u;
+
+var<workgroup> sharedForces: array<vec3f, WORKGROUP_SIZE>;
+var<workgroup> sharedTorques: array<vec3f, WORKGROUP_SIZE>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn bodyForces(
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+) {
+  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+  var forces: array<vec3f, MAX_BODIES>;
+  var torques: array<vec3f, MAX_BODIES>;
+  // No early return: the reduction below needs every thread at its barriers.
+  if (i < params.count) {
+    let xi = sortedPositions[i].xyz;
+    let vi = sortedVelocities[i].xyz;
+    let rhoi = densities[i];
+    let pressureScale = params.boundaryPressureCoefficient * pressures[i] / (rhoi * rhoi);
+    let artificialPerMass = params.artificialViscosityFactor / params.particleMass;
+    let physical = params.viscosity / rhoi * params.viscosityLaplacianCoefficient / params.restDensity;
+    let h = params.h;
+    let epsilonH2 = 0.01 * params.h2;
+    let c = cellCoords(xi, params);
+    let lo = neighbourLo(c);
+    let hi = neighbourHi(c, params);
+    var a = vec3f(0.0);
+    for (var z = lo.z; z <= hi.z; z++) {
+      for (var y = lo.y; y <= hi.y; y++) {
+        let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
+        for (var b = bodyCellStarts[rowBase + lo.x]; b < bodyCellStarts[rowBase + hi.x + 1u]; b++) {
+          let sample = bodySamples[3u * b];
+          let d = xi - sample.xyz;
+          let r2 = dot(d, d);
+          if (r2 >= params.h2 || r2 == 0.0) {
+            continue;
+          }
+          let dist = sqrt(r2);
+          let q = h - dist;
+          let psi = sample.w;
+          let gradient = q * q / dist;
+          let motion = bodySamples[3u * b + 1u];
+          let dv = motion.xyz - vi;
+          var radial = -pressureScale * psi * gradient;
+          let approach = -dot(dv, d);
+          if (approach < 0.0) {
+            radial += artificialPerMass * psi * approach * gradient / ((r2 + epsilonH2) * (rhoi + params.restDensity));
+          }
+          let pair = radial * d + (physical * psi * q) * dv;
+          a += pair;
+          let k = min(u32(motion.w), MAX_BODIES - 1u);
+          let f = -params.particleMass * pair;
+          forces[k] += f;
+          torques[k] += cross(bodySamples[3u * b + 2u].xyz, f);
+        }
+      }
+    }
+    accelerations[i] = vec4f(accelerations[i].xyz + a, 0.0);
+  }
+  let group = wid.x + wid.y * nwg.x;
+  for (var k = 0u; k < params.bodyCount; k++) {
+    sharedForces[lid] = forces[k];
+    sharedTorques[lid] = torques[k];
+    workgroupBarrier();
+    for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
+      if (lid < stride) {
+        sharedForces[lid] += sharedForces[lid + stride];
+        sharedTorques[lid] += sharedTorques[lid + stride];
+      }
+      workgroupBarrier();
+    }
+    if (lid == 0u) {
+      bodyPartials[2u * (group * params.bodyCount + k)] = vec4f(sharedForces[0], 0.0);
+      bodyPartials[2u * (group * params.bodyCount + k) + 1u] = vec4f(sharedTorques[0], 0.0);
+    }
+    workgroupBarrier();
+  }
+}

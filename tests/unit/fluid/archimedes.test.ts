@@ -1,0 +1,40 @@
+import { describe, expect, it } from 'vitest';
+import { CpuSolver } from '../../../src/fluid/cpuSolver';
+import { buildScene, parseScene } from '../../../src/fluid/scene';
+
+describe('Archimedes from the pressure sum (CPU reference)', () => {
+  // Archimedes: a sphere of radius 5·d in a pool 4 radii wide and deep settles with its submerged
+  // fraction at ρ_body/ρ_water; the cap of height z holds π z² (3R − z)/3.
+  for (const density of [500, 700, 900]) {
+    it(`a ${density} kg/m³ sphere floats with its submerged volume fraction within 10% of ${density / 1000}`, () => {
+      const d = 0.01;
+      const R = 5 * d;
+      const W = 4 * R;
+      const scene = parseScene({
+        domain: { min: [0, 0, 0], max: [W, W + 3 * R, W] },
+        spacing: d,
+        fluid: [{ min: [0, 0, 0], max: [W, W, W] }],
+        bodies: [{ shape: 'sphere', radius: R, density, position: [W / 2, W + 0.2 * R, W / 2] }],
+        duration: 1,
+        recordEvery: 1,
+      });
+      const solver = new CpuSolver(buildScene(scene));
+      const heights: number[] = [];
+      // Settled within ~0.6 s in every run we made; the mean over the next 0.35 s averages out
+      // the remaining bob.
+      while (solver.time < 0.95 - 1e-9) {
+        solver.advance(0.02);
+        if (solver.time > 0.6) heights.push(solver.bodies[0].position[1]);
+      }
+      const y = heights.reduce((s, v) => s + v, 0) / heights.length;
+      const z = Math.min(2 * R, Math.max(0, W - (y - R)));
+      const fraction = (z * z * (3 * R - z)) / (4 * R ** 3);
+      console.log(`ρ = ${density}: submerged fraction ${fraction.toFixed(3)} (Archimedes ${density / 1000})`);
+      expect(
+        Math.abs(fraction - density / 1000) / (density / 1000),
+        `submerged ${fraction.toFixed(3)}`,
+      ).toBeLessThan(0.1);
+      expect(solver.escaped).toBe(0);
+    });
+  }
+});

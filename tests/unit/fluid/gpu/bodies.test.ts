@@ -1,0 +1,105 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { CpuSolver } from '../../../../src/fluid/cpuSolver';
+import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
+import { buildScene, parseScene } from '../../../../src/fluid/scene';
+import { compareForces, testGpu } from './gpuContext';
+
+/** A small pool with one sphere, for the GPU's twin checks against the CPU reference. */
+function poolWithSphere(density: number, fixed: boolean, radius = 0.03, d = 0.01) {
+  const W = 4 * radius;
+  return parseScene({
+    domain: { min: [0, 0, 0], max: [W, W + 2 * radius, W] },
+    spacing: d,
+    fluid: [{ min: [0, 0, 0], max: [W, W, W] }],
+    bodies: [{ shape: 'sphere', radius, density, position: [W / 2, W - 0.3 * radius, W / 2], fixed }],
+    params: { timeStep: 2.5e-4 },
+    duration: 1,
+    recordEvery: 1,
+  });
+}
+
+describe('GPU rigid bodies match the CPU reference', () => {
+  const solvers: GpuSolver[] = [];
+  afterAll(() => solvers.forEach((s) => s.dispose()));
+
+  it('with a held, moving sphere: densities, accelerations (relative to max(|a|, g)) and the body force and torque agree (1e-4, 1e-3, 1e-3)', async () => {
+    const setup = buildScene(poolWithSphere(700, true));
+    setup.bodies![0].velocity = [0.2, -0.1, 0.05];
+    setup.bodies![0].angularVelocity = [1, 0, -2];
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    solvers.push(gpu);
+    cpu.updateForces();
+    gpu.updateForces();
+    await gpu.finish();
+    // Scale at least g: particles resting in the pool have forces that nearly cancel.
+    const diff = compareForces(cpu, await gpu.readState(), 9.81);
+    expect(diff.density).toBeLessThan(1e-4);
+    expect(diff.acceleration).toBeLessThan(1e-3);
+    const [c] = cpu.bodyForces();
+    const [g] = gpu.bodyForces();
+    const relative = (a: number[], b: number[]): number =>
+      Math.hypot(...a.map((v, i) => v - b[i])) / Math.hypot(...b);
+    expect(Math.hypot(...c.force)).toBeGreaterThan(0.01);
+    expect(relative(g.force, c.force), `GPU ${g.force} vs CPU ${c.force}`).toBeLessThan(1e-3);
+    expect(relative(g.torque, c.torque), `GPU ${g.torque} vs CPU ${c.torque}`).toBeLessThan(1e-3);
+  });
+
+  it('a free 700 kg/m³ sphere dropped in: its height follows the CPU twin within 0.1·d for 0.1 s (forces read back ≤ 2 steps late)', async () => {
+    const scene = poolWithSphere(700, false);
+    const setup = buildScene(scene);
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    solvers.push(gpu);
+    let worst = 0;
+    for (let s = 0; s < 400; s++) {
+      cpu.step();
+      gpu.step();
+      await gpu.finish();
+      worst = Math.max(worst, Math.abs(gpu.bodies[0].position[1] - cpu.bodies[0].position[1]));
+    }
+    const moved = Math.abs(cpu.bodies[0].position[1] - scene.bodies![0].position[1]);
+    console.log(
+      `sphere moved ${(moved / scene.spacing).toFixed(2)}·d; GPU–CPU height at most ${(worst / scene.spacing).toFixed(4)}·d`,
+    );
+    expect(moved).toBeGreaterThan(0.2 * scene.spacing);
+    expect(worst).toBeLessThan(0.1 * scene.spacing);
+  }, 300_000);
+});
+
+describe('GPU open domains match the CPU reference', () => {
+  it('particles leaving through an open face re-enter at the same hashed respawn points as on the CPU', async () => {
+    const d = 0.02;
+    const setup = buildScene(
+      parseScene({
+        domain: { min: [0, 0, 0], max: [0.32, 0.4, 0.1], open: ['+x'] },
+        spacing: d,
+        fluid: [{ min: [0, 0, 0], max: [0.3, 0.2, 0.1] }],
+        initialVelocity: [2, 0, 0],
+        params: { timeStep: 5e-4 },
+        duration: 1,
+        recordEvery: 1,
+      }),
+    );
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    for (let s = 0; s < 60; s++) {
+      cpu.step();
+      gpu.step();
+    }
+    await gpu.finish();
+    const state = await gpu.readState();
+    expect(cpu.recycled).toBeGreaterThan(10);
+    expect(state.stats.recycled).toBe(cpu.recycled);
+    const cpuSlot = new Uint32Array(cpu.count);
+    for (let s = 0; s < cpu.count; s++) cpuSlot[cpu.ids[s]] = s;
+    let worst = 0;
+    for (let k = 0; k < state.count; k++) {
+      const j = cpuSlot[state.ids[k]];
+      const diff = Math.hypot(...[0, 1, 2].map((a) => state.positions[4 * k + a] - cpu.positions[4 * j + a]));
+      worst = Math.max(worst, diff);
+    }
+    expect(worst / d).toBeLessThan(0.05);
+    gpu.dispose();
+  });
+});

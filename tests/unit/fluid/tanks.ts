@@ -1,0 +1,26 @@
+import { parseScene } from '../../../src/fluid/scene';
+import type { Vec3 } from '../../../src/fluid/vec';
+
+/**
+ * Tanks of 6, 10 and 40 spacings across, 24 deep (6 thick): narrow tanks read 18–31% low before
+ * the walls were placed where the scene says and sampled at d/2. Depth is measured from the fluid
+ * box's top, since the box now holds its volume.
+ */
+export function hydrostaticTank(columns: number, d = 0.01, depthSpacings = 24, thicknessSpacings = 6) {
+  const width = columns * d;
+  const depth = depthSpacings * d;
+  const thickness = thicknessSpacings * d;
+  const probes: Vec3[] = [
+    [width / 2, depth / 4, thickness / 2],
+    [width / 2, depth / 2, thickness / 2],
+  ];
+  const scene = parseScene({
+    domain: { min: [0, 0, 0], max: [width, depth + 6 * d, thickness] },
+    spacing: d,
+    fluid: [{ min: [0, 0, 0], max: [width, depth, thickness] }],
+    duration: 1.1,
+    recordEvery: 0.01,
+    probes: { pressure: probes },
+  });
+  return { scene, probes, depth };
+}
