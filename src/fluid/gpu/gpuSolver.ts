@@ -1,5 +1,7 @@
 import { RigidBody, type BodyForce, type RigidBodyState } from '../bodies';
 import { boundarySheetInset } from '../boundary';
+import { Emitter } from '../emitters';
+import { SceneError } from '../sceneSchema';
 import { openFaceMask, type OpenDomain } from '../recycle';
 import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../cpuSolver';
 import type { FluidSnapshot } from '../diagnostics';
@@ -11,7 +13,7 @@ import { GpuBitonicSort, GpuCountingSort, type GpuSort, type SortMethod } from '
 import type { GpuContext } from './context';
 import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import { createKernels, type ComputeKernel } from './kernels';
-import { SIM_PARAMS, writeStruct } from './layout';
+import { EMITTER, SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
 import { BufferReader, parseBodyResults, STATS_BYTES, StatsRing, type StepStats } from './readback';
 import { PASS_NAMES } from './shaderSources';
@@ -42,6 +44,9 @@ const WORKGROUP_SIZE = 64;
 
 /** Bodies per solver on the GPU: the bodyForces pass keeps one force and torque per body per thread. */
 export const MAX_GPU_BODIES = 8;
+
+/** Emitters per solver on the GPU (the emit pass loops over them per particle). */
+export const MAX_GPU_EMITTERS = 8;
 
 /** The solver uses every pass there is. */
 const PASSES = PASS_NAMES;
@@ -74,6 +79,12 @@ export class GpuSolver {
   readonly bodies: RigidBody[];
   readonly integrateBodies: boolean;
   readonly open: OpenDomain | null;
+  readonly emitters: Emitter[];
+  /** Particles the emitters asked for so far (what stats[5] should reach when every sink held enough). */
+  emitRequested = 0;
+  private readonly spacing: number;
+  private readonly emitterData: ArrayBuffer;
+  private readonly emitDispatch: Dispatch | null;
   private readonly walls: Box;
   private readonly bodySort: CellSort;
   private readonly bodyWorld: Float32Array;
@@ -148,22 +159,39 @@ export class GpuSolver {
     this.integrateBodies = setup.integrateBodies ?? true;
     this.walls = setup.walls ?? setup.domain;
     this.open = setup.open ?? null;
-    if ((setup.emitters ?? []).length > 0)
-      throw new RangeError(
-        `${setup.emitters!.length} emitter(s): the GPU solver has no emitters yet (the CPU solver runs them)`,
-      );
+    this.emitters = (setup.emitters ?? []).map((e) => new Emitter(e, spacing));
+    if (this.emitters.length > MAX_GPU_EMITTERS)
+      throw new RangeError(`${this.emitters.length} emitters exceed the GPU solver's ${MAX_GPU_EMITTERS}`);
+    this.emitters.forEach((e, k) => {
+      if (!e.sink)
+        throw new SceneError(
+          `emitters[${k}].sink`,
+          'the GPU solver takes emitted particles from a sink box: give one',
+        );
+    });
+    this.spacing = spacing;
     const samples = this.bodies.reduce((sum, body) => sum + body.sampleCount, 0);
     this.bodySort = new CellSort(this.grid, samples);
     this.bodyWorld = new Float32Array(4 * samples);
     this.bodyMotion = new Float32Array(4 * samples);
     this.bodyUpload = new Float32Array(12 * samples);
     const groups = workgroupGrid(this.count / WORKGROUP_SIZE, maxDim);
-    const b = createSolverBuffers(device, setup, this.grid, {
-      bodies: this.bodies.length,
-      samples,
-      partialGroups: groups[0] * groups[1],
-    });
+    const diskPoints = this.emitters.reduce((sum, e) => sum + e.disk.length, 0);
+    const b = createSolverBuffers(
+      device,
+      setup,
+      this.grid,
+      { bodies: this.bodies.length, samples, partialGroups: groups[0] * groups[1] },
+      { count: this.emitters.length, diskPoints },
+    );
     this.buffers = b;
+    this.emitterData = new ArrayBuffer(EMITTER.size * Math.max(1, this.emitters.length));
+    if (diskPoints > 0) {
+      const disks = new Float32Array(4 * diskPoints);
+      let at = 0;
+      for (const e of this.emitters) for (const p of e.disk) disks.set([...p, 0], 4 * at++);
+      device.queue.writeBuffer(b.emitterDisks, 0, disks);
+    }
     this.writeParams();
     this.scan = new GpuPrefixScan(device, k, b.cellStarts, this.grid.cellCount + 1, maxDim, 'GpuSolver.scan');
     this.sort =
@@ -195,6 +223,7 @@ export class GpuSolver {
           ]
         : [];
     this.integrateDispatch = dispatch(k.integrate);
+    this.emitDispatch = this.emitters.length > 0 ? dispatch(k.emit) : null;
     this.neighbourDispatch = dispatch(k.neighbourCount);
     this.statsRing = new StatsRing(device, 3, this.bodies.length);
     this.reader = new BufferReader(device, 'GpuSolver');
@@ -228,6 +257,7 @@ export class GpuSolver {
       restitution: SAFETY_NET_RESTITUTION,
       bodyCount: this.bodies.length,
       openFaces: this.open ? openFaceMask(this.open.faces) : 0,
+      emitterCount: this.emitters.length,
       respawnMin: this.open?.respawn.min ?? [0, 0, 0],
       respawnMax: this.open?.respawn.max ?? [0, 0, 0],
       bodyPartialCount: workgroupGrid(
@@ -312,6 +342,42 @@ export class GpuSolver {
     );
   }
 
+  /** This step's emitter states (on, disks to emit and where), as CpuSolver.runEmitters schedules them. */
+  private writeEmitters(dt: number): void {
+    const time = this.time + dt;
+    this.emitters.forEach((e, k) => {
+      const active = e.isOn(time);
+      let disks = 0;
+      let firstOffset = 0;
+      if (active) {
+        e.travelled += e.speed * dt;
+        disks = Math.floor(e.travelled / this.spacing);
+        firstOffset = e.travelled - this.spacing;
+        e.travelled -= disks * this.spacing;
+      }
+      const emitCount = disks * e.disk.length;
+      this.emitRequested += emitCount;
+      e.emitted += emitCount;
+      const one = writeStruct(EMITTER, {
+        position: e.position,
+        radius: e.radius,
+        direction: e.direction,
+        speed: e.speed,
+        sinkMin: e.sink!.min,
+        pistonLength: e.pistonLength,
+        sinkMax: e.sink!.max,
+        diskStart: this.emitters.slice(0, k).reduce((sum, o) => sum + o.disk.length, 0),
+        diskCount: e.disk.length,
+        emitCount,
+        isOn: active ? 1 : 0,
+        firstOffset,
+        spacing: this.spacing,
+      });
+      new Uint8Array(this.emitterData).set(new Uint8Array(one), k * EMITTER.size);
+    });
+    this.device.queue.writeBuffer(this.buffers.emitters, 0, this.emitterData);
+  }
+
   /** The game's tick: the body's pose and velocity from its own physics (Havok). */
   setBodyState(k: number, state: RigidBodyState): void {
     this.bodies[k].setState(state);
@@ -380,8 +446,13 @@ export class GpuSolver {
     this.device.queue.writeBuffer(this.buffers.params, SIM_PARAMS.offsets.stepIndex, this.stepScratch);
     const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.step' });
     if (!this.forcesCurrent) this.encodeForces(encoder);
+    if (this.emitDispatch) {
+      this.writeEmitters(chosen);
+      encoder.clearBuffer(this.buffers.emitterClaims);
+    }
     const pass = encoder.beginComputePass({ label: 'GpuSolver.integrate' });
     encodeDispatch(pass, this.integrateDispatch);
+    if (this.emitDispatch) encodeDispatch(pass, this.emitDispatch);
     pass.end();
     encoder.copyBufferToBuffer(this.buffers.sortedIds, 0, this.buffers.ids, 0, this.buffers.ids.size);
     this.submit(encoder);
@@ -471,6 +542,7 @@ export class GpuSolver {
         escaped: u[2],
         nonFinite: u[3],
         recycled: u[4],
+        emitted: u[5],
         bodies: parseBodyResults(f, this.bodies.length),
       },
     };

@@ -71,6 +71,9 @@ export type StructValues = Record<string, number | readonly number[] | boolean>;
 
 /** Writes `values` at the table's offsets into `target` (a fresh buffer of layout.size when absent). */
 export function writeStruct(layout: StructLayout, values: StructValues, target?: ArrayBuffer): ArrayBuffer {
+  // A misspelt field would otherwise be silently left at zero.
+  for (const key of Object.keys(values))
+    if (!(key in layout.offsets)) throw new RangeError(`${layout.name} has no field "${key}"`);
   const buffer = target ?? new ArrayBuffer(layout.size);
   const view = new DataView(buffer);
   for (const f of layout.fields) {
@@ -122,6 +125,7 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['openFaces', 'u32', 'bit 2a (min side) / 2a+1 (max side) of axis a: no wall there'],
   ['respawnMax', 'vec3f', 'open domains: respawn box'],
   ['stepIndex', 'u32', 'steps so far, written every step (the respawn hash)'],
+  ['emitterCount', 'u32', 'emitters (at most 8)'],
 ]);
 
 /** One level of the multi-level prefix scan. */
@@ -134,5 +138,22 @@ export const BITONIC_STAGE = defineStruct('BitonicStage', [
   ['pairCount', 'u32', 'padded length / 2'],
 ]);
 
+/** One emitter as the emit pass sees it this step (written by GpuSolver every step). */
+export const EMITTER = defineStruct('Emitter', [
+  ['position', 'vec3f', 'nozzle centre'],
+  ['radius', 'f32', 'nozzle radius'],
+  ['direction', 'vec3f', 'unit jet direction'],
+  ['speed', 'f32', 'jet speed while on'],
+  ['sinkMin', 'vec3f', 'particles are taken from this box'],
+  ['pistonLength', 'f32', 'particles this far along the jet are held at its velocity'],
+  ['sinkMax', 'vec3f', 'sink box'],
+  ['diskStart', 'u32', 'first disk offset in emitterDisks'],
+  ['diskCount', 'u32', 'particles per disk'],
+  ['emitCount', 'u32', 'particles to take this step: disks x diskCount'],
+  ['isOn', 'u32', '1 while on: the piston acts'],
+  ['firstOffset', 'f32', 'axial offset of the first disk emitted this step'],
+  ['spacing', 'f32', 'between successive disks (each one spacing further back)'],
+]);
+
 /** Every struct the shaders share, in the order they are emitted. */
-export const SHARED_STRUCTS: readonly StructLayout[] = [SIM_PARAMS, SCAN_LEVEL, BITONIC_STAGE];
+export const SHARED_STRUCTS: readonly StructLayout[] = [SIM_PARAMS, SCAN_LEVEL, BITONIC_STAGE, EMITTER];

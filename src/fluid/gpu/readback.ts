@@ -67,11 +67,13 @@ export interface StepStats {
   nonFinite: number;
   /** Particles recycled through open faces, since the start. */
   recycled: number;
+  /** Particles emitters took from their sinks, since the start. */
+  emitted: number;
   /** The fluid's force and torque on each body in that step. */
   bodies: { force: [number, number, number]; torque: [number, number, number] }[];
 }
 
-/** maxV², maxA², escaped, nonFinite, recycled, 3 words of padding: bodies start on a vec4. */
+/** maxV², maxA², escaped, nonFinite, recycled, emitted, 2 words of padding: bodies start on a vec4. */
 export const STATS_BYTES = 32;
 
 /** (force, torque) of each body from the stats buffer's floats, after the 8 words of statistics. */
@@ -136,6 +138,7 @@ export class StatsRing {
           escaped: u[2],
           nonFinite: u[3],
           recycled: u[4],
+          emitted: u[5],
           bodies: parseBodyResults(f, this.bodies),
         };
       }

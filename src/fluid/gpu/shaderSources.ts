@@ -24,6 +24,7 @@ export const PASS_NAMES = [
   'bodyForceReduce',
   'stepStats',
   'integrate',
+  'emit',
   'neighbourCount',
 ] as const;
 

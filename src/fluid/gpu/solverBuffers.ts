@@ -1,7 +1,7 @@
 import type { FluidSetup } from '../cpuSolver';
 import { CellSort, gather, type GridGeometry } from '../grid';
 import { STATS_BYTES } from './readback';
-import { SIM_PARAMS } from './layout';
+import { EMITTER, SIM_PARAMS } from './layout';
 
 /**
  * The solver's GPU memory, structure of arrays as on the CPU: vec4 per particle for
@@ -33,6 +33,10 @@ export interface SolverBuffers {
   bodyCellStarts: GPUBuffer;
   /** Per workgroup of the bodyForces pass and per body: (force, torque). */
   bodyPartials: GPUBuffer;
+  /** One Emitter struct per emitter, written every step; their disk offsets; their claim counters. */
+  emitters: GPUBuffer;
+  emitterDisks: GPUBuffer;
+  emitterClaims: GPUBuffer;
 }
 
 /** What the solver's bodies need in buffers. */
@@ -51,6 +55,7 @@ export function createSolverBuffers(
   setup: FluidSetup,
   grid: GridGeometry,
   bodies: BodyBufferSizes = { bodies: 0, samples: 0, partialGroups: 0 },
+  emitters: { count: number; diskPoints: number } = { count: 0, diskPoints: 0 },
 ): SolverBuffers {
   const n = setup.positions.length / 4;
   const cells = grid.cellCount + 1;
@@ -79,6 +84,9 @@ export function createSolverBuffers(
     bodySamples: make('bodySamples', 48 * bodies.samples),
     bodyCellStarts: make('bodyCellStarts', 4 * cells),
     bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),
+    emitters: make('emitters', EMITTER.size * emitters.count),
+    emitterDisks: make('emitterDisks', 16 * emitters.diskPoints),
+    emitterClaims: make('emitterClaims', 4 * emitters.count),
   };
   const q = device.queue;
   q.writeBuffer(b.positions, 0, new Float32Array(setup.positions));

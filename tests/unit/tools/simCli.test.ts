@@ -166,7 +166,7 @@ describe('npm run sim (CLI)', () => {
     expect(series.frontX99).toHaveLength(3);
   });
 
-  it('the GPU solver refuses emitters with exit code 2, naming the field', async () => {
+  it('the GPU solver refuses an emitter without a sink box with exit code 2, naming the field', async () => {
     const scene = {
       ...valid,
       emitters: [{ position: [0.1, 0, 0.1], direction: [0, 1, 0], radius: 0.03, speed: 1 }],
@@ -179,6 +179,6 @@ describe('npm run sim (CLI)', () => {
       'swiftshader',
     );
     expect(code).toBe(2);
-    expect(stderr.trim()).toMatch(/^error: .*gpu-emitters\.json: field emitters: .*--solver cpu/);
+    expect(stderr.trim()).toMatch(/^error: .*gpu-emitters\.json: field emitters\[0\]\.sink: .*sink box/);
   });
 });

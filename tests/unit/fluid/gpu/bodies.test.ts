@@ -103,3 +103,49 @@ describe('GPU open domains match the CPU reference', () => {
     gpu.dispose();
   });
 });
+
+describe('GPU emitters match the CPU reference', () => {
+  it('a nozzle emits the same number of particles, and lifts as much water above the surface, as on the CPU', async () => {
+    const d = 0.02;
+    const setup = buildScene(
+      parseScene({
+        domain: { min: [0, 0, 0], max: [0.3, 0.5, 0.3] },
+        spacing: d,
+        fluid: [{ min: [0, 0, 0], max: [0.3, 0.1, 0.3] }],
+        emitters: [
+          {
+            position: [0.15, 0, 0.15],
+            direction: [0, 1, 0],
+            radius: 0.05,
+            speed: 1.5,
+            sink: { min: [0, 0, 0], max: [0.3, 0.1, 0.06] },
+          },
+        ],
+        params: { timeStep: 5e-4 },
+        duration: 1,
+        recordEvery: 1,
+      }),
+    );
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    for (let s = 0; s < 160; s++) {
+      cpu.step();
+      gpu.step();
+    }
+    await gpu.finish();
+    const state = await gpu.readState();
+    expect(cpu.emitters[0].emitted).toBeGreaterThan(100);
+    expect(state.stats.emitted).toBe(cpu.emitters[0].emitted);
+    const lifted = (positions: Float32Array): number => {
+      let n = 0;
+      for (let i = 0; i < positions.length / 4; i++) if (positions[4 * i + 1] > 0.13) n++;
+      return n;
+    };
+    const onCpu = lifted(cpu.positions);
+    const onGpu = lifted(state.positions);
+    console.log(`emitted ${state.stats.emitted}; particles above the surface: CPU ${onCpu}, GPU ${onGpu}`);
+    expect(onCpu).toBeGreaterThan(20);
+    expect(Math.abs(onGpu - onCpu) / onCpu).toBeLessThan(0.1);
+    gpu.dispose();
+  });
+});
