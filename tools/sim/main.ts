@@ -59,9 +59,10 @@ async function main(argv: string[]): Promise<void> {
   const solver = parsed.values.solver ?? 'cpu';
   const adapter = adapterChoice(solver, parsed.values.adapter);
   const scene = loadSceneFile(file);
-  if (solver === 'gpu' && (scene.emitters?.length ?? 0) > 0)
+  const unsunk = scene.emitters?.findIndex((e) => !e.sink) ?? -1;
+  if (solver === 'gpu' && unsunk >= 0)
     throw new UsageError(
-      `${file}: field emitters: the GPU solver has no emitters yet; run it with --solver cpu`,
+      `${file}: field emitters[${unsunk}].sink: the GPU solver takes emitted particles from a sink box (or run it with --solver cpu)`,
     );
   const budget = memoryBudgetBytes();
   let setup;

@@ -28,6 +28,9 @@ describe('hydrostatics in narrow and wide tanks (CPU reference)', () => {
       probes.forEach((p, k) => {
         const expected = solver.params.restDensity * 9.81 * (depth - p[1]);
         const measured = sums[k] / samples;
+        console.log(
+          `${columns} columns, probe ${(p[1] / scene.spacing).toFixed(0)}·d up: ${measured.toFixed(0)} Pa against ρ0·g·depth ${expected.toFixed(0)} (${(((measured - expected) / expected) * 100).toFixed(1)}%)`,
+        );
         expect(
           Math.abs(measured - expected) / expected,
           `probe ${(p[1] / scene.spacing).toFixed(0)}·d above the floor: ${measured.toFixed(0)} vs ${expected.toFixed(0)} Pa`,
