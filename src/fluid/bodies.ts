@@ -1,4 +1,4 @@
-import { BOUNDARY_SAMPLES_PER_SPACING, createBoundaryParticles } from './boundary';
+import { BODY_SAMPLES_PER_SPACING, boundarySheetInset, createBoundaryParticles } from './boundary';
 import {
   normalizeQuat,
   quatToMatrix,
@@ -54,7 +54,7 @@ export const BODY_WALL_FRICTION = 0.5;
 /**
  * One body as a boundary model (Akinci et al. 2012): its surface sampled with boundary
  * particles, each with its own Ψ = ρ0·V (V from the body's own samples), fixed in the body's
- * frame and moved with it. The sheet sits `inset` inside the surface, as the walls' does, so the
+ * frame and moved with it, sampled at d/2. The sheet sits δ − d/2 inside the surface, as the walls' does, so the
  * fluid's effective surface meets the body's nominal one. It owns the force and torque the fluid
  * exerts on it, summed by the solver every step.
  */
@@ -77,15 +77,10 @@ export class RigidBody {
   readonly force: Vec3 = [0, 0, 0];
   readonly torque: Vec3 = [0, 0, 0];
 
-  constructor(
-    setup: RigidBodySetup,
-    spacing: number,
-    inset: number,
-    smoothingRadius: number,
-    restDensity: number,
-  ) {
+  constructor(setup: RigidBodySetup, spacing: number, smoothingRadius: number, restDensity: number) {
     this.shape = setup.shape;
-    const sampleSpacing = spacing / BOUNDARY_SAMPLES_PER_SPACING;
+    const sampleSpacing = spacing / BODY_SAMPLES_PER_SPACING;
+    const inset = boundarySheetInset(smoothingRadius, spacing, sampleSpacing);
     let points: Vec3[];
     if (setup.shape === 'sphere') {
       const r = setup.radius ?? 0;

@@ -56,12 +56,18 @@ export function createBoundaryParticles(
 }
 
 /**
- * Boundary samples per fluid spacing along a surface. A sheet sampled at d corrugates the wall on
- * the kernel's scale: fluid layers lock into its rows, and the side walls of a narrow tank then
- * carry a fifth of the column's weight (measured: −20% pressure 4 columns across). At d/2 the
- * corrugation is far smaller, for 4× the samples per area.
+ * Boundary samples per fluid spacing along a surface. Sampling at d/2 was tried against the
+ * corrugation of a sheet sampled at d: once the walls were placed where the scene says and the mass
+ * calibrated, tanks 4 to 10 columns wide read the same at d and at d/2 (4 columns: −6 to −13% both),
+ * and d/2 cost 20% more in the density pass (4× the candidates near walls). So: d.
  */
-export const BOUNDARY_SAMPLES_PER_SPACING = 2;
+export const BOUNDARY_SAMPLES_PER_SPACING = 1;
+
+/**
+ * Body samples per spacing: bodies are small and few, and at d a 3·d-thick plank floated 14% low
+ * (0.514 submerged for 0.6) where at d/2 it floats 6.5% low; the cost is paid only beside bodies.
+ */
+export const BODY_SAMPLES_PER_SPACING = 2;
 
 /**
  * Distance from a flat, Akinci-sampled wall at which a lattice layer of fluid has exactly the
@@ -124,8 +130,12 @@ export function wallRestOffset(
  * meet the nominal wall, so a box holds N·d³ of its volume (Adami 2012's layered walls place the
  * first fluid layer at d/2 for the same reason).
  */
-export function boundarySheetInset(smoothingRadius: number, spacing: number): number {
-  return Math.max(0, wallRestOffset(smoothingRadius, spacing) - spacing / 2);
+export function boundarySheetInset(
+  smoothingRadius: number,
+  spacing: number,
+  sampleSpacing = spacing / BOUNDARY_SAMPLES_PER_SPACING,
+): number {
+  return Math.max(0, wallRestOffset(smoothingRadius, spacing, sampleSpacing) - spacing / 2);
 }
 
 /**

@@ -1,7 +1,6 @@
 import { RigidBody, type BodyForce, type RigidBodySetup, type RigidBodyState } from './bodies';
-import { boundarySheetInset } from './boundary';
 import { Emitter, pickRecycled, type EmitterSetup } from './emitters';
-import { openFaceMask, respawnPoint, type OpenDomain } from './recycle';
+import { openFaceMask, respawnDims, respawnSlot, respawnVelocity, type OpenDomain } from './recycle';
 import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
 import type { FluidParams } from './params';
@@ -94,6 +93,8 @@ export class CpuSolver {
   recycled = 0;
   readonly open: OpenDomain | null;
   private readonly openMask: number;
+  private readonly respawnDims: Vec3;
+  private readonly respawnVelocity: Vec3;
   nonFinite = 0;
   /** Accumulated wall time (ms) of the neighbour search (sort + reorder) and of everything else. */
   readonly timings = { neighbourSearchMs: 0, restMs: 0 };
@@ -152,14 +153,15 @@ export class CpuSolver {
     this.boundaryNeighbourStarts = new Uint32Array(n + 1);
 
     const spacing = setup.spacing ?? setup.params.smoothingRadius / 1.9;
-    const inset = boundarySheetInset(setup.params.smoothingRadius, spacing);
     this.bodies = (setup.bodies ?? []).map(
-      (b) => new RigidBody(b, spacing, inset, setup.params.smoothingRadius, setup.params.restDensity),
+      (b) => new RigidBody(b, spacing, setup.params.smoothingRadius, setup.params.restDensity),
     );
     this.integrateBodies = setup.integrateBodies ?? true;
     this.spacing = spacing;
     this.open = setup.open ?? null;
     this.openMask = this.open ? openFaceMask(this.open.faces) : 0;
+    this.respawnDims = this.open ? respawnDims(this.open.respawn, spacing) : [1, 1, 1];
+    this.respawnVelocity = respawnVelocity(setup.params.gravity, spacing);
     this.emitters = (setup.emitters ?? []).map((e) => new Emitter(e, spacing));
     this.walls = setup.walls ?? setup.domain;
     const samples = this.bodies.reduce((sum, b) => sum + b.sampleCount, 0);
@@ -637,8 +639,8 @@ export class CpuSolver {
       }
       if (leaving && open) {
         // Out through an open face: back in at rest, never clamped into a wall layer.
-        respawnPoint(open.respawn, this.ids[i], this.stepCount, pos, 4 * i);
-        vel[4 * i] = vel[4 * i + 1] = vel[4 * i + 2] = 0;
+        respawnSlot(open.respawn, this.respawnDims, this.spacing, this.recycled, pos, 4 * i);
+        for (let a = 0; a < 3; a++) vel[4 * i + a] = this.respawnVelocity[a];
         this.recycled++;
         continue;
       }

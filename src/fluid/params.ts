@@ -153,7 +153,7 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
     clampNegativePressure: overrides.clampNegativePressure ?? true,
     pressureGradientCorrection:
       overrides.pressureGradientCorrection ?? latticeGradientCorrection(smoothingRadius, context.spacing),
-    // boundary.ts's β (1.87 at h = 1.9·d) puts the layer at 0.53·d but made a 6-column tank read
+    // boundary.ts's β (1.83 at h = 1.9·d, 1.87 with samples at d/2) puts the layer at 0.53·d but made a 6-column tank read
     // 10% high and ring (KE 0.3 of its peak after 1.1 s); the default stays at Akinci's 1 (layer at 0.37·d).
     boundaryPressureCorrection: overrides.boundaryPressureCorrection ?? 1,
   };

@@ -215,7 +215,15 @@ export function buildScene(
   // Fluid height for the speed of sound: the lattice's extent plus half a layer below and above.
   const fluidHeight = hi[1] - lo[1] + d;
   const params: FluidParams = resolveParams(scene.params ?? {}, { spacing: d, fluidHeight });
-  const walls = orientedFromBox(expandBox(domain, inset));
+  // Walls next to an open face run on past it by h: ending at the opening, their rims leaked
+  // particles out sideways (3 of ~1,000 as water poured out).
+  const wallBox = expandBox(domain, inset);
+  for (const face of domain.open ?? []) {
+    const a = 'xyz'.indexOf(face[1]);
+    if (face[0] === '+') wallBox.max[a] += smoothingRadius;
+    else wallBox.min[a] -= smoothingRadius;
+  }
+  const walls = orientedFromBox(wallBox);
   const sampleSpacing = d / BOUNDARY_SAMPLES_PER_SPACING;
   const surfaces = [
     ...sampleOrientedBoxSurface(walls, sampleSpacing, domain.open ?? []),

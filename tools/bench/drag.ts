@@ -12,7 +12,7 @@ const quick = process.argv.includes('--quick');
 console.log(`command: npm run bench:drag -- ${process.argv.slice(2).join(' ')}`.trimEnd());
 console.log(`machine: ${describeMachine()}`);
 const rows: (string | number)[][] = [];
-for (const speed of quick ? [0.5] : [0.5, 1.0]) {
+for (const speed of quick ? [0.5] : [1.0]) {
   const r = dragAt(speed, quick ? TEST_CHANNEL : REPORT_CHANNEL);
   rows.push([
     speed,

@@ -1,8 +1,7 @@
 import { RigidBody, type BodyForce, type RigidBodyState } from '../bodies';
-import { boundarySheetInset } from '../boundary';
 import { Emitter } from '../emitters';
 import { SceneError } from '../sceneSchema';
-import { openFaceMask, type OpenDomain } from '../recycle';
+import { openFaceMask, respawnDims, respawnVelocity, type OpenDomain } from '../recycle';
 import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../cpuSolver';
 import type { FluidSnapshot } from '../diagnostics';
 import { CellSort, GridGeometry } from '../grid';
@@ -100,7 +99,6 @@ export class GpuSolver {
   private readonly statsRing: StatsRing;
   private readonly reader: BufferReader;
   private readonly dtScratch = new Float32Array(1);
-  private readonly stepScratch = new Uint32Array(1);
   private forcesCurrent = false;
   /** stepCount when the forces (and the stats maxima) were last computed. */
   private forcesStep = 0;
@@ -148,9 +146,8 @@ export class GpuSolver {
       throw new RangeError(`${this.grid.cellCount} grid cells exceed this device's buffer limit`);
 
     const spacing = setup.spacing ?? setup.params.smoothingRadius / 1.9;
-    const inset = boundarySheetInset(setup.params.smoothingRadius, spacing);
     this.bodies = (setup.bodies ?? []).map(
-      (body) => new RigidBody(body, spacing, inset, setup.params.smoothingRadius, setup.params.restDensity),
+      (body) => new RigidBody(body, spacing, setup.params.smoothingRadius, setup.params.restDensity),
     );
     if (this.bodies.length > MAX_GPU_BODIES)
       throw new RangeError(
@@ -259,7 +256,9 @@ export class GpuSolver {
       openFaces: this.open ? openFaceMask(this.open.faces) : 0,
       emitterCount: this.emitters.length,
       respawnMin: this.open?.respawn.min ?? [0, 0, 0],
-      respawnMax: this.open?.respawn.max ?? [0, 0, 0],
+      respawnDims: this.open ? respawnDims(this.open.respawn, this.spacing) : [1, 1, 1],
+      spacing: this.spacing,
+      respawnVelocity: respawnVelocity(p.gravity, this.spacing),
       bodyPartialCount: workgroupGrid(
         this.count / WORKGROUP_SIZE,
         this.device.limits.maxComputeWorkgroupsPerDimension,
@@ -442,8 +441,6 @@ export class GpuSolver {
     const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
     this.dtScratch[0] = chosen;
     this.device.queue.writeBuffer(this.buffers.params, SIM_PARAMS.offsets.timeStep, this.dtScratch);
-    this.stepScratch[0] = this.stepCount;
-    this.device.queue.writeBuffer(this.buffers.params, SIM_PARAMS.offsets.stepIndex, this.stepScratch);
     const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.step' });
     if (!this.forcesCurrent) this.encodeForces(encoder);
     if (this.emitDispatch) {

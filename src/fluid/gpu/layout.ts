@@ -123,8 +123,9 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['bodyPartialCount', 'u32', 'workgroups of the bodyForces pass: partials per body'],
   ['respawnMin', 'vec3f', 'open domains: recycled particles re-enter in this box'],
   ['openFaces', 'u32', 'bit 2a (min side) / 2a+1 (max side) of axis a: no wall there'],
-  ['respawnMax', 'vec3f', 'open domains: respawn box'],
-  ['stepIndex', 'u32', 'steps so far, written every step (the respawn hash)'],
+  ['respawnDims', 'vec3u', 'slots per axis of the respawn lattice (spacing d)'],
+  ['spacing', 'f32', 'lattice spacing d'],
+  ['respawnVelocity', 'vec3f', 'along gravity, sqrt(2 |g| d)'],
   ['emitterCount', 'u32', 'emitters (at most 8)'],
 ]);
 

@@ -10,7 +10,7 @@ describe('open domains (CPU reference)', () => {
         min: [0, 0, 0],
         max: [0.6, 0.5, 0.12],
         open: ['+x'],
-        respawn: { min: [0.02, 0.4, 0.02], max: [0.2, 0.44, 0.1] },
+        respawn: { min: [0.02, 0.38, 0.01], max: [0.3, 0.46, 0.11] },
       },
       spacing: d,
       fluid: [{ min: [0, 0, 0], max: [0.3, 0.3, 0.12] }],

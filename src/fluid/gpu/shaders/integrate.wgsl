@@ -2,8 +2,8 @@
 // velocities, with the domain box as a damped safety net: a particle past a wall is put on
 // it and its outward normal velocity reflected with restitution (CpuSolver.integrate).
 // stats[2] counts particle-steps caught outside (the boundary failed there), stats[3]
-// non-finite components, stats[4] particles recycled: out through an open face, they re-enter
-// at rest at a hashed point of the respawn box (recycle.ts, the same hash), never clamped. Unlike the CPU, which rejects the whole step, a particle whose
+// non-finite components, stats[4] particles recycled: out through an open face, a particle takes
+// the next slot of the respawn lattice (the counter's old value) and falls back in (recycle.ts). Unlike the CPU, which rejects the whole step, a particle whose
 // new state would be non-finite keeps its old state here; the count reports it.
 
 @group(0) @binding(0) var<uniform> params: SimParams;
@@ -13,24 +13,13 @@
 @group(0) @binding(4) var<storage, read_write> positions: array<vec4f>;
 @group(0) @binding(5) var<storage, read_write> velocities: array<vec4f>;
 @group(0) @binding(6) var<storage, read_write> stats: array<atomic<u32>>;
-@group(0) @binding(7) var<storage, read> sortedIds: array<u32>;
 
-// pcg_hash (Jarzynski & Olano 2020), as recycleHash in recycle.ts.
-fn recycleHash(value: u32) -> u32 {
-  let state = value * 747796405u + 2891336453u;
-  let word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
-  return (word >> 22u) ^ word;
-}
-
-fn respawnPoint(id: u32) -> vec3f {
-  var h = recycleHash(id ^ (params.stepIndex * 0x9e3779b9u));
-  var p = vec3f(0.0);
-  for (var a = 0u; a < 3u; a++) {
-    h = recycleHash(h);
-    let u = f32(h) / 4294967296.0;
-    p[a] = params.respawnMin[a] + u * (params.respawnMax[a] - params.respawnMin[a]);
-  }
-  return p;
+// Slot k of the respawn lattice (k modulo the slot count), as respawnSlot in recycle.ts.
+fn respawnSlot(k: u32) -> vec3f {
+  let dims = params.respawnDims;
+  let slot = k % (dims.x * dims.y * dims.z);
+  let index = vec3u(slot % dims.x, (slot / dims.x) % dims.y, slot / (dims.x * dims.y));
+  return params.respawnMin + (vec3f(index) + 0.5) * params.spacing;
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -74,9 +63,9 @@ fn integrate(
     }
   }
   if (leaving) {
-    atomicAdd(&stats[4], 1u);
-    positions[i] = vec4f(respawnPoint(sortedIds[i]), x0.w);
-    velocities[i] = vec4f(0.0, 0.0, 0.0, v0.w);
+    let k = atomicAdd(&stats[4], 1u);
+    positions[i] = vec4f(respawnSlot(k), x0.w);
+    velocities[i] = vec4f(params.respawnVelocity, v0.w);
     return;
   }
   if (outside) {
