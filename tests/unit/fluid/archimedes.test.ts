@@ -1,23 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
-import { buildScene, parseScene } from '../../../src/fluid/scene';
+import { buildScene } from '../../../src/fluid/scene';
+import { poolWithDroppedSphere } from './tanks';
 
 describe('Archimedes from the pressure sum (CPU reference)', () => {
   // Archimedes: a sphere of radius 5·d in a pool 4 radii wide and deep settles with its submerged
   // fraction at ρ_body/ρ_water; the cap of height z holds π z² (3R − z)/3.
   for (const density of [500, 700, 900]) {
     it(`a ${density} kg/m³ sphere floats with its submerged volume fraction within 10% of ${density / 1000}`, () => {
-      const d = 0.01;
-      const R = 5 * d;
-      const W = 4 * R;
-      const scene = parseScene({
-        domain: { min: [0, 0, 0], max: [W, W + 3 * R, W] },
-        spacing: d,
-        fluid: [{ min: [0, 0, 0], max: [W, W, W] }],
-        bodies: [{ shape: 'sphere', radius: R, density, position: [W / 2, W + 0.2 * R, W / 2] }],
-        duration: 1,
-        recordEvery: 1,
-      });
+      const { scene, R, depth: W } = poolWithDroppedSphere(density);
       const solver = new CpuSolver(buildScene(scene));
       const heights: number[] = [];
       // Settled within ~0.6 s in every run we made; the mean over the next 0.35 s averages out

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
 import { buildScene, parseScene } from '../../../src/fluid/scene';
+import { poolWithDroppedSphere } from './tanks';
 
 describe('rigid bodies coupled both ways (CPU reference)', () => {
   it("Newton's third law: the fluid's force on a held sphere is minus the sum of the sphere's forces on the particles, to 1e-4", () => {
@@ -42,17 +43,7 @@ describe('rigid bodies coupled both ways (CPU reference)', () => {
   });
 
   it('a 2,600 kg/m³ sphere reaches the floor and stays there', () => {
-    const d = 0.01;
-    const R = 5 * d;
-    const W = 4 * R;
-    const scene = parseScene({
-      domain: { min: [0, 0, 0], max: [W, W + 3 * R, W] },
-      spacing: d,
-      fluid: [{ min: [0, 0, 0], max: [W, W, W] }],
-      bodies: [{ shape: 'sphere', radius: R, density: 2600, position: [W / 2, W + 0.2 * R, W / 2] }],
-      duration: 1,
-      recordEvery: 1,
-    });
+    const { scene, R } = poolWithDroppedSphere(2600);
     const solver = new CpuSolver(buildScene(scene));
     solver.advance(0.6);
     const landed = solver.bodies[0].position[1];

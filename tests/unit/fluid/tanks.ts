@@ -24,3 +24,21 @@ export function hydrostaticTank(columns: number, d = 0.01, depthSpacings = 24, t
   });
   return { scene, probes, depth };
 }
+
+/**
+ * Archimedes' pool: a sphere of radius 5·d dropped from 0.2 R above the still surface of a pool 4
+ * radii wide and deep (the issue's minimum sizes).
+ */
+export function poolWithDroppedSphere(density: number, d = 0.01) {
+  const R = 5 * d;
+  const W = 4 * R;
+  const scene = parseScene({
+    domain: { min: [0, 0, 0], max: [W, W + 3 * R, W] },
+    spacing: d,
+    fluid: [{ min: [0, 0, 0], max: [W, W, W] }],
+    bodies: [{ shape: 'sphere', radius: R, density, position: [W / 2, W + 0.2 * R, W / 2] }],
+    duration: 1,
+    recordEvery: 1,
+  });
+  return { scene, R, depth: W };
+}
