@@ -89,6 +89,7 @@ export class GpuSolver {
   private readonly bodyWorld: Float32Array;
   private readonly bodyMotion: Float32Array;
   private readonly bodyUpload: Float32Array<ArrayBuffer>;
+  private readonly bodyBounds = new Float32Array(4 * MAX_GPU_BODIES);
   private readonly bodyDispatches: Dispatch[];
   private readonly device: GPUDevice;
   private readonly sort: GpuSort;
@@ -331,6 +332,10 @@ export class GpuSolver {
       up[12 * s + 11] = 0;
     }
     this.device.queue.writeBuffer(this.buffers.bodySamples, 0, up);
+    this.bodies.forEach((body, k) => {
+      this.bodyBounds.set([...body.position, body.extent + this.params.smoothingRadius], 4 * k);
+    });
+    this.device.queue.writeBuffer(this.buffers.bodyBounds, 0, this.bodyBounds);
     const starts = this.bodySort.cellStarts;
     this.device.queue.writeBuffer(
       this.buffers.bodyCellStarts,

@@ -33,6 +33,8 @@ export interface SolverBuffers {
   bodyCellStarts: GPUBuffer;
   /** Per workgroup of the bodyForces pass and per body: (force, torque). */
   bodyPartials: GPUBuffer;
+  /** Uniform: each body's centre and reach (extent + h), 8 × vec4. */
+  bodyBounds: GPUBuffer;
   /** One Emitter struct per emitter, written every step; their disk offsets; their claim counters. */
   emitters: GPUBuffer;
   emitterDisks: GPUBuffer;
@@ -84,6 +86,7 @@ export function createSolverBuffers(
     bodySamples: make('bodySamples', 48 * bodies.samples),
     bodyCellStarts: make('bodyCellStarts', 4 * cells),
     bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),
+    bodyBounds: make('bodyBounds', 16 * 8, GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST),
     emitters: make('emitters', EMITTER.size * emitters.count),
     emitterDisks: make('emitterDisks', 16 * emitters.diskPoints),
     emitterClaims: make('emitterClaims', 4 * emitters.count),

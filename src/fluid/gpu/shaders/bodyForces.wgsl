@@ -16,10 +16,16 @@
 @group(0) @binding(6) var<storage, read> bodyCellStarts: array<u32>;
 @group(0) @binding(7) var<storage, read_write> accelerations: array<vec4f>;
 @group(0) @binding(8) var<storage, read_write> bodyPartials: array<vec4f>;
+// Each body's centre and reach (its extent + h), written every step: particles beyond every body's
+// reach skip the neighbourhood scan (on SwiftShader it took 31% of a step in a pool with one ball).
+@group(0) @binding(9) var<uniform> bodyBounds: array<vec4f, MAX_BODIES>;
 
 const MAX_BODIES: u32 = 8u;
 
 var<workgroup> sharedForces: array<vec3f, WORKGROUP_SIZE>;
+// Whether any thread of the workgroup is near a body: far workgroups skip the reduction's barriers.
+var<workgroup> anyNear: atomic<u32>;
+var<workgroup> groupNear: u32;
 var<workgroup> sharedTorques: array<vec3f, WORKGROUP_SIZE>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -32,7 +38,16 @@ fn bodyForces(
   var forces: array<vec3f, MAX_BODIES>;
   var torques: array<vec3f, MAX_BODIES>;
   // No early return: the reduction below needs every thread at its barriers.
+  var near = false;
   if (i < params.count) {
+    let p = sortedPositions[i].xyz;
+    for (var k = 0u; k < params.bodyCount; k++) {
+      let bound = bodyBounds[k];
+      let offset = p - bound.xyz;
+      near = near || dot(offset, offset) < bound.w * bound.w;
+    }
+  }
+  if (near) {
     let xi = sortedPositions[i].xyz;
     let vi = sortedVelocities[i].xyz;
     let rhoi = densities[i];
@@ -78,6 +93,26 @@ fn bodyForces(
     accelerations[i] = vec4f(accelerations[i].xyz + a, 0.0);
   }
   let group = wid.x + wid.y * nwg.x;
+  if (lid == 0u) {
+    atomicStore(&anyNear, 0u);
+  }
+  workgroupBarrier();
+  if (near) {
+    atomicOr(&anyNear, 1u);
+  }
+  workgroupBarrier();
+  if (lid == 0u) {
+    groupNear = atomicLoad(&anyNear);
+  }
+  if (workgroupUniformLoad(&groupNear) == 0u) {
+    if (lid == 0u) {
+      for (var k = 0u; k < params.bodyCount; k++) {
+        bodyPartials[2u * (group * params.bodyCount + k)] = vec4f(0.0);
+        bodyPartials[2u * (group * params.bodyCount + k) + 1u] = vec4f(0.0);
+      }
+    }
+    return;
+  }
   for (var k = 0u; k < params.bodyCount; k++) {
     sharedForces[lid] = forces[k];
     sharedTorques[lid] = torques[k];
