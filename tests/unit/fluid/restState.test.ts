@@ -4,7 +4,7 @@ import { buildScene } from '../../../src/fluid/scene';
 import { loadScene } from './helpers';
 
 describe('rest state of a lattice block', () => {
-  it('has interior density within 1% of ρ0, and so do particles beside one (min-side) wall', () => {
+  it('has interior density within 1% of ρ0, and so do particles beside one wall, min- or max-side', () => {
     const scene = loadScene('block-into-pool', {
       fluid: [{ min: [0, 0, 0], max: [0.8, 0.3, 0.4] }],
       obstacles: [],
@@ -21,10 +21,11 @@ describe('rest state of a lattice block', () => {
     for (let i = 0; i < solver.count; i++) {
       const p = [0, 1, 2].map((a) => solver.positions[4 * i + a]);
       if (top - p[1] < h) continue; // the free surface has incomplete neighbourhoods
-      // The lattice is anchored at the walls' rest offset from domain.min; a max-side wall sits
-      // wherever the box ends, so only min-side walls are expected to start at rest.
-      if ([0, 1, 2].some((a) => scene.domain.max[a] - p[a] < h)) continue;
-      const nearWalls = [0, 1, 2].filter((a) => p[a] - scene.domain.min[a] < h).length;
+      // The lattice starts d/2 from every wall and each sheet is set back to match, so walls on
+      // both sides of each axis start at rest.
+      const nearWalls = [0, 1, 2].filter(
+        (a) => p[a] - scene.domain.min[a] < h || scene.domain.max[a] - p[a] < h,
+      ).length;
       const error = Math.abs(solver.densities[i] - rho0) / rho0;
       if (nearWalls === 0) {
         interior++;
