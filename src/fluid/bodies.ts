@@ -255,3 +255,21 @@ export class RigidBody {
     return Math.hypot(...this.velocity) + Math.hypot(...this.angularVelocity) * this.extent;
   }
 }
+
+/**
+ * Every body's samples at its current pose into `positions` (x, y, z, Ψ) and `motion`
+ * (v + ω × r, body index), one body after another; returns how many were written.
+ */
+export function writeBodySamples(
+  bodies: readonly RigidBody[],
+  positions: Float32Array,
+  motion: Float32Array,
+): number {
+  let offset = 0;
+  bodies.forEach((body, k) => {
+    body.writeWorldSamples(positions, motion, offset);
+    for (let s = 0; s < body.sampleCount; s++) motion[4 * (offset + s) + 3] = k;
+    offset += body.sampleCount;
+  });
+  return offset;
+}

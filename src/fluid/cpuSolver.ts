@@ -1,9 +1,15 @@
-import { RigidBody, type BodyForce, type RigidBodySetup, type RigidBodyState } from './bodies';
+import {
+  RigidBody,
+  writeBodySamples,
+  type BodyForce,
+  type RigidBodySetup,
+  type RigidBodyState,
+} from './bodies';
 import { Emitter, pickRecycled, type EmitterSetup } from './emitters';
 import { openFaceMask, respawnDims, respawnSlot, respawnVelocity, type OpenDomain } from './recycle';
 import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
-import type { FluidParams } from './params';
+import { setupSpacing, type FluidParams } from './params';
 import type { Box, Vec3 } from './vec';
 
 /** Everything a solver needs to start: the same input for the CPU and the GPU solver. */
@@ -152,7 +158,7 @@ export class CpuSolver {
     this.fluidNeighbourStarts = new Uint32Array(n + 1);
     this.boundaryNeighbourStarts = new Uint32Array(n + 1);
 
-    const spacing = setup.spacing ?? setup.params.smoothingRadius / 1.9;
+    const spacing = setupSpacing(setup);
     this.bodies = (setup.bodies ?? []).map(
       (b) => new RigidBody(b, spacing, setup.params.smoothingRadius, setup.params.restDensity),
     );
@@ -208,12 +214,7 @@ export class CpuSolver {
 
   /** Moves every body's samples to its current pose and sorts them by cell (they move every step). */
   private placeBodySamples(): void {
-    let offset = 0;
-    this.bodies.forEach((body, k) => {
-      body.writeWorldSamples(this.bodySamples, this.bodySampleVelocities, offset);
-      for (let s = 0; s < body.sampleCount; s++) this.bodySampleVelocities[4 * (offset + s) + 3] = k;
-      offset += body.sampleCount;
-    });
+    const offset = writeBodySamples(this.bodies, this.bodySamples, this.bodySampleVelocities);
     this.bodySort.sort(this.bodySamples, offset);
     gather(this.bodySamples, this.sortedBodySamples, this.bodySort.order, offset, 4);
     gather(this.bodySampleVelocities, this.sortedBodySampleVelocities, this.bodySort.order, offset, 4);
@@ -458,10 +459,13 @@ export class CpuSolver {
           invRhoi,
         );
       }
-      acc[4 * i] = axi + bax;
-      acc[4 * i + 1] = ayi + bay;
-      acc[4 * i + 2] = azi + baz;
-      const a2 = (axi + bax) ** 2 + (ayi + bay) ** 2 + (azi + baz) ** 2;
+      const accX = axi + bax;
+      const accY = ayi + bay;
+      const accZ = azi + baz;
+      acc[4 * i] = accX;
+      acc[4 * i + 1] = accY;
+      acc[4 * i + 2] = accZ;
+      const a2 = accX * accX + accY * accY + accZ * accZ;
       if (a2 > maxA2) maxA2 = a2;
       const v2 = vxi * vxi + vyi * vyi + vzi * vzi;
       if (v2 > maxV2) maxV2 = v2;
@@ -638,7 +642,7 @@ export class CpuSolver {
         pos[4 * i + a] = x;
       }
       if (leaving && open) {
-        // Out through an open face: back in at rest, never clamped into a wall layer.
+        // Out through an open face: back in at the next respawn slot, never clamped into a wall layer.
         respawnSlot(open.respawn, this.respawnDims, this.spacing, this.recycled, pos, 4 * i);
         for (let a = 0; a < 3; a++) vel[4 * i + a] = this.respawnVelocity[a];
         this.recycled++;
@@ -655,28 +659,26 @@ export class CpuSolver {
   private runEmitters(dt: number, time: number): void {
     const { positions: pos, velocities: vel } = this;
     for (const e of this.emitters) {
-      if (!e.isOn(time)) continue;
-      const r2 = e.radius * e.radius;
-      const piston = new Set<number>();
+      const { on, disks, firstOffset } = e.schedule(dt, time);
+      if (!on) continue;
+      const held = e.held;
+      held.clear();
       const [dx, dy, dz] = e.direction;
       for (let i = 0; i < this.count; i++) {
-        const [along, radial2] = e.axial(pos, 4 * i);
-        if (along < 0 || along >= e.pistonLength || radial2 > r2) continue;
-        piston.add(i);
+        if (!e.inPiston(pos, 4 * i)) continue;
+        held.add(i);
         vel[4 * i] = e.speed * dx;
         vel[4 * i + 1] = e.speed * dy;
         vel[4 * i + 2] = e.speed * dz;
       }
-      e.travelled += e.speed * dt;
-      while (e.travelled >= this.spacing) {
-        e.travelled -= this.spacing;
-        const slots = pickRecycled(pos, this.count, e.disk.length, e.position, e.sink, piston);
+      for (let j = 0; j < disks; j++) {
+        const offset = firstOffset - j * this.spacing;
+        const slots = pickRecycled(pos, this.count, e.disk.length, e.position, e.sink, held);
         slots.forEach((i, k) => {
           for (let a = 0; a < 3; a++) {
-            pos[4 * i + a] = e.position[a] + e.disk[k][a] + e.direction[a] * e.travelled;
+            pos[4 * i + a] = e.position[a] + e.disk[k][a] + e.direction[a] * offset;
             vel[4 * i + a] = e.speed * e.direction[a];
           }
-          piston.add(i);
         });
         e.emitted += slots.length;
       }

@@ -66,6 +66,8 @@ export class Emitter {
   travelled = 0;
   /** Particles emitted so far. */
   emitted = 0;
+  /** CPU: the slots held by the piston or just emitted this step (reused, cleared every step). */
+  readonly held = new Set<number>();
 
   constructor(
     setup: EmitterSetup,
@@ -88,19 +90,34 @@ export class Emitter {
     return phase < this.duty;
   }
 
-  /** Axial distance along the jet and squared radial distance of a point from the nozzle's axis. */
-  axial(p: ArrayLike<number>, offset: number): [number, number] {
+  /**
+   * The schedule of a step of `dt` ending at `time`, the same for the CPU and the GPU solver: while
+   * on, the jet moves speed·dt, and each whole spacing it has moved releases one disk. Disk j of
+   * this step lies firstOffset − j·d along the jet from the nozzle (the older, the further out).
+   */
+  schedule(dt: number, time: number): { on: boolean; disks: number; firstOffset: number } {
+    if (!this.isOn(time)) return { on: false, disks: 0, firstOffset: 0 };
+    this.travelled += this.speed * dt;
+    const disks = Math.floor(this.travelled / this.spacing);
+    const firstOffset = this.travelled - this.spacing;
+    this.travelled -= disks * this.spacing;
+    return { on: true, disks, firstOffset };
+  }
+
+  /** Whether the point at `offset` in `p` lies in the piston: the first two spacings of the jet's cylinder. */
+  inPiston(p: ArrayLike<number>, offset: number): boolean {
     const dx = p[offset] - this.position[0];
     const dy = p[offset + 1] - this.position[1];
     const dz = p[offset + 2] - this.position[2];
     const along = dx * this.direction[0] + dy * this.direction[1] + dz * this.direction[2];
-    return [along, dx * dx + dy * dy + dz * dz - along * along];
+    if (along < 0 || along >= this.pistonLength) return false;
+    return dx * dx + dy * dy + dz * dz - along * along <= this.radius * this.radius;
   }
 }
 
 /**
  * The `count` slots to recycle: inside `sink` first, then those farthest from `from`, never one
- * listed in `exclude`. O(N log count) with a small heap.
+ * already in `taken`; the picks are added to `taken`. O(N log count) with a small heap.
  */
 export function pickRecycled(
   positions: Float32Array,
@@ -108,10 +125,9 @@ export function pickRecycled(
   count: number,
   from: Vec3,
   sink: Box | null,
-  exclude: Set<number>,
+  taken: Set<number>,
 ): number[] {
   const picked: number[] = [];
-  const taken = new Set(exclude);
   if (sink) {
     for (let i = 0; i < n && picked.length < count; i++) {
       if (taken.has(i)) continue;
@@ -166,5 +182,6 @@ export function pickRecycled(
       siftDown(0);
     }
   }
+  for (const i of heapI) taken.add(i);
   return picked.concat(heapI);
 }

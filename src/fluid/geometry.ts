@@ -124,11 +124,18 @@ export function matrixToQuat(m: readonly number[]): Quat {
 
 /** Signed distance from p to the box's surface (negative inside). */
 export function boxSignedDistance(box: OrientedBox, p: readonly number[]): number {
+  return boxDistanceFunction(box)(p);
+}
+
+/** boxSignedDistance of one box with its rotation computed once, for loops over many points. */
+export function boxDistanceFunction(box: OrientedBox): (p: readonly number[]) => number {
   const m = quatToMatrix(box.rotation);
-  const local = rotateInverse(m, [p[0] - box.center[0], p[1] - box.center[1], p[2] - box.center[2]]);
-  const q = local.map((c, a) => Math.abs(c) - box.halfSize[a]);
-  const outside = Math.hypot(Math.max(q[0], 0), Math.max(q[1], 0), Math.max(q[2], 0));
-  return outside + Math.min(Math.max(q[0], q[1], q[2]), 0);
+  return (p) => {
+    const local = rotateInverse(m, [p[0] - box.center[0], p[1] - box.center[1], p[2] - box.center[2]]);
+    const q = local.map((c, a) => Math.abs(c) - box.halfSize[a]);
+    const outside = Math.hypot(Math.max(q[0], 0), Math.max(q[1], 0), Math.max(q[2], 0));
+    return outside + Math.min(Math.max(q[0], q[1], q[2]), 0);
+  };
 }
 
 /** Faces of a box by outward normal: '-x', '+x', '-y', '+y', '-z', '+z'. */

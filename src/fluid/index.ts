@@ -5,7 +5,12 @@
 export { SphKernels } from './kernels';
 export * from './params';
 export { GridGeometry, CellSort, gather } from './grid';
-export { createBoundaryParticles, boundarySheetInset, wallRestOffset } from './boundary';
+export {
+  createBoundaryParticles,
+  boundarySheetInset,
+  boundaryPressureCorrection,
+  wallRestOffset,
+} from './boundary';
 export {
   sampleOrientedBoxSurface,
   sampleSphereSurface,

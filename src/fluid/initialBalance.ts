@@ -18,9 +18,11 @@ export function balanceDensityAtWalls(
 ): void {
   if (setup.boundary.length === 0) return;
   const maxMove = 0.05 * spacing;
+  // One solver for every iteration: each needs only the sort and the densities.
+  const solver = new CpuSolver({ ...setup, bodies: [] });
   for (let it = 0; it < iterations; it++) {
-    const solver = new CpuSolver({ ...setup, bodies: [] });
-    solver.updateForces();
+    solver.sortParticles();
+    solver.computeDensities();
     const { positions: pos, boundary, boundaryCellStarts: bStarts, grid, densities, ids } = solver;
     const { h2, poly6GradientCoefficient: gradC } = solver.kernels;
     const rows = new Int32Array(18);
@@ -69,9 +71,13 @@ export function balanceDensityAtWalls(
         my *= maxMove / length;
         mz *= maxMove / length;
       }
-      setup.positions[4 * id] += mx;
-      setup.positions[4 * id + 1] += my;
-      setup.positions[4 * id + 2] += mz;
+      // In the solver's own slots: no other particle's step this sweep reads this one's position.
+      pos[4 * i] += mx;
+      pos[4 * i + 1] += my;
+      pos[4 * i + 2] += mz;
     }
   }
+  const { positions: pos, ids } = solver;
+  for (let i = 0; i < solver.count; i++)
+    for (let a = 0; a < 3; a++) setup.positions[4 * ids[i] + a] = pos[4 * i + a];
 }

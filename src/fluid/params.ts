@@ -53,6 +53,11 @@ export function defaultSmoothingRadius(spacing: number): number {
   return SMOOTHING_RADIUS_PER_SPACING * spacing;
 }
 
+/** A setup's lattice spacing d: as given, else h / SMOOTHING_RADIUS_PER_SPACING. */
+export function setupSpacing(setup: { spacing?: number; params: { smoothingRadius: number } }): number {
+  return setup.spacing ?? setup.params.smoothingRadius / SMOOTHING_RADIUS_PER_SPACING;
+}
+
 /** c = 10·√(2 g H): keeps the density error of weakly compressible SPH near (v_max/c)² ≈ 1%. */
 export function speedOfSoundFor(fluidHeight: number, gravityMagnitude: number): number {
   const vMax = Math.sqrt(2 * Math.max(gravityMagnitude, 1e-9) * Math.max(fluidHeight, 1e-9));

@@ -1,7 +1,7 @@
 import { boundarySheetInset, BOUNDARY_SAMPLES_PER_SPACING, createBoundaryParticles } from './boundary';
 import type { FluidSetup } from './cpuSolver';
 import {
-  boxSignedDistance,
+  boxDistanceFunction,
   normalizeQuat,
   orientedFromBox,
   rampBox,
@@ -169,16 +169,16 @@ export function buildScene(
   const inset = boundarySheetInset(smoothingRadius, d);
   const solids = (scene.obstacles ?? []).map(obstacleBox);
   const bodies = (scene.bodies ?? []).map(bodySetup);
-  // Bodies displace the fluid at the start too: as oriented boxes, or spheres by distance.
-  const bodyDistance = (p: Vec3): number =>
-    Math.min(
-      Infinity,
-      ...bodies.map((b) =>
-        b.shape === 'sphere'
-          ? Math.hypot(p[0] - b.position[0], p[1] - b.position[1], p[2] - b.position[2]) - (b.radius ?? 0)
-          : boxSignedDistance({ center: b.position, halfSize: b.halfSize!, rotation: b.orientation! }, p),
-      ),
-    );
+  // Obstacles and bodies displace the fluid at the start: boxes by signed distance, spheres by radius.
+  const solidDistances = [
+    ...solids.map(boxDistanceFunction),
+    ...bodies.map((b) =>
+      b.shape === 'sphere'
+        ? (p: readonly number[]): number =>
+            Math.hypot(p[0] - b.position[0], p[1] - b.position[1], p[2] - b.position[2]) - (b.radius ?? 0)
+        : boxDistanceFunction({ center: b.position, halfSize: b.halfSize!, rotation: b.orientation! }),
+    ),
+  ];
   const counts = [0, 1, 2].map((a) => Math.floor((domain.max[a] - domain.min[a]) / d + 1e-9));
   const random = xorshift32(0x9e3779b9);
   const jitter = (scene.jitter ?? 0) * d;
@@ -197,8 +197,7 @@ export function buildScene(
         ];
         if (!scene.fluid.some((b) => insideHalfOpen(p, b, tolerance))) continue;
         // A particle stands for the cube of side d around it: keep it where that cube is outside every solid.
-        if (solids.some((b) => boxSignedDistance(b, p) < d / 2 - tolerance)) continue;
-        if (bodies.length > 0 && bodyDistance(p) < d / 2 - tolerance) continue;
+        if (solidDistances.some((distance) => distance(p) < d / 2 - tolerance)) continue;
         for (let a = 0; a < 3; a++) {
           if (jitter > 0) p[a] += (random() * 2 - 1) * jitter;
           lo[a] = Math.min(lo[a], p[a]);

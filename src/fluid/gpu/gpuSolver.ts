@@ -1,4 +1,4 @@
-import { RigidBody, type BodyForce, type RigidBodyState } from '../bodies';
+import { RigidBody, writeBodySamples, type BodyForce, type RigidBodyState } from '../bodies';
 import { Emitter } from '../emitters';
 import { SceneError } from '../sceneSchema';
 import { openFaceMask, respawnDims, respawnVelocity, type OpenDomain } from '../recycle';
@@ -6,7 +6,7 @@ import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../
 import type { FluidSnapshot } from '../diagnostics';
 import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
-import type { FluidParams } from '../params';
+import { setupSpacing, type FluidParams } from '../params';
 import type { Box } from '../vec';
 import { GpuBitonicSort, GpuCountingSort, type GpuSort, type SortMethod } from './cellSorts';
 import type { GpuContext } from './context';
@@ -14,7 +14,7 @@ import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import { createKernels, type ComputeKernel } from './kernels';
 import { EMITTER, SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
-import { BufferReader, parseBodyResults, STATS_BYTES, StatsRing, type StepStats } from './readback';
+import { BufferReader, parseStats, STATS_BYTES, StatsRing, type StepStats } from './readback';
 import { PASS_NAMES } from './shaderSources';
 import {
   createSolverBuffers,
@@ -83,6 +83,8 @@ export class GpuSolver {
   emitRequested = 0;
   private readonly spacing: number;
   private readonly emitterData: ArrayBuffer;
+  /** Each emitter's first point in emitterDisks. */
+  private readonly emitterDiskStarts: number[];
   private readonly emitDispatch: Dispatch | null;
   private readonly walls: Box;
   private readonly bodySort: CellSort;
@@ -91,6 +93,8 @@ export class GpuSolver {
   private readonly bodyUpload: Float32Array<ArrayBuffer>;
   private readonly bodyBounds = new Float32Array(4 * MAX_GPU_BODIES);
   private readonly bodyDispatches: Dispatch[];
+  /** Workgroups of every per-particle pass (2D beyond the per-dimension limit). */
+  private readonly particleGrid: [number, number];
   private readonly device: GPUDevice;
   private readonly sort: GpuSort;
   private readonly scan: GpuPrefixScan;
@@ -146,7 +150,7 @@ export class GpuSolver {
     if (4 * (this.grid.cellCount + 1) > binding)
       throw new RangeError(`${this.grid.cellCount} grid cells exceed this device's buffer limit`);
 
-    const spacing = setup.spacing ?? setup.params.smoothingRadius / 1.9;
+    const spacing = setupSpacing(setup);
     this.bodies = (setup.bodies ?? []).map(
       (body) => new RigidBody(body, spacing, setup.params.smoothingRadius, setup.params.restDensity),
     );
@@ -173,17 +177,23 @@ export class GpuSolver {
     this.bodyWorld = new Float32Array(4 * samples);
     this.bodyMotion = new Float32Array(4 * samples);
     this.bodyUpload = new Float32Array(12 * samples);
-    const groups = workgroupGrid(this.count / WORKGROUP_SIZE, maxDim);
+    this.particleGrid = workgroupGrid(this.count / WORKGROUP_SIZE, maxDim);
     const diskPoints = this.emitters.reduce((sum, e) => sum + e.disk.length, 0);
     const b = createSolverBuffers(
       device,
       setup,
       this.grid,
-      { bodies: this.bodies.length, samples, partialGroups: groups[0] * groups[1] },
+      { bodies: this.bodies.length, samples, partialGroups: this.particleGrid[0] * this.particleGrid[1] },
       { count: this.emitters.length, diskPoints },
     );
     this.buffers = b;
     this.emitterData = new ArrayBuffer(EMITTER.size * Math.max(1, this.emitters.length));
+    this.emitterDiskStarts = [];
+    let diskStart = 0;
+    for (const e of this.emitters) {
+      this.emitterDiskStarts.push(diskStart);
+      diskStart += e.disk.length;
+    }
     if (diskPoints > 0) {
       const disks = new Float32Array(4 * diskPoints);
       let at = 0;
@@ -196,11 +206,10 @@ export class GpuSolver {
       sort === 'counting'
         ? new GpuCountingSort(device, k, b, this.scan, this.count, maxDim)
         : new GpuBitonicSort(device, k, b, this.scan, this.count, maxDim);
-    const grid = workgroupGrid(this.count / WORKGROUP_SIZE, maxDim);
     const dispatch = (kernel: ComputeKernel): Dispatch => ({
       pipeline: kernel.pipeline,
       bindGroup: kernel.bind(b),
-      grid,
+      grid: this.particleGrid,
     });
     const withBodies = this.bodies.length > 0 ? [dispatch(k.bodyForces)] : [];
     this.afterSort = [
@@ -260,10 +269,8 @@ export class GpuSolver {
       respawnDims: this.open ? respawnDims(this.open.respawn, this.spacing) : [1, 1, 1],
       spacing: this.spacing,
       respawnVelocity: respawnVelocity(p.gravity, this.spacing),
-      bodyPartialCount: workgroupGrid(
-        this.count / WORKGROUP_SIZE,
-        this.device.limits.maxComputeWorkgroupsPerDimension,
-      ).reduce((a, c) => a * c, 1),
+      // Every workgroup of the dispatched grid writes a partial, the surplus ones of a 2D grid too.
+      bodyPartialCount: this.particleGrid[0] * this.particleGrid[1],
       artificialViscosityFactor:
         2 *
         p.particleMass *
@@ -312,12 +319,7 @@ export class GpuSolver {
 
   /** Body samples at the bodies' current poses, sorted by cell on the CPU (a few thousand), uploaded. */
   private uploadBodySamples(): void {
-    let offset = 0;
-    this.bodies.forEach((body, k) => {
-      body.writeWorldSamples(this.bodyWorld, this.bodyMotion, offset);
-      for (let s = 0; s < body.sampleCount; s++) this.bodyMotion[4 * (offset + s) + 3] = k;
-      offset += body.sampleCount;
-    });
+    const offset = writeBodySamples(this.bodies, this.bodyWorld, this.bodyMotion);
     this.bodySort.sort(this.bodyWorld, offset);
     const order = this.bodySort.order;
     const up = this.bodyUpload;
@@ -350,15 +352,7 @@ export class GpuSolver {
   private writeEmitters(dt: number): void {
     const time = this.time + dt;
     this.emitters.forEach((e, k) => {
-      const active = e.isOn(time);
-      let disks = 0;
-      let firstOffset = 0;
-      if (active) {
-        e.travelled += e.speed * dt;
-        disks = Math.floor(e.travelled / this.spacing);
-        firstOffset = e.travelled - this.spacing;
-        e.travelled -= disks * this.spacing;
-      }
+      const { on, disks, firstOffset } = e.schedule(dt, time);
       const emitCount = disks * e.disk.length;
       this.emitRequested += emitCount;
       e.emitted += emitCount;
@@ -370,10 +364,10 @@ export class GpuSolver {
         sinkMin: e.sink!.min,
         pistonLength: e.pistonLength,
         sinkMax: e.sink!.max,
-        diskStart: this.emitters.slice(0, k).reduce((sum, o) => sum + o.disk.length, 0),
+        diskStart: this.emitterDiskStarts[k],
         diskCount: e.disk.length,
         emitCount,
-        isOn: active ? 1 : 0,
+        isOn: on ? 1 : 0,
         firstOffset,
         spacing: this.spacing,
       });
@@ -526,8 +520,6 @@ export class GpuSolver {
       { buffer: b.cellStarts, size: 4 * (this.grid.cellCount + 1) },
       { buffer: b.stats, size: STATS_BYTES + 32 * this.bodies.length },
     ]);
-    const u = new Uint32Array(stats);
-    const f = new Float32Array(stats);
     return {
       count: n,
       positions: new Float32Array(pos),
@@ -537,16 +529,7 @@ export class GpuSolver {
       accelerations: new Float32Array(acc),
       ids: new Uint32Array(ids),
       cellStarts: new Uint32Array(starts),
-      stats: {
-        step: this.stepCount,
-        maxSpeed: Math.sqrt(f[0]),
-        maxAcceleration: Math.sqrt(f[1]),
-        escaped: u[2],
-        nonFinite: u[3],
-        recycled: u[4],
-        emitted: u[5],
-        bodies: parseBodyResults(f, this.bodies.length),
-      },
+      stats: parseStats(stats, this.stepCount, this.bodies.length),
     };
   }
 

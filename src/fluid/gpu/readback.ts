@@ -77,11 +77,27 @@ export interface StepStats {
 export const STATS_BYTES = 32;
 
 /** (force, torque) of each body from the stats buffer's floats, after the 8 words of statistics. */
-export function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] {
+function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] {
   return Array.from({ length: bodies }, (_, k) => ({
     force: [f[8 + 8 * k], f[9 + 8 * k], f[10 + 8 * k]],
     torque: [f[12 + 8 * k], f[13 + 8 * k], f[14 + 8 * k]],
   }));
+}
+
+/** The stats buffer's bytes (STATS_BYTES, then 32 per body) as StepStats of `step`. */
+export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): StepStats {
+  const u = new Uint32Array(bytes);
+  const f = new Float32Array(bytes);
+  return {
+    step,
+    maxSpeed: Math.sqrt(f[0]),
+    maxAcceleration: Math.sqrt(f[1]),
+    escaped: u[2],
+    nonFinite: u[3],
+    recycled: u[4],
+    emitted: u[5],
+    bodies: parseBodyResults(f, bodies),
+  };
 }
 
 /**
@@ -126,22 +142,10 @@ export class StatsRing {
   /** Starts the asynchronous map of a slot recorded for `step` (call after queue.submit). */
   map(slot: GPUBuffer, step: number): void {
     const onMapped = (): void => {
-      const u = new Uint32Array(slot.getMappedRange().slice(0));
-      const f = new Float32Array(u.buffer);
+      const bytes = slot.getMappedRange().slice(0);
       slot.unmap();
       this.free.push(slot);
-      if (!this.latest || step >= this.latest.step) {
-        this.latest = {
-          step,
-          maxSpeed: Math.sqrt(f[0]),
-          maxAcceleration: Math.sqrt(f[1]),
-          escaped: u[2],
-          nonFinite: u[3],
-          recycled: u[4],
-          emitted: u[5],
-          bodies: parseBodyResults(f, this.bodies),
-        };
-      }
+      if (!this.latest || step >= this.latest.step) this.latest = parseStats(bytes, step, this.bodies);
     };
     const done: Promise<void> = slot
       .mapAsync(GPUMapMode.READ)
