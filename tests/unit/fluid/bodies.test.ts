@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
 import { buildScene, parseScene } from '../../../src/fluid/scene';
-import { poolWithDroppedSphere } from './tanks';
+import { poolWithDroppedSphere, waterLevel } from './tanks';
 
 describe('rigid bodies coupled both ways (CPU reference)', () => {
   it("Newton's third law: the fluid's force on a held sphere is minus the sum of the sphere's forces on the particles, to 1e-4", () => {
@@ -88,17 +88,8 @@ describe('a floating plank (CPU reference)', () => {
       const [x, , z] = body.orientation;
       const upY = 1 - 2 * (x * x + z * z);
       tilts.push((Math.acos(Math.min(1, upY)) * 180) / Math.PI);
-      // The water level away from the plank (within 2·d of the x ends): the median over columns
-      // of each column's top particle, plus d/2.
-      const columnTops = new Map<number, number>();
-      for (let i = 0; i < solver.count; i++) {
-        const px = solver.positions[4 * i];
-        if (px > 2 * d && px < W[0] - 2 * d) continue;
-        const key = Math.floor(px / d) * 1000 + Math.floor(solver.positions[4 * i + 2] / d);
-        columnTops.set(key, Math.max(columnTops.get(key) ?? -Infinity, solver.positions[4 * i + 1]));
-      }
-      const tops = [...columnTops.values()].sort((a, b) => a - b);
-      const level = tops[Math.floor(tops.length / 2)] + d / 2;
+      // The water level away from the plank: within 2·d of the x ends.
+      const level = waterLevel(solver, d, (x) => x < 2 * d || x > W[0] - 2 * d);
       drafts.push(level - (body.position[1] - t / 2));
     }
     const tilt = Math.max(...tilts);

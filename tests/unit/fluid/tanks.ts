@@ -42,3 +42,25 @@ export function poolWithDroppedSphere(density: number, d = 0.01) {
   });
   return { scene, R, depth: W };
 }
+
+/**
+ * The free surface measured where `away(x, z)` holds (far from a floating body): the median over
+ * lattice columns of each column's top particle, plus d/2. The water rises by what a body displaces
+ * and falls by what was cut out for it at the start, so the box's top is not the level.
+ */
+export function waterLevel(
+  state: { count: number; positions: Float32Array },
+  d: number,
+  away: (x: number, z: number) => boolean,
+): number {
+  const columnTops = new Map<number, number>();
+  for (let i = 0; i < state.count; i++) {
+    const x = state.positions[4 * i];
+    const z = state.positions[4 * i + 2];
+    if (!away(x, z)) continue;
+    const key = Math.floor(x / d) * 100_003 + Math.floor(z / d);
+    columnTops.set(key, Math.max(columnTops.get(key) ?? -Infinity, state.positions[4 * i + 1]));
+  }
+  const tops = [...columnTops.values()].sort((a, b) => a - b);
+  return tops[Math.floor(tops.length / 2)] + d / 2;
+}
