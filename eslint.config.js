@@ -28,6 +28,7 @@ export default tseslint.config(
       'src/game/levels/**/*.ts',
       'src/game/save/**/*.ts',
       'src/game/replay/**/*.ts',
+      'src/game/water/**/*.ts',
     ],
     rules: { 'no-restricted-imports': ['error', noBabylon] },
   },

@@ -38,6 +38,8 @@ export interface RigidBodyState {
 export interface BodyForce {
   force: Vec3;
   torque: Vec3;
+  /** Fluid particles with a sample of the body within h in that step (contact, e.g. for paper). */
+  contacts: number;
 }
 
 const cross = (a: readonly number[], b: readonly number[]): Vec3 => [
@@ -76,6 +78,10 @@ export class RigidBody {
   angularVelocity: Vec3;
   readonly force: Vec3 = [0, 0, 0];
   readonly torque: Vec3 = [0, 0, 0];
+  /** Fluid particles that felt the body in the last force pass (BodyForce.contacts). */
+  contacts = 0;
+  /** Last particle slot counted in `contacts`, so a particle near several samples counts once. */
+  lastContact = -1;
 
   constructor(setup: RigidBodySetup, spacing: number, smoothingRadius: number, restDensity: number) {
     this.shape = setup.shape;

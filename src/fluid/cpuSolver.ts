@@ -228,7 +228,7 @@ export class CpuSolver {
 
   /** The fluid's force and torque on each body over the last step. */
   bodyForces(): BodyForce[] {
-    return this.bodies.map((b) => ({ force: [...b.force], torque: [...b.torque] }));
+    return this.bodies.map((b) => ({ force: [...b.force], torque: [...b.torque], contacts: b.contacts }));
   }
 
   /** ρ and p of every particle, and the neighbour lists; needs sortParticles() first. */
@@ -345,6 +345,8 @@ export class CpuSolver {
     for (const body of this.bodies) {
       body.force.fill(0);
       body.torque.fill(0);
+      body.contacts = 0;
+      body.lastContact = -1;
     }
     for (let i = 0; i < this.count; i++) {
       const xi = pos[4 * i];
@@ -527,6 +529,10 @@ export class CpuSolver {
       ay += pay;
       az += paz;
       const body = this.bodies[sampleVelocities[4 * b + 3]];
+      if (body.lastContact !== i) {
+        body.contacts++;
+        body.lastContact = i;
+      }
       const fx = -m * pax;
       const fy = -m * pay;
       const fz = -m * paz;

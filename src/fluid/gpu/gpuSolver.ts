@@ -392,6 +392,7 @@ export class GpuSolver {
     return this.bodies.map((_, k) => ({
       force: [...(s?.bodies[k]?.force ?? [0, 0, 0])],
       torque: [...(s?.bodies[k]?.torque ?? [0, 0, 0])],
+      contacts: s?.bodies[k]?.contacts ?? 0,
     }));
   }
 

@@ -70,17 +70,18 @@ export interface StepStats {
   /** Particles emitters took from their sinks, since the start. */
   emitted: number;
   /** The fluid's force and torque on each body in that step. */
-  bodies: { force: [number, number, number]; torque: [number, number, number] }[];
+  bodies: { force: [number, number, number]; torque: [number, number, number]; contacts: number }[];
 }
 
 /** maxV², maxA², escaped, nonFinite, recycled, emitted, 2 words of padding: bodies start on a vec4. */
 export const STATS_BYTES = 32;
 
-/** (force, torque) of each body from the stats buffer's floats, after the 8 words of statistics. */
+/** (force, torque, contacts) of each body from the stats buffer's floats, after the 8 words of statistics. */
 function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] {
   return Array.from({ length: bodies }, (_, k) => ({
     force: [f[8 + 8 * k], f[9 + 8 * k], f[10 + 8 * k]],
     torque: [f[12 + 8 * k], f[13 + 8 * k], f[14 + 8 * k]],
+    contacts: f[11 + 8 * k],
   }));
 }
 

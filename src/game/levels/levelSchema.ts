@@ -6,7 +6,10 @@ import { BALL_MATERIAL_NAMES } from '../rules/materials';
  * kilograms; +y is up. Every object is strict, so a misspelt key is an error
  * rather than a silently ignored value.
  */
-export const LEVEL_SCHEMA_VERSION = 1;
+export const LEVEL_SCHEMA_VERSION = 2;
+
+/** Versions parseLevel reads: a version-1 file is migrated (migrateLevel in parseLevel.ts). */
+export const READABLE_LEVEL_VERSIONS = [1, 2] as const;
 
 const finite = z.number().finite();
 const positive = z.number().finite().positive();
@@ -127,20 +130,39 @@ const extraLife = z.strictObject({
   radius: positive.default(0.5),
 });
 
-/** Placeholder water: a box whose top is the surface. Touching it counts as "in water". */
+/**
+ * A pool: the box's water is an SPH fluid (src/fluid) whose top is open. Level geometry that
+ * bounds or enters the box is its boundary. Where no fluid solver runs (the labelled analytic
+ * fallback), the box's top is the surface and buoyancy is Archimedes on the submerged cap.
+ */
 const water = z.strictObject({
   type: z.literal('water'),
+  id: id.optional(),
   position: vec3,
   size: size3,
+  /**
+   * Particle spacing at medium quality, m; absent: the finest of 0.1 m and the spacing that keeps
+   * the pool within DEFAULT_POOL_BUDGET particles (poolSpacing in game/water/poolScene.ts).
+   */
+  spacing: positive.optional(),
+  /** Room above the surface for splashes, m: water that leaves it is recycled. */
+  headroom: positive.default(1.5),
 });
 
-/** Placeholder geyser: a vertical column pushing the ball up at `acceleration` m/s² (beats gravity above 9.81). */
+/**
+ * A geyser: in a pool, a nozzle at its base jets recycled water up at √(2·g·height); on dry land,
+ * or where no fluid runs, a column pushing the ball up at `acceleration` m/s² (above 9.81 it lifts).
+ */
 const geyser = z.strictObject({
   type: z.literal('geyser'),
   position: vec3,
   radius: positive,
   height: positive,
-  acceleration: positive,
+  acceleration: positive.default(14),
+  /** Seconds of one on/off cycle; absent: always on. */
+  period: positive.optional(),
+  /** Fraction of each period that it is on (default 1). */
+  duty: z.number().gt(0).max(1).optional(),
 });
 
 const decoration = z.strictObject({
@@ -169,7 +191,9 @@ export const levelElementSchema = z.discriminatedUnion('type', [
 ]);
 
 export const levelSchema = z.strictObject({
-  schemaVersion: z.literal(LEVEL_SCHEMA_VERSION),
+  schemaVersion: z.literal(LEVEL_SCHEMA_VERSION, {
+    error: `expected ${LEVEL_SCHEMA_VERSION} (version 1 files are migrated)`,
+  }),
   id,
   name: z.string().min(1),
   /** Hour of the day 0..24, for the sky and sun (the game spans one day). */

@@ -1,4 +1,4 @@
-import { levelSchema, type LevelData } from './levelSchema';
+import { LEVEL_SCHEMA_VERSION, levelSchema, type LevelData } from './levelSchema';
 
 /** A level that does not load: names the file, the JSON path and the reason. */
 export class LevelError extends Error {
@@ -36,13 +36,25 @@ export function parseLevel(json: unknown, fileName: string): LevelData {
       throw new LevelError(fileName, '(root)', `invalid JSON: ${(error as Error).message}`);
     }
   }
-  const result = levelSchema.safeParse(value);
+  const result = levelSchema.safeParse(migrateLevel(value));
   if (!result.success) {
     const issue = result.error.issues[0];
     throw new LevelError(fileName, formatJsonPath(issue.path), issue.message);
   }
   checkReferences(result.data, fileName);
   return result.data;
+}
+
+/**
+ * Brings an older level file to LEVEL_SCHEMA_VERSION before validation. Version 1 → 2 adds only
+ * optional fields (a pool's spacing and headroom, a geyser's period and duty): the defaults fill
+ * them, so the migration is the version number. Anything else passes through for zod to judge.
+ */
+export function migrateLevel(value: unknown): unknown {
+  if (value === null || typeof value !== 'object' || Array.isArray(value)) return value;
+  const level = value as Record<string, unknown>;
+  if (level.schemaVersion === 1) return { ...level, schemaVersion: LEVEL_SCHEMA_VERSION };
+  return value;
 }
 
 function checkReferences(level: LevelData, file: string): void {

@@ -26,6 +26,8 @@ export type GameEvent =
   | { type: 'gateOpened'; tick: number; id: string }
   | { type: 'bridgeCollapsed'; tick: number; id: string }
   | { type: 'viewRotated'; tick: number; heading: number }
+  /** A pool's fluid went unstable and was rebuilt at rest (the ball keeps its state). */
+  | { type: 'waterReset'; tick: number; pool: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };
 
 export type GameEventType = GameEvent['type'];

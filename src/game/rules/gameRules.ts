@@ -22,6 +22,11 @@ export interface RulesObservation {
   /** Centres of the pushable boxes by id. */
   blockPositions?: ReadonlyMap<string, Vec3>;
   restartPressed: boolean;
+  /**
+   * Whether fluid particles touch the ball, where a fluid solver runs. Absent: the analytic
+   * fallback, where touching a water element's box counts.
+   */
+  touchingWater?: boolean;
 }
 
 export function medalFor(seconds: number, medals: LevelData['medals']): Medal {
@@ -121,7 +126,8 @@ export class GameRules {
       this.loseLife('fall', events);
       return;
     }
-    if (this.material === 'paper' && this.waters.some((w) => sphereOverlapsBox(p, r, w))) {
+    const wet = obs.touchingWater ?? this.waters.some((w) => sphereOverlapsBox(p, r, w));
+    if (this.material === 'paper' && wet) {
       this.status = 'dying';
       this.dyingTicks = 0;
       events.push({ type: 'dissolving', tick });

@@ -14,6 +14,9 @@ import { buildLevel } from './entities/buildLevel';
 import type { LevelEntity } from './entities/levelEntity';
 import { LookCache } from './entities/looks';
 import type { PushBoxEntity } from './entities/movingElements';
+import { FluidUnstableError } from '../../fluid/cpuSolver';
+import { CpuFluidPool, type PoolInfo } from '../water/fluidPool';
+import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
 
 export { TICK_RATE } from '../rules/tickRate';
 
@@ -49,7 +52,16 @@ export interface GameSnapshot {
   /** Whether the raise-view input is held this tick (for the camera). */
   raiseView: boolean;
   levelId: string;
+  /** One entry per water element: which solver runs it, its particles and fluid time. */
+  water: PoolInfo[];
 }
+
+/**
+ * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools);
+ * 'analytic' is the labelled fallback where no fluid runs (Archimedes on the submerged cap,
+ * a drag, the geysers' column push).
+ */
+export type WaterMode = 'analytic' | 'cpu';
 
 export interface GameSimulationOptions {
   scene: Scene;
@@ -57,6 +69,9 @@ export interface GameSimulationOptions {
   havok: unknown;
   level: LevelData;
   settings?: Partial<GameSettings>;
+  /** Default 'analytic'. */
+  water?: WaterMode;
+  waterQuality?: WaterQuality;
 }
 
 /**
@@ -73,8 +88,11 @@ export class GameSimulation {
   private readonly looks: LookCache;
   private readonly entities: LevelEntity[];
   private readonly pushBoxes: PushBoxEntity[];
+  /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
   private readonly waters: Aabb[];
   private readonly geysers: GeyserZone[];
+  private readonly poolScenes: PoolScene[];
+  private readonly pools: CpuFluidPool[];
   private events: GameEvent[] = [];
   private heading: number;
   private raiseView = false;
@@ -95,12 +113,28 @@ export class GameSimulation {
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;
-    this.waters = elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
-    this.geysers = elementsOfType(level, 'geyser');
+    const fluid = (opts.water ?? 'analytic') !== 'analytic';
+    this.poolScenes = fluid ? poolScenes(level, opts.waterQuality) : [];
+    this.pools = this.poolScenes.map((pool) => new CpuFluidPool(pool));
+    this.waters = fluid
+      ? []
+      : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
+    this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
+  }
+
+  /** The pools' fluid (empty under the analytic fallback): for tests, tools and the debug overlay. */
+  get fluidPools(): readonly CpuFluidPool[] {
+    return this.pools;
   }
 
   get ballMesh(): Mesh {
     return this.ball.mesh;
+  }
+
+  /** Moves the ball and sets its velocity (tests and tools: a throw or a run-up in one call). */
+  placeBall(position: Vec3, velocity: Vec3 = [0, 0, 0]): void {
+    this.ball.teleport(position);
+    this.ball.setVelocity(velocity);
   }
 
   /** Exactly one fixed physics + rules step. */
@@ -120,6 +154,7 @@ export class GameSimulation {
     if (rules.status === 'gameOver') {
       this.ball.teleport(this.level.spawn.position);
     } else {
+      this.applyFluidForces();
       this.ball.applyForce(
         ballForces({
           material: this.ball.material,
@@ -141,11 +176,40 @@ export class GameSimulation {
       ballPosition: this.ball.position(),
       blockPositions,
       restartPressed: input.restart,
+      touchingWater: this.pools.length > 0 ? this.pools.some((p) => p.ballContacts > 0) : undefined,
     });
     for (const event of events) this.apply(event);
     for (const entity of this.entities) entity.afterRules?.(rules);
     this.ball.mesh.visibility = rules.opacity;
     this.events.push(...events);
+  }
+
+  /**
+   * Every pool advances one tick with the ball where Havok has it; the fluid's force and torque
+   * from COUPLING_LAG_TICKS ago go to the ball. A pool that goes unstable is rebuilt at rest.
+   */
+  private applyFluidForces(): void {
+    if (this.pools.length === 0) return;
+    const state = this.ball.state();
+    const force: Vec3 = [0, 0, 0];
+    const torque: Vec3 = [0, 0, 0];
+    this.pools.forEach((pool, k) => {
+      try {
+        pool.tick(state);
+      } catch (error) {
+        if (!(error instanceof FluidUnstableError)) throw error;
+        this.pools[k] = new CpuFluidPool(this.poolScenes[k], pool.lagTicks);
+        this.events.push({ type: 'waterReset', tick: this.rules.tick + 1, pool: pool.id });
+        return;
+      }
+      const f = pool.ballForce();
+      for (let a = 0; a < 3; a++) {
+        force[a] += f.force[a];
+        torque[a] += f.torque[a];
+      }
+    });
+    this.ball.applyForce(force);
+    this.ball.applyTorque(torque);
   }
 
   private get level(): LevelData {
@@ -192,7 +256,19 @@ export class GameSimulation {
       viewHeading: this.heading,
       raiseView: this.raiseView,
       levelId: this.level.id,
+      water: this.waterInfo(),
     };
+  }
+
+  private waterInfo(): PoolInfo[] {
+    if (this.pools.length > 0) return this.pools.map((p) => p.info());
+    return elementsOfType(this.level, 'water').map((w, i) => ({
+      id: w.id ?? `water-${i}`,
+      solver: 'analytic',
+      particles: 0,
+      simulatedSeconds: 0,
+      subSteps: 0,
+    }));
   }
 
   /** The events since the last call, oldest first. */

@@ -117,6 +117,20 @@ describe('GameRules', () => {
     expect(DISSOLVE_TICKS / 120).toBeCloseTo(1, 9); // "about a second"
   });
 
+  it('where a fluid runs, paper dissolves on fluid contact, not on entering the water box', () => {
+    const rules = make();
+    at(rules, [0, 0.5, 15]); // paper
+    const inBox: Vec3 = [10, 0.3, 0];
+    // Inside the box but no particle near (the water splashed away): unharmed.
+    expect(rules.step({ ballPosition: inBox, restartPressed: false, touchingWater: false })).toEqual([]);
+    expect(rules.status).toBe('playing');
+    // Far from every box, touched by particles (a splash): it dissolves.
+    expect(types(rules.step({ ballPosition: FAR, restartPressed: false, touchingWater: true }))).toEqual([
+      'dissolving',
+    ]);
+    expect(rules.status).toBe('dying');
+  });
+
   it('wood in water is not harmed', () => {
     const rules = make();
     expect(at(rules, [10, 0.3, 0])).toEqual([]);

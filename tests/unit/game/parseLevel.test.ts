@@ -51,13 +51,13 @@ describe('parseLevel', () => {
         return j;
       })(),
       path: 'schemaVersion',
-      reason: /expected 1/,
+      reason: /expected 2/,
     },
     {
       name: 'future schemaVersion',
-      json: levelJson([box], { schemaVersion: 2 }),
+      json: levelJson([box], { schemaVersion: 3 }),
       path: 'schemaVersion',
-      reason: /expected 1/,
+      reason: /expected 2/,
     },
     {
       name: 'negative size',

@@ -2,7 +2,8 @@
 // samples around it, added to what the forces pass wrote, and the reaction -m a_ib of every pair
 // summed per body as a force and a torque about the body's centre. WGSL has no float atomics, so
 // each workgroup reduces its threads' sums in shared memory and writes one partial per body;
-// bodyForceReduce adds the partials. Per pair (samples hold x, Psi; v + w x r, body; r):
+// bodyForceReduce adds the partials. A partial's force.w counts the particles that touched the body
+// (the game's paper dissolves on contact), in the same pass. Per pair (samples hold x, Psi; v + w x r, body; r):
 //   a_ib = -beta C (p_i/rho_i^2) Psi (h - r)^2 r/|r|                      boundary pressure
 //        + A/m Psi v_ib.r_ib (h - r)^2 / (|r| (r^2 + 0.01 h^2) (rho_i + rho0)) r   approaching only
 //        + (mu / rho_i) C_visc Psi (v_b - v_i) (h - r) / rho0             physical viscosity
@@ -22,7 +23,7 @@
 
 const MAX_BODIES: u32 = 8u;
 
-var<workgroup> sharedForces: array<vec3f, WORKGROUP_SIZE>;
+var<workgroup> sharedForces: array<vec4f, WORKGROUP_SIZE>;
 // Whether any thread of the workgroup is near a body: far workgroups skip the reduction's barriers.
 var<workgroup> anyNear: atomic<u32>;
 var<workgroup> groupNear: u32;
@@ -37,6 +38,8 @@ fn bodyForces(
   let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
   var forces: array<vec3f, MAX_BODIES>;
   var torques: array<vec3f, MAX_BODIES>;
+  // Bit k: this particle has a sample of body k within h.
+  var touched = 0u;
   // No early return: the reduction below needs every thread at its barriers.
   var near = false;
   if (i < params.count) {
@@ -86,6 +89,7 @@ fn bodyForces(
           let k = min(u32(motion.w), MAX_BODIES - 1u);
           let f = -params.particleMass * pair;
           forces[k] += f;
+          touched |= 1u << k;
           torques[k] += cross(bodySamples[3u * b + 2u].xyz, f);
         }
       }
@@ -114,7 +118,7 @@ fn bodyForces(
     return;
   }
   for (var k = 0u; k < params.bodyCount; k++) {
-    sharedForces[lid] = forces[k];
+    sharedForces[lid] = vec4f(forces[k], f32((touched >> k) & 1u));
     sharedTorques[lid] = torques[k];
     workgroupBarrier();
     for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
@@ -125,7 +129,7 @@ fn bodyForces(
       workgroupBarrier();
     }
     if (lid == 0u) {
-      bodyPartials[2u * (group * params.bodyCount + k)] = vec4f(sharedForces[0], 0.0);
+      bodyPartials[2u * (group * params.bodyCount + k)] = sharedForces[0];
       bodyPartials[2u * (group * params.bodyCount + k) + 1u] = vec4f(sharedTorques[0], 0.0);
     }
     workgroupBarrier();

@@ -14,6 +14,7 @@ export class BallEntity {
   readonly body: PhysicsBody;
   material: BallMaterialName;
   private readonly tmpForce = new Vector3();
+  private readonly tmpTorque = new Vector3();
 
   constructor(
     private readonly world: PhysicsWorld,
@@ -71,6 +72,28 @@ export class BallEntity {
   applyForce(force: Vec3): void {
     this.tmpForce.set(...force);
     this.body.applyForce(this.tmpForce, this.mesh.position);
+  }
+
+  applyTorque(torque: Vec3): void {
+    this.tmpTorque.set(...torque);
+    this.body.applyTorque(this.tmpTorque);
+  }
+
+  /** Pose and velocities, as the fluid solver takes them. */
+  state(): {
+    position: Vec3;
+    orientation: [number, number, number, number];
+    velocity: Vec3;
+    angularVelocity: Vec3;
+  } {
+    const q = this.mesh.rotationQuaternion ?? Quaternion.Identity();
+    const w = this.body.getAngularVelocity();
+    return {
+      position: this.position(),
+      orientation: [q.x, q.y, q.z, q.w],
+      velocity: this.velocity(),
+      angularVelocity: [w.x, w.y, w.z],
+    };
   }
 
   teleport(position: Vec3): void {

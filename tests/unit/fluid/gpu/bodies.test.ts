@@ -22,7 +22,7 @@ describe('GPU rigid bodies match the CPU reference', () => {
   const solvers: GpuSolver[] = [];
   afterAll(() => solvers.forEach((s) => s.dispose()));
 
-  it('with a held, moving sphere: densities, accelerations (relative to max(|a|, g)) and the body force and torque agree (1e-4, 1e-3, 1e-3)', async () => {
+  it('with a held, moving sphere: densities, accelerations (relative to max(|a|, g)), the body force and torque (1e-4, 1e-3, 1e-3) and the particles touching it (±0.5%) agree', async () => {
     const setup = buildScene(poolWithSphere(700, true));
     setup.bodies![0].velocity = [0.2, -0.1, 0.05];
     setup.bodies![0].angularVelocity = [1, 0, -2];
@@ -43,6 +43,11 @@ describe('GPU rigid bodies match the CPU reference', () => {
     expect(Math.hypot(...c.force)).toBeGreaterThan(0.01);
     expect(relative(g.force, c.force), `GPU ${g.force} vs CPU ${c.force}`).toBeLessThan(1e-3);
     expect(relative(g.torque, c.torque), `GPU ${g.torque} vs CPU ${c.torque}`).toBeLessThan(1e-3);
+    // A pair exactly at r = h may round either way in f32 on the two sides.
+    expect(c.contacts).toBeGreaterThan(20);
+    expect(Math.abs(g.contacts - c.contacts), `GPU ${g.contacts} vs CPU ${c.contacts}`).toBeLessThanOrEqual(
+      Math.max(1, 0.005 * c.contacts),
+    );
   });
 
   it('a free 700 kg/m³ sphere dropped in: its height follows the CPU twin within 0.1·d for 0.1 s (forces read back ≤ 2 steps late)', async () => {

@@ -1,0 +1,258 @@
+import { parseScene, type SceneDescription } from '../../fluid/scene';
+import type { Obstacle } from '../../fluid/sceneSchema';
+import type { Box, Vec3 } from '../../fluid/vec';
+import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
+import { BALL_MATERIALS, GRAVITY } from '../rules/materials';
+
+/**
+ * Level → fluid: each `water` element becomes one SPH scene (the engine's scene format), with
+ * the level geometry that enters it as obstacles, the geysers standing in it as emitters and the
+ * ball as body 0. Pure: no solver, no Babylon; GameSimulation builds the solvers from these.
+ */
+
+export type WaterQuality = 'low' | 'medium' | 'high';
+export const WATER_QUALITIES: readonly WaterQuality[] = ['low', 'medium', 'high'];
+
+/** Spacing factor per quality: low has about half the particles of medium (1.25³ ≈ 2), high about twice. */
+export const QUALITY_SPACING_SCALE: Readonly<Record<WaterQuality, number>> = {
+  low: 1.25,
+  medium: 1,
+  high: 0.8,
+};
+
+/** Particles a pool without its own `spacing` may hold at medium quality. */
+export const DEFAULT_POOL_BUDGET = 32_768;
+
+/**
+ * The finest default spacing, m: the ball's radius (0.5 m) is then 5 spacings, the size at which
+ * buoyancy comes out of the pressure sum within a few per cent (tests/unit/fluid/archimedes).
+ */
+export const FINEST_DEFAULT_SPACING = 0.1;
+
+/** Ball body index in every pool scene. */
+export const BALL_BODY = 0;
+
+export interface PoolScene {
+  /** The water element's id, else `water-<index among water elements>`. */
+  id: string;
+  /** Index of the element in level.elements. */
+  elementIndex: number;
+  /** The water box (its top is the nominal surface). */
+  water: Box;
+  scene: SceneDescription;
+  /** Index in level.elements of the geyser behind each of scene.emitters. */
+  geyserElements: number[];
+}
+
+/** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
+export function poolSpacing(water: ElementOf<'water'>, quality: WaterQuality = 'medium'): number {
+  const volume = water.size[0] * water.size[1] * water.size[2];
+  const base = water.spacing ?? Math.max(FINEST_DEFAULT_SPACING, Math.cbrt(volume / DEFAULT_POOL_BUDGET));
+  return base * QUALITY_SPACING_SCALE[quality];
+}
+
+function waterBox(w: ElementOf<'water'>): Box {
+  const half = w.size.map((s) => s / 2);
+  return {
+    min: [w.position[0] - half[0], w.position[1] - half[1], w.position[2] - half[2]],
+    max: [w.position[0] + half[0], w.position[1] + half[1], w.position[2] + half[2]],
+  };
+}
+
+/** Corners of an oriented box (centre, half extents, rotation about y in degrees) or a slab along a line. */
+function yawedCorners(center: Vec3, half: Vec3, degrees: number): Vec3[] {
+  const c = Math.cos((degrees * Math.PI) / 180);
+  const s = Math.sin((degrees * Math.PI) / 180);
+  const out: Vec3[] = [];
+  for (const sx of [-1, 1])
+    for (const sy of [-1, 1])
+      for (const sz of [-1, 1]) {
+        const x = sx * half[0];
+        const z = sz * half[2];
+        // The same yaw as yawQuat (and Babylon's RotationYawPitchRoll): x → (cos, 0, −sin).
+        out.push([center[0] + c * x + s * z, center[1] + sy * half[1], center[2] - s * x + c * z]);
+      }
+  return out;
+}
+
+function boundsOf(points: readonly Vec3[], pad = 0): Box {
+  const min: Vec3 = [Infinity, Infinity, Infinity];
+  const max: Vec3 = [-Infinity, -Infinity, -Infinity];
+  for (const p of points)
+    for (let a = 0; a < 3; a++) {
+      min[a] = Math.min(min[a], p[a] - pad);
+      max[a] = Math.max(max[a], p[a] + pad);
+    }
+  return { min, max };
+}
+
+/** Whether two boxes share volume (touching faces do not count). */
+function overlaps(a: Box, b: Box, tolerance: number): boolean {
+  for (let k = 0; k < 3; k++)
+    if (a.max[k] <= b.min[k] + tolerance || a.min[k] >= b.max[k] - tolerance) return false;
+  return true;
+}
+
+function clip(b: Box, to: Box): Box {
+  return {
+    min: [0, 1, 2].map((a) => Math.max(b.min[a], to.min[a])) as Vec3,
+    max: [0, 1, 2].map((a) => Math.min(b.max[a], to.max[a])) as Vec3,
+  };
+}
+
+/**
+ * A static level element as fluid obstacles with a bounding box, or null when it is not solid
+ * geometry. Cylinders become the upright box of the same cross-section area (the engine samples
+ * boxes and slabs); rails become slabs 2·radius across whose top runs one radius above the axis.
+ */
+function obstacleOf(e: LevelElement): { obstacle: Obstacle; bounds: Box } | null {
+  switch (e.type) {
+    case 'box': {
+      const half = e.size.map((s) => s / 2) as Vec3;
+      const bounds = boundsOf(yawedCorners(e.position, half, e.rotationY));
+      if (e.rotationY % 360 === 0) return { obstacle: { min: bounds.min, max: bounds.max }, bounds };
+      return { obstacle: { center: [...e.position], size: [...e.size], rotation: e.rotationY }, bounds };
+    }
+    case 'ramp': {
+      const bounds = boundsOf([e.from, e.to], Math.max(e.width, e.thickness));
+      return {
+        obstacle: { shape: 'ramp', from: [...e.from], to: [...e.to], width: e.width, thickness: e.thickness },
+        bounds,
+      };
+    }
+    case 'rail': {
+      const up = (p: Vec3): Vec3 => [p[0], p[1] + e.radius, p[2]];
+      const bounds = boundsOf([e.from, e.to], e.radius);
+      return {
+        obstacle: {
+          shape: 'ramp',
+          from: up(e.from),
+          to: up(e.to),
+          width: 2 * e.radius,
+          thickness: 2 * e.radius,
+        },
+        bounds,
+      };
+    }
+    case 'cylinder': {
+      const side = e.radius * Math.sqrt(Math.PI);
+      const half: Vec3 = [side / 2, e.height / 2, side / 2];
+      const bounds = boundsOf(yawedCorners(e.position, half, 0));
+      return { obstacle: { min: bounds.min, max: bounds.max }, bounds };
+    }
+    default:
+      return null;
+  }
+}
+
+/**
+ * The geyser's nozzle, one and a half spacings above the pool floor where its base is lower, and
+ * the jet speed that would lift water `height` above it in free flight, √(2·g·height).
+ */
+function emitterOf(g: ElementOf<'geyser'>, water: Box, d: number, sink: Box) {
+  return {
+    position: [g.position[0], Math.max(g.position[1], water.min[1] + 1.5 * d), g.position[2]] as Vec3,
+    direction: [0, 1, 0] as Vec3,
+    radius: g.radius,
+    speed: Math.sqrt(2 * GRAVITY * g.height),
+    ...(g.period !== undefined ? { period: g.period, duty: g.duty ?? 0.5 } : {}),
+    sink,
+  };
+}
+
+/**
+ * Where a geyser's jet draws its water from: the half of the pool farther from the nozzle along
+ * the pool's longer side, below mid-depth. A jet moves A·v of water a second (0.3 m³/s for a
+ * 0.2 m nozzle at 2.5 m/s), so a small sink empties within a second and the emitter falls back to
+ * the particles farthest from the nozzle, which may be the ones under a floating ball.
+ */
+function sinkFor(nozzle: Vec3, water: Box): Box {
+  const long = water.max[0] - water.min[0] >= water.max[2] - water.min[2] ? 0 : 2;
+  const mid = 0.5 * (water.min[long] + water.max[long]);
+  const min: Vec3 = [...water.min];
+  const max: Vec3 = [water.max[0], 0.5 * (water.min[1] + water.max[1]), water.max[2]];
+  if (nozzle[long] < mid) min[long] = mid;
+  else max[long] = mid;
+  return { min, max };
+}
+
+/** A geyser belongs to a pool when its base is inside the water's footprint, below the surface and at most a metre under the floor. */
+function geyserInPool(g: ElementOf<'geyser'>, water: Box): boolean {
+  const [x, y, z] = g.position;
+  const inFootprint = x > water.min[0] && x < water.max[0] && z > water.min[2] && z < water.max[2];
+  return inFootprint && y < water.max[1] && y > water.min[1] - 1;
+}
+
+/**
+ * The SPH scene of every pool in the level, at the given quality. The domain is the water box
+ * with `headroom` above it and an open top (splashes leave and are recycled); the other five
+ * faces are walls, where level geometry usually stands too. Static geometry that shares volume
+ * with the domain (boxes, ramps, rails, cylinders) is clipped to the domain plus two smoothing
+ * radii where it is axis-aligned, and becomes an obstacle. Moving elements (gates, platforms,
+ * bridges, push boxes) are not part of the water yet.
+ */
+export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): PoolScene[] {
+  const pools: PoolScene[] = [];
+  let waterIndex = 0;
+  level.elements.forEach((element, elementIndex) => {
+    if (element.type !== 'water') return;
+    const index = waterIndex++;
+    const d = poolSpacing(element, quality);
+    const water = waterBox(element);
+    const domain: Box = {
+      min: [...water.min],
+      max: [water.max[0], water.max[1] + element.headroom, water.max[2]],
+    };
+    const reach = 2 * 1.9 * d;
+    const margin: Box = {
+      min: domain.min.map((v) => v - reach) as Vec3,
+      max: domain.max.map((v) => v + reach) as Vec3,
+    };
+    const obstacles: Obstacle[] = [];
+    for (const e of level.elements) {
+      const solid = obstacleOf(e);
+      if (!solid || !overlaps(solid.bounds, domain, 1e-6)) continue;
+      const o = solid.obstacle;
+      obstacles.push('min' in o ? clip(o as Box, margin) : o);
+    }
+    const geysers = level.elements
+      .map((e, i) => [e, i] as const)
+      .filter(
+        (pair): pair is readonly [ElementOf<'geyser'>, number] =>
+          pair[0].type === 'geyser' && geyserInPool(pair[0], water),
+      );
+    const emitters = geysers.map(([g]) => emitterOf(g, water, d, sinkFor(g.position, water)));
+    const ball = BALL_MATERIALS.wood;
+    // The ball waits above the water until setBodyState brings it to where Havok has it.
+    const parked: Vec3 = [
+      0.5 * (domain.min[0] + domain.max[0]),
+      Math.max(water.max[1] + ball.radius + 2 * d, domain.max[1] - ball.radius),
+      0.5 * (domain.min[2] + domain.max[2]),
+    ];
+    const scene = parseScene({
+      name: `${level.id} pool ${index}`,
+      domain: { ...domain, open: ['+y'] },
+      spacing: d,
+      fluid: [water],
+      obstacles,
+      bodies: [{ shape: 'sphere', radius: ball.radius, density: ball.density, position: parked }],
+      emitters,
+      duration: 1,
+      recordEvery: 1,
+    });
+    pools.push({
+      id: element.id ?? `water-${index}`,
+      elementIndex,
+      water,
+      scene,
+      geyserElements: geysers.map(([, i]) => i),
+    });
+  });
+  return pools;
+}
+
+/** Geysers that stand in no pool: they keep the analytic column push. */
+export function dryGeysers(level: LevelData): ElementOf<'geyser'>[] {
+  const waters = elementsOfType(level, 'water').map(waterBox);
+  return elementsOfType(level, 'geyser').filter((g) => !waters.some((w) => geyserInPool(g, w)));
+}

@@ -1,0 +1,140 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { buildScene } from '../../../src/fluid/scene';
+import { LEVEL_SCHEMA_VERSION } from '../../../src/game/levels/levelSchema';
+import { parseLevel } from '../../../src/game/levels/parseLevel';
+import { GRAVITY } from '../../../src/game/rules/materials';
+import {
+  DEFAULT_POOL_BUDGET,
+  QUALITY_SPACING_SCALE,
+  dryGeysers,
+  poolScenes,
+  poolSpacing,
+} from '../../../src/game/water/poolScene';
+import { levelWith } from './pools';
+
+const water = { type: 'water', position: [0, -1, 0], size: [4, 2, 6], spacing: 0.2 };
+
+describe('level → fluid scene (pure)', () => {
+  it('a version-1 file loads, migrated: pools take the budget spacing and 1.5 m of headroom, geysers keep their push', () => {
+    const v1 = {
+      schemaVersion: 1,
+      id: 'old',
+      name: 'Old',
+      timeOfDay: 12,
+      spawn: { position: [0, 0.5, -3] },
+      goal: { position: [0, 1, 60], size: [3, 2, 3] },
+      killHeight: -10,
+      medals: { gold: 30, silver: 40, bronze: 55 },
+      elements: [
+        { type: 'water', position: [0, -1.1, 23], size: [8, 2, 14] },
+        { type: 'geyser', position: [0, -2, 20], radius: 1, height: 3, acceleration: 18 },
+      ],
+    };
+    const level = parseLevel(JSON.stringify(v1), 'old.json');
+    expect(level.schemaVersion).toBe(LEVEL_SCHEMA_VERSION);
+    const [w, g] = level.elements;
+    expect(w).toMatchObject({ type: 'water', headroom: 1.5 });
+    expect(w.type === 'water' && w.spacing).toBe(undefined);
+    expect(g).toMatchObject({ type: 'geyser', acceleration: 18 });
+    const [pool] = poolScenes(level);
+    // 224 m³ at the budget: d = ∛(224 / 32768) = 0.19 m.
+    expect(pool.scene.spacing).toBeCloseTo(Math.cbrt(224 / DEFAULT_POOL_BUDGET), 9);
+    const cells = [8, 2, 14].map((s) => Math.floor(s / pool.scene.spacing));
+    expect(cells[0] * cells[1] * cells[2]).toBeLessThanOrEqual(DEFAULT_POOL_BUDGET);
+    expect(pool.scene.emitters).toHaveLength(1);
+  });
+
+  it('the domain is the water box with headroom and an open top; the ball is body 0, parked above the water', () => {
+    const [pool] = poolScenes(levelWith([water], { position: [0, 1, 0], material: 'wood' }));
+    expect(pool.id).toBe('water-0');
+    expect(pool.scene.domain).toMatchObject({ min: [-2, -2, -3], max: [2, 1.5, 3], open: ['+y'] });
+    expect(pool.scene.fluid).toEqual([{ min: [-2, -2, -3], max: [2, 0, 3] }]);
+    const [ball] = pool.scene.bodies!;
+    expect(ball).toMatchObject({ shape: 'sphere', radius: 0.5 });
+    expect(ball.position[1] - 0.5).toBeGreaterThan(0);
+  });
+
+  it('level geometry sharing volume with the pool becomes obstacles; geometry beside or away from it does not', () => {
+    const level = levelWith(
+      [
+        water,
+        { type: 'box', position: [0, -1.5, 0], size: [1, 1, 1] }, // inside
+        { type: 'box', position: [2.25, -1, 0], size: [0.5, 4, 6] }, // side wall, touching only
+        { type: 'box', position: [0, -1, 20], size: [1, 1, 1] }, // far away
+        { type: 'box', position: [1, -1.5, 1], size: [1, 1, 1], rotationY: 30 }, // rotated, inside
+        { type: 'box', position: [0, -2.25, 0], size: [40, 1, 40] }, // a floor 0.25 m into it, clipped
+        { type: 'ramp', from: [0, -2, 2], to: [0, 0.5, 4], width: 2 }, // out of the water
+        { type: 'cylinder', position: [-1, -1.5, -1], radius: 0.3, height: 1 },
+      ],
+      { position: [0, 1, 0], material: 'wood' },
+    );
+    const obstacles = poolScenes(level)[0].scene.obstacles!;
+    expect(obstacles).toHaveLength(5);
+    expect(obstacles[0]).toEqual({ min: [-0.5, -2, -0.5], max: [0.5, -1, 0.5] });
+    expect(obstacles[1]).toEqual({ center: [1, -1.5, 1], size: [1, 1, 1], rotation: 30 });
+    // Clipped to the domain plus two kernel radii (2 · 1.9 · 0.2 m): nothing farther reaches a particle.
+    const floor = obstacles[2] as { min: number[]; max: number[] };
+    [-2.76, -2.75, -3.76].forEach((v, a) => expect(floor.min[a]).toBeCloseTo(v, 9));
+    [2.76, -1.75, 3.76].forEach((v, a) => expect(floor.max[a]).toBeCloseTo(v, 9));
+    expect(obstacles[3]).toEqual({
+      shape: 'ramp',
+      from: [0, -2, 2],
+      to: [0, 0.5, 4],
+      width: 2,
+      thickness: 0.4,
+    });
+    // The cylinder: an upright box of the same cross-section, π·r².
+    const c = obstacles[4] as { min: number[]; max: number[] };
+    expect((c.max[0] - c.min[0]) * (c.max[2] - c.min[2])).toBeCloseTo(Math.PI * 0.09, 9);
+    expect(c.max[1] - c.min[1]).toBeCloseTo(1, 9);
+  });
+
+  it('a geyser in a pool becomes an emitter jetting at √(2·g·height) from the far half’s water; one on dry land stays a push', () => {
+    const level = levelWith(
+      [
+        water,
+        { type: 'geyser', position: [0, -2, -2], radius: 0.3, height: 1.8, period: 4, duty: 0.25 },
+        { type: 'geyser', position: [10, 0, 0], radius: 1, height: 5 },
+      ],
+      { position: [0, 1, 0], material: 'wood' },
+    );
+    const [pool] = poolScenes(level);
+    expect(pool.geyserElements).toEqual([1]);
+    const [e] = pool.scene.emitters!;
+    expect(e.speed).toBeCloseTo(Math.sqrt(2 * GRAVITY * 1.8), 9);
+    expect(e).toMatchObject({ direction: [0, 1, 0], radius: 0.3, period: 4, duty: 0.25 });
+    // At 1.5 spacings above the floor, inside the water.
+    expect(e.position).toEqual([0, -2 + 1.5 * 0.2, -2]);
+    // The nozzle is at z = −2 of a pool running z −3 … 3: the sink is z ≥ 0, below mid-depth.
+    expect(e.sink).toEqual({ min: [-2, -2, 0], max: [2, -1, 3] });
+    expect(dryGeysers(level)).toEqual([level.elements[2]]);
+  });
+
+  it('quality scales the spacing: low holds about half the particles of medium, high about twice', () => {
+    const level = levelWith([water], { position: [0, 1, 0], material: 'wood' });
+    const counts = (['low', 'medium', 'high'] as const).map((q) => {
+      const [pool] = poolScenes(level, q);
+      expect(pool.scene.spacing).toBeCloseTo(0.2 * QUALITY_SPACING_SCALE[q], 9);
+      return buildScene(pool.scene, { balanceAtWalls: false }).positions.length / 4;
+    });
+    console.log(`particles at low / medium / high: ${counts.join(' / ')}`);
+    expect(counts[0] / counts[1]).toBeGreaterThan(0.4);
+    expect(counts[0] / counts[1]).toBeLessThan(0.6);
+    expect(counts[2] / counts[1]).toBeGreaterThan(1.7);
+    expect(counts[2] / counts[1]).toBeLessThan(2.3);
+    expect(poolSpacing({ type: 'water', position: [0, 0, 0], size: [1, 1, 1], headroom: 1 })).toBe(0.1);
+  });
+
+  it('every shipped level maps to fluid scenes within the particle budget at medium quality', () => {
+    for (const n of [1, 2, 3, 4]) {
+      const file = `levels/level-${n}.json`;
+      const level = parseLevel(readFileSync(file, 'utf8'), file);
+      for (const pool of poolScenes(level)) {
+        const count = buildScene(pool.scene, { balanceAtWalls: false }).positions.length / 4;
+        expect(count, `${file} ${pool.id}`).toBeGreaterThan(0);
+        expect(count, `${file} ${pool.id}`).toBeLessThanOrEqual(DEFAULT_POOL_BUDGET);
+      }
+    }
+  });
+});

@@ -1,0 +1,83 @@
+import type { LevelData } from '../../../src/game/levels/levelSchema';
+import { parseLevel } from '../../../src/game/levels/parseLevel';
+import type { BallMaterialName } from '../../../src/game/rules/materials';
+import type { GameEvent } from '../../../src/game/rules/events';
+import type { GameSimulation, GameSnapshot, InputFrame } from '../../../src/game/simulation/GameSimulation';
+import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
+import { loadHavokNode } from '../../../src/physics/havokNode';
+
+export const NONE: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
+
+/** A version-2 level of the given elements, its goal far away. */
+export function levelWith(
+  elements: unknown[],
+  spawn: { position: [number, number, number]; material: BallMaterialName },
+): LevelData {
+  return parseLevel(
+    {
+      schemaVersion: 2,
+      id: 'pool-test',
+      name: 'Pool test',
+      timeOfDay: 12,
+      spawn,
+      goal: { position: [0, 1, 900], size: [1, 1, 1] },
+      killHeight: -10,
+      medals: { gold: 1, silver: 2, bronze: 3 },
+      elements,
+    },
+    'pool-test.json',
+  );
+}
+
+/**
+ * A pool 1 m deep whose water runs from y = −1.5 to −0.5 on a floor box, `width` × `length` wide,
+ * at spacing d (the ball's radius, 0.5 m, is 5 spacings at d = 0.1).
+ */
+export function poolLevel(
+  material: BallMaterialName,
+  spawnY: number,
+  options: { width?: number; length?: number; spacing?: number; extra?: unknown[]; spawnX?: number } = {},
+): LevelData {
+  const width = options.width ?? 2;
+  const length = options.length ?? width;
+  return levelWith(
+    [
+      { type: 'box', position: [0, -1.75, 0], size: [length + 1, 0.5, width + 1] },
+      { type: 'water', position: [0, -1, 0], size: [length, 1, width], spacing: options.spacing ?? 0.1 },
+      ...(options.extra ?? []),
+    ],
+    { position: [options.spawnX ?? 0, spawnY, 0], material },
+  );
+}
+
+export const POOL_FLOOR = -1.5;
+export const POOL_SURFACE = -0.5;
+
+/** Runs a level headless with the CPU fluid; `run` gets a ticker that collects every event. */
+export async function withFluidSim<T>(
+  data: LevelData,
+  run: (api: {
+    sim: GameSimulation;
+    tick: (input?: InputFrame) => GameSnapshot;
+    events: GameEvent[];
+  }) => T | Promise<T>,
+): Promise<T> {
+  const { sim, dispose } = await createHeadlessSimulation(data, await loadHavokNode(), {}, { water: 'cpu' });
+  const events: GameEvent[] = [];
+  const tick = (input: InputFrame = NONE) => {
+    sim.tick(input);
+    events.push(...sim.drainEvents());
+    return sim.snapshot();
+  };
+  try {
+    return await run({ sim, tick, events });
+  } finally {
+    dispose();
+  }
+}
+
+/** Volume fraction of a sphere of radius R below a level `depth` above its lowest point. */
+export function capFraction(radius: number, depth: number): number {
+  const h = Math.min(Math.max(depth, 0), 2 * radius);
+  return (Math.PI * h * h * (3 * radius - h)) / 3 / ((4 / 3) * Math.PI * radius ** 3);
+}
