@@ -8,6 +8,7 @@ import { Overlay } from '../ui/overlay';
 import type { GameContext } from './gameContext';
 import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
+import { chooseWater } from './waterSetup';
 import { ProgressStore } from './progressStore';
 import { StateSwitcher } from './states/gameState';
 import { ErrorState, LevelSelectState, LoadingState, TitleState } from './states/menuStates';
@@ -48,6 +49,7 @@ export class GameApp {
       levels,
       states,
       testMode,
+      water: chooseWater(engine, window.location.search),
       backdrop: createTitleBackdrop(engine),
       session: undefined,
       startLevel: (id) => this.startLevel(id),
@@ -86,9 +88,13 @@ export class GameApp {
     this.endSession();
     try {
       const havok = await loadHavokBrowser();
-      const session = await LevelSession.create(this.ctx.engine, havok, entry.level, {
-        restartFromCheckpoint: this.ctx.progress.settings.restartFromCheckpoint,
-      });
+      const session = await LevelSession.create(
+        this.ctx.engine,
+        havok,
+        entry.level,
+        { restartFromCheckpoint: this.ctx.progress.settings.restartFromCheckpoint },
+        { choice: this.ctx.water, quality: this.ctx.progress.settings.waterQuality },
+      );
       if (token !== this.loadToken) {
         session.dispose(); // a newer load started meanwhile
         return;

@@ -8,6 +8,7 @@ import type { StateSwitcher } from './states/gameState';
 import type { LevelCatalog } from './levelCatalog';
 import type { LevelSession } from './levelSession';
 import type { ProgressStore } from './progressStore';
+import type { WaterChoice } from './waterSetup';
 
 /**
  * Everything a state may use, handed to it instead of reached through
@@ -26,6 +27,8 @@ export interface GameContext {
   readonly states: StateSwitcher;
   /** `?test`: the wall clock never advances the simulation; the test API's `step` does. */
   readonly testMode: boolean;
+  /** Which solver runs the pools (waterSetup.ts). */
+  readonly water: WaterChoice;
   /** Drawn behind the title and level select. */
   readonly backdrop: Scene;
   /** The level being played (also while paused or on a result screen). */

@@ -10,6 +10,15 @@ import { FollowCamera } from '../render/followCamera';
 import { createEnvironment } from '../render/environment';
 import { BallLook } from '../render/ballLook';
 import { decorateLevel } from '../render/levelDecor';
+import { WaterParticles } from '../render/waterParticles';
+import { GpuFluidPool } from '../game/water/gpuFluidPool';
+import type { WaterQuality } from '../game/water/poolScene';
+import { waterMode, type WaterChoice } from './waterSetup';
+
+export interface WaterOptions {
+  choice: WaterChoice;
+  quality: WaterQuality;
+}
 
 function toVector(v: readonly [number, number, number]): Vector3 {
   return new Vector3(v[0], v[1], v[2]);
@@ -33,12 +42,16 @@ export class LevelSession {
   private readonly savedSpin = Quaternion.Identity();
   private readonly events: GameEvent[] = [];
   private readonly ballLook: BallLook;
+  private waterLooks: WaterParticles[] = [];
+  private readonly restoreObserver: { remove(): void } | null;
+  private disposed = false;
 
   private constructor(
     readonly level: LevelData,
     readonly scene: Scene,
     readonly simulation: GameSimulation,
     readonly camera: FollowCamera,
+    readonly water: WaterOptions,
   ) {
     this.latest = simulation.snapshot();
     this.currentBall = toVector(this.latest.ball.position);
@@ -47,6 +60,15 @@ export class LevelSession {
     this.previousSpin.copyFrom(this.currentSpin);
     this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material);
     camera.snapTo(this.currentBall, this.latest.viewHeading);
+    this.showWater();
+    // Babylon re-creates a lost device by itself; our pools' buffers died with the old one.
+    const observer =
+      water.choice === 'gpu'
+        ? scene.getEngine().onContextRestoredObservable.add(() => void this.restoreWater())
+        : null;
+    this.restoreObserver = observer
+      ? { remove: () => scene.getEngine().onContextRestoredObservable.remove(observer) }
+      : null;
   }
 
   static async create(
@@ -54,15 +76,23 @@ export class LevelSession {
     havok: unknown,
     level: LevelData,
     settings: Partial<GameSettings>,
+    water: WaterOptions = { choice: 'analytic', quality: 'medium' },
   ): Promise<LevelSession> {
     const scene = new Scene(engine);
     try {
       const { sun } = createEnvironment(scene, level.timeOfDay);
       const camera = new FollowCamera(scene);
       scene.activeCamera = camera.camera;
-      const simulation = await GameSimulation.create({ scene, havok, level, settings });
-      decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun);
-      return new LevelSession(level, scene, simulation, camera);
+      const simulation = await GameSimulation.create({
+        scene,
+        havok,
+        level,
+        settings,
+        water: waterMode(engine, water.choice),
+        waterQuality: water.quality,
+      });
+      decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun, simulation.fluidWater);
+      return new LevelSession(level, scene, simulation, camera, water);
     } catch (error) {
       scene.dispose();
       throw error;
@@ -137,7 +167,39 @@ export class LevelSession {
     }
   }
 
+  /** Draws every GPU pool's particles from its own buffers. */
+  private showWater(): void {
+    for (const look of this.waterLooks) look.dispose();
+    this.waterLooks = this.simulation.fluidPools
+      .filter((pool): pool is GpuFluidPool => pool instanceof GpuFluidPool)
+      .map(
+        (pool) =>
+          new WaterParticles(
+            this.scene,
+            {
+              positions: pool.positions,
+              velocities: pool.velocities,
+              count: pool.solver.count,
+              spacing: pool.spacing,
+            },
+            pool.id,
+          ),
+      );
+  }
+
+  /** After a device loss: every pool re-seeded at rest on the new device; the ball keeps its state. */
+  async restoreWater(): Promise<void> {
+    for (const look of this.waterLooks) look.dispose();
+    this.waterLooks = [];
+    const mode = waterMode(this.scene.getEngine(), this.water.choice);
+    if (typeof mode === 'function') await this.simulation.rebuildWater(mode);
+    if (!this.disposed) this.showWater();
+  }
+
   dispose(): void {
+    this.disposed = true;
+    this.restoreObserver?.remove();
+    for (const look of this.waterLooks) look.dispose();
     this.simulation.dispose();
     this.ballLook.dispose();
     this.scene.dispose();

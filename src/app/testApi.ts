@@ -3,6 +3,7 @@ import { NEUTRAL_INPUT, type TickInput } from '../input/inputFrame';
 import type { SoundName } from '../audio/soundEffects';
 import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
+import type { PoolInfo } from '../game/water/fluidPool';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -16,6 +17,8 @@ export interface EoeState {
   activeCheckpoint: string | null;
   viewHeading: number;
   ball: { position: number[]; velocity: number[]; radius: number; opacity: number } | null;
+  /** One entry per pool: which solver runs it (gpu, cpu or the analytic fallback), particles, fluid time. */
+  water: PoolInfo[];
   error?: string;
 }
 
@@ -32,7 +35,8 @@ export interface EoeTestApi {
   loadLevelText(text: string, fileName: string): Promise<EoeState>;
   state(): EoeState;
   setInput(input: Partial<TickInput>): void;
-  step(n: number, options?: StepOptions): EoeState;
+  /** Runs n ticks; each waits for the fluid's read-backs first, so results do not depend on the GPU's speed. */
+  step(n: number, options?: StepOptions): Promise<EoeState>;
   playReplay(
     data: unknown,
     options?: { renderEvery?: number; stopAtGoal?: boolean; maxTicks?: number },
@@ -69,6 +73,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         activeCheckpoint: null,
         viewHeading: 0,
         ball: null,
+        water: [],
         error,
       };
     }
@@ -89,6 +94,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         radius: snap.ball.radius,
         opacity: snap.ball.opacity,
       },
+      water: snap.water.map((w) => ({ ...w })),
     };
   };
 
@@ -97,11 +103,18 @@ export function installTestApi(app: GameApp): EoeTestApi {
     return app.nextDraw();
   };
 
-  /** Runs `n` ticks with `next()` as the input, then lets the current screen react. */
-  const runTicks = (n: number, next: () => TickInput) => {
+  /**
+   * Runs `n` ticks with `next()` as the input, then lets the current screen react. Before each
+   * tick the pools' read-backs are awaited: the coupling's fixed lag then holds exactly.
+   */
+  const runTicks = async (n: number, next: () => TickInput) => {
     const session = ctx.session;
     if (!session) throw new Error('eoe.step: no level loaded');
-    for (let i = 0; i < n; i++) session.tick(next());
+    const fluid = session.snapshot().water.some((w) => w.solver !== 'analytic');
+    for (let i = 0; i < n; i++) {
+      if (fluid) await session.simulation.settleWater();
+      session.tick(next());
+    }
     ctx.states.current?.afterTicks?.(ctx);
   };
 
@@ -125,11 +138,11 @@ export function installTestApi(app: GameApp): EoeTestApi {
     setInput(input) {
       held = { ...held, ...input };
     },
-    step(n, options = {}) {
+    async step(n, options = {}) {
       const count = Math.max(0, Math.floor(n));
-      if (options.keyboard) runTicks(count, () => ctx.input.nextTick());
+      if (options.keyboard) await runTicks(count, () => ctx.input.nextTick());
       else
-        runTicks(count, () => {
+        await runTicks(count, () => {
           const frame = { ...held };
           // Turns and restarts are presses: they apply to one tick only.
           held = { ...held, rotateView: 0, restart: false };
@@ -148,7 +161,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
       const limit = Math.min(replay.ticks, options.maxTicks ?? Infinity);
       while (!player.done && played < limit) {
         const count = Math.min(chunk, limit - played);
-        runTicks(count, () => player.next());
+        await runTicks(count, () => player.next());
         played += count;
         chunks++;
         if (options.stopAtGoal !== false && ctx.session?.snapshot().status === 'complete') break;

@@ -10,7 +10,7 @@ import { Color3 } from '@babylonjs/core/Maths/math.color';
 import type { LevelData } from '../game/levels';
 
 /**
- * A flat sheen on top of each placeholder water box, so the surface reads
+ * A flat sheen on top of each placeholder water box (the analytic fallback), so the surface reads
  * as a surface and not only as tinted glass (built-in material, no shader).
  */
 function addWaterSurfaces(scene: Scene, level: LevelData): void {
@@ -41,6 +41,8 @@ export function decorateLevel(
   levelRoot: TransformNode,
   ball: Mesh,
   sun: DirectionalLight,
+  /** The pools run SPH and draw their own water: no placeholder surfaces. */
+  fluidWater = false,
 ): { shadows: ShadowGenerator } {
   const shadows = new ShadowGenerator(1024, sun);
   shadows.usePercentageCloserFiltering = true;
@@ -50,6 +52,6 @@ export function decorateLevel(
     if ((mesh.material?.alpha ?? 1) >= 1) mesh.receiveShadows = true;
   }
   sun.autoCalcShadowZBounds = true;
-  addWaterSurfaces(scene, level);
+  if (!fluidWater) addWaterSurfaces(scene, level);
   return { shadows };
 }

@@ -1,18 +1,24 @@
 import { menu } from './dom';
 import { Overlay } from './overlay';
 
+export type WaterQualityName = 'low' | 'medium' | 'high';
+
 export interface SettingsView {
   restartFromCheckpoint: boolean;
   sfxVolume: number;
+  waterQuality: WaterQualityName;
 }
+
+const QUALITIES: readonly WaterQualityName[] = ['low', 'medium', 'high'];
 
 const VOLUME_STEP = 0.2;
 
 const restartLabel = (on: boolean) => `R restarts from the last checkpoint: ${on ? 'on' : 'off'}`;
 const volumeLabel = (volume: number) => `Sound volume: ${Math.round(volume * 100)}%`;
+const qualityLabel = (q: WaterQualityName) => `Water quality: ${q} (from the next level start)`;
 
 /**
- * Settings that matter in this build: the R key, and the sound volume. Each
+ * Settings that matter in this build: the R key, the sound volume and the water quality. Each
  * is a menu button (so keyboard and gamepad reach it like any other item);
  * pressing it changes the value at once and saves it.
  */
@@ -40,6 +46,15 @@ export function settingsScreen(
         state.sfxVolume = Math.round(next * 10) / 10;
         relabel('cycle-volume', volumeLabel(state.sfxVolume));
         actions.change({ sfxVolume: state.sfxVolume });
+      },
+    },
+    {
+      id: 'cycle-water-quality',
+      label: qualityLabel(state.waterQuality),
+      action: () => {
+        state.waterQuality = QUALITIES[(QUALITIES.indexOf(state.waterQuality) + 1) % QUALITIES.length];
+        relabel('cycle-water-quality', qualityLabel(state.waterQuality));
+        actions.change({ waterQuality: state.waterQuality });
       },
     },
     { id: 'back', label: 'Back', action: actions.back },

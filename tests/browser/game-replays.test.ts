@@ -15,7 +15,9 @@ describe('shipped replays reach the goal in the browser', () => {
   let errors: string[];
   beforeAll(async () => {
     browser = await launchChromium();
-    ({ page, errors } = await openTestPage(browser));
+    // The shipped replays were recorded on the analytic water; the pools' SPH water (the default
+    // under WebGPU) is tested in game-water.test.ts until the levels are re-designed around it.
+    ({ page, errors } = await openTestPage(browser, 'test&water=analytic'));
   });
   afterAll(async () => {
     await browser?.close();

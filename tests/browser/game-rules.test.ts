@@ -42,7 +42,9 @@ describe('rules seen from the page', () => {
   let page: Page;
   beforeAll(async () => {
     browser = await launchChromium();
-    ({ page } = await openTestPage(browser));
+    // The paper-water fixture's 72 m³ pool is 30k particles: too slow for SPH on SwiftShader in CI.
+    // Paper meeting SPH water is tested in Node (tests/unit/water/ballInPool.test.ts).
+    ({ page } = await openTestPage(browser, 'test&water=analytic'));
   });
   afterAll(async () => {
     await browser?.close();

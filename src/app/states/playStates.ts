@@ -111,7 +111,11 @@ export class PausedState extends SessionState {
     const settings = ctx.progress.settings;
     ctx.overlay.show(
       settingsScreen(
-        { restartFromCheckpoint: settings.restartFromCheckpoint, sfxVolume: settings.sfxVolume },
+        {
+          restartFromCheckpoint: settings.restartFromCheckpoint,
+          sfxVolume: settings.sfxVolume,
+          waterQuality: settings.waterQuality,
+        },
         {
           change: (next) => {
             ctx.progress.updateSettings(next);

@@ -79,6 +79,13 @@ export class GpuSolver {
   readonly integrateBodies: boolean;
   readonly open: OpenDomain | null;
   readonly emitters: Emitter[];
+  /**
+   * Whether every submission copies the step statistics into the read-back ring (tools, tests,
+   * advance()). A game loop sets it false and calls requestStats() before a tick's last step, so
+   * each tick maps at most one buffer however many sub-steps it runs.
+   */
+  statsEveryStep = true;
+  private statsRequested = false;
   /** Particles the emitters asked for so far (what stats[5] should reach when every sink held enough). */
   emitRequested = 0;
   private readonly spacing: number;
@@ -396,8 +403,25 @@ export class GpuSolver {
     }));
   }
 
+  /** The next submission copies the step statistics (and the bodies' forces) into the read-back ring. */
+  requestStats(): void {
+    this.statsRequested = true;
+  }
+
+  /** Resolves once at most `count` read-backs are in flight (tests that need the newest forces). */
+  settleStats(count = 0): Promise<void> {
+    return this.statsRing.settle(count);
+  }
+
+  /** Read-backs mapped and not yet resolved. */
+  get statsInFlight(): number {
+    return this.statsRing.inFlight;
+  }
+
   private submit(encoder: GPUCommandEncoder): void {
-    const slot = this.statsRing.record(encoder, this.buffers.stats);
+    const wanted = this.statsEveryStep || this.statsRequested;
+    this.statsRequested = false;
+    const slot = wanted ? this.statsRing.record(encoder, this.buffers.stats) : null;
     this.device.queue.submit([encoder.finish()]);
     if (slot) this.statsRing.map(slot, this.forcesStep);
   }

@@ -27,6 +27,8 @@ const settingsSchema = z.strictObject({
   musicVolume: z.number().min(0).max(1),
   sfxVolume: z.number().min(0).max(1),
   invertCameraY: z.boolean(),
+  /** Pools' particle spacing (game/water/poolScene QUALITY_SPACING_SCALE); absent in older saves. */
+  waterQuality: z.enum(['low', 'medium', 'high']).default('medium'),
 });
 const progressSchema = z.strictObject({ unlocked: z.array(z.string().min(1)) });
 const bestTimesSchema = z.record(z.string().min(1), z.number().finite().positive());
@@ -47,6 +49,7 @@ export const DEFAULT_SETTINGS: GameSettings = {
   musicVolume: 0.7,
   sfxVolume: 0.8,
   invertCameraY: false,
+  waterQuality: 'medium',
 };
 
 export function defaultSaveData(firstLevelId = 'level-1'): SaveData {

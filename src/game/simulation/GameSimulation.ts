@@ -15,7 +15,7 @@ import type { LevelEntity } from './entities/levelEntity';
 import { LookCache } from './entities/looks';
 import type { PushBoxEntity } from './entities/movingElements';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
-import { CpuFluidPool, type PoolInfo } from '../water/fluidPool';
+import { CpuFluidPool, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
 
 export { TICK_RATE } from '../rules/tickRate';
@@ -57,11 +57,15 @@ export interface GameSnapshot {
 }
 
 /**
- * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools);
- * 'analytic' is the labelled fallback where no fluid runs (Archimedes on the submerged cap,
- * a drag, the geysers' column push).
+ * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools); a function
+ * builds each pool itself (the page: GpuFluidPool on Babylon's device); 'analytic' is the
+ * labelled fallback where no fluid runs (Archimedes on the submerged cap, a drag, the geysers'
+ * column push).
  */
-export type WaterMode = 'analytic' | 'cpu';
+export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
+export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
+
+const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
 
 export interface GameSimulationOptions {
   scene: Scene;
@@ -92,39 +96,81 @@ export class GameSimulation {
   private readonly waters: Aabb[];
   private readonly geysers: GeyserZone[];
   private readonly poolScenes: PoolScene[];
-  private readonly pools: CpuFluidPool[];
+  private readonly pools: FluidPool[];
+  private makePool: PoolFactory;
+  /** Pools being rebuilt after going unstable: they sit out until ready. */
+  private readonly rebuilding = new Set<number>();
   private events: GameEvent[] = [];
+  private disposed = false;
   private heading: number;
   private raiseView = false;
 
   static async create(opts: GameSimulationOptions): Promise<GameSimulation> {
-    return new GameSimulation(opts);
+    const mode = opts.water ?? 'analytic';
+    const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
+    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality) : [];
+    const pools: FluidPool[] = [];
+    try {
+      for (const scene of scenes) pools.push(await makePool!(scene));
+    } catch (error) {
+      for (const pool of pools) pool.dispose();
+      throw error;
+    }
+    return new GameSimulation(opts, scenes, pools, makePool ?? cpuPools);
   }
 
-  private constructor(opts: GameSimulationOptions) {
+  private constructor(
+    opts: GameSimulationOptions,
+    scenes: PoolScene[],
+    pools: FluidPool[],
+    makePool: PoolFactory,
+  ) {
     const { scene, level } = opts;
     const settings = { ...DEFAULT_SETTINGS, ...opts.settings };
     this.world = new PhysicsWorld(scene, opts.havok);
     this.looks = new LookCache(scene);
     this.levelRoot = new TransformNode(`level-${level.id}`, scene);
-    const built = buildLevel(level, { scene, world: this.world, root: this.levelRoot, looks: this.looks });
+    const fluidElements = new Set<object>(
+      scenes.flatMap((p) => [p.elementIndex, ...p.geyserElements]).map((i) => level.elements[i]),
+    );
+    const built = buildLevel(level, {
+      scene,
+      world: this.world,
+      root: this.levelRoot,
+      looks: this.looks,
+      fluidElements,
+    });
     this.entities = built.entities;
     this.pushBoxes = built.pushBoxes;
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;
-    const fluid = (opts.water ?? 'analytic') !== 'analytic';
-    this.poolScenes = fluid ? poolScenes(level, opts.waterQuality) : [];
-    this.pools = this.poolScenes.map((pool) => new CpuFluidPool(pool));
+    const fluid = scenes.length > 0;
+    this.poolScenes = scenes;
+    this.pools = pools;
+    this.makePool = makePool;
     this.waters = fluid
       ? []
       : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
   }
 
+  /** Whether the pools run a fluid solver (not the analytic fallback). */
+  get fluidWater(): boolean {
+    return this.pools.length > 0;
+  }
+
   /** The pools' fluid (empty under the analytic fallback): for tests, tools and the debug overlay. */
-  get fluidPools(): readonly CpuFluidPool[] {
+  get fluidPools(): readonly FluidPool[] {
     return this.pools;
+  }
+
+  /**
+   * Resolves once every pool's force for the next tick has arrived. Test mode awaits it before
+   * each tick, so a result does not depend on how fast the GPU answers; play never waits.
+   */
+  async settleWater(): Promise<void> {
+    await Promise.all(this.pools.map((p) => p.settle()));
   }
 
   get ballMesh(): Mesh {
@@ -194,12 +240,12 @@ export class GameSimulation {
     const force: Vec3 = [0, 0, 0];
     const torque: Vec3 = [0, 0, 0];
     this.pools.forEach((pool, k) => {
+      if (this.rebuilding.has(k)) return;
       try {
         pool.tick(state);
       } catch (error) {
         if (!(error instanceof FluidUnstableError)) throw error;
-        this.pools[k] = new CpuFluidPool(this.poolScenes[k], pool.lagTicks);
-        this.events.push({ type: 'waterReset', tick: this.rules.tick + 1, pool: pool.id });
+        this.rebuildPool(k);
         return;
       }
       const f = pool.ballForce();
@@ -210,6 +256,31 @@ export class GameSimulation {
     });
     this.ball.applyForce(force);
     this.ball.applyTorque(torque);
+  }
+
+  /** Replaces pool k by a new one at rest (after it went unstable); the ball keeps its state. */
+  private rebuildPool(k: number): void {
+    const old = this.pools[k];
+    this.rebuilding.add(k);
+    this.events.push({ type: 'waterReset', tick: this.rules.tick + 1, pool: old.id });
+    old.dispose();
+    void this.makePool(this.poolScenes[k]).then((pool) => {
+      if (this.disposed) return pool.dispose();
+      this.pools[k] = pool;
+      this.rebuilding.delete(k);
+    });
+  }
+
+  /**
+   * Rebuilds every pool with `makePool` (a new GPU device after Babylon restored a lost one):
+   * re-seeded at rest, the ball keeps its state. Resolves when all are running again.
+   */
+  async rebuildWater(makePool: PoolFactory): Promise<void> {
+    this.makePool = makePool;
+    const fresh = await Promise.all(this.poolScenes.map((scene) => makePool(scene)));
+    for (const pool of this.pools) pool.dispose();
+    fresh.forEach((pool, k) => (this.pools[k] = pool));
+    this.rebuilding.clear();
   }
 
   private get level(): LevelData {
@@ -279,6 +350,8 @@ export class GameSimulation {
   }
 
   dispose(): void {
+    this.disposed = true;
+    for (const pool of this.pools) pool.dispose();
     for (const entity of this.entities) entity.dispose();
     this.ball.dispose();
     this.levelRoot.dispose();

@@ -27,7 +27,65 @@ export interface PoolInfo {
 /** The ball as the fluid sees it each tick (from Havok). */
 export type BallState = RigidBodyState;
 
-const ZERO_FORCE: Readonly<BodyForce> = { force: [0, 0, 0], torque: [0, 0, 0], contacts: 0 };
+export const ZERO_FORCE: Readonly<BodyForce> = { force: [0, 0, 0], torque: [0, 0, 0], contacts: 0 };
+
+/** One pool's fluid as GameSimulation drives it, whichever solver runs it. */
+export interface FluidPool {
+  readonly id: string;
+  readonly lagTicks: number;
+  /** Particles touching the ball in the newest tick whose result has arrived. */
+  readonly ballContacts: number;
+  /** Advances the fluid by one tick with the ball in the state Havok has it; throws FluidUnstableError. */
+  tick(ball: BallState): void;
+  /** The fluid's force and torque on the ball from `lagTicks` ticks ago, or the newest that has arrived. */
+  ballForce(): Readonly<BodyForce>;
+  /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
+  settle(): Promise<void>;
+  info(): PoolInfo;
+  dispose(): void;
+}
+
+/** Where the ball is for the fluid this sub-step: moving along its velocity in reach, else parked. */
+export function ballInFluid(
+  ball: BallState,
+  elapsed: number,
+  present: boolean,
+  parked: Vec3,
+): RigidBodyState {
+  if (!present)
+    return {
+      position: parked,
+      orientation: ball.orientation,
+      velocity: [0, 0, 0],
+      angularVelocity: [0, 0, 0],
+    };
+  return {
+    position: [0, 1, 2].map((a) => ball.position[a] + ball.velocity[a] * elapsed) as Vec3,
+    orientation: ball.orientation,
+    velocity: ball.velocity,
+    angularVelocity: ball.angularVelocity,
+  };
+}
+
+/** The domain grown by the kernel radius and the ball's radius: closer than this, the ball is in the fluid. */
+export function ballReach(domain: Box, smoothingRadius: number, ballExtent: number): Box {
+  const margin = smoothingRadius + ballExtent;
+  return {
+    min: [domain.min[0] - margin, domain.min[1] - margin, domain.min[2] - margin],
+    max: [domain.max[0] + margin, domain.max[1] + margin, domain.max[2] + margin],
+  };
+}
+
+export function insideBox(position: readonly number[], box: Box): boolean {
+  return [0, 1, 2].every((a) => position[a] > box.min[a] && position[a] < box.max[a]);
+}
+
+/** The CFL sub-step that ends a tick evenly (as CpuSolver.advance splits its end). */
+export function nextSubStep(stable: number, remaining: number): number {
+  if (stable >= remaining) return remaining;
+  if (stable * 1.5 > remaining) return remaining / 2;
+  return stable;
+}
 
 /**
  * One pool on the CPU reference solver: each tick the ball's state goes in, the fluid advances by
@@ -35,7 +93,7 @@ const ZERO_FORCE: Readonly<BodyForce> = { force: [0, 0, 0], torque: [0, 0, 0], c
  * and torque on the ball (impulse / tick) go into a ring that hands them back L ticks later.
  * Away from the pool the ball is parked above it, where no particle reaches it.
  */
-export class CpuFluidPool {
+export class CpuFluidPool implements FluidPool {
   readonly id: string;
   readonly solver: CpuSolver;
   /** The domain grown by the kernel radius and the ball's radius: closer than this, the ball is in the fluid. */
@@ -56,24 +114,13 @@ export class CpuFluidPool {
     this.solver = new CpuSolver({ ...setup, integrateBodies: false });
     const body = this.solver.bodies[BALL_BODY];
     this.parked = [...body.position];
-    const margin = this.solver.params.smoothingRadius + body.extent;
-    const { min, max } = this.solver.domain;
-    this.reach = {
-      min: [min[0] - margin, min[1] - margin, min[2] - margin],
-      max: [max[0] + margin, max[1] + margin, max[2] + margin],
-    };
+    this.reach = ballReach(this.solver.domain, this.solver.params.smoothingRadius, body.extent);
     this.ring = Array.from({ length: lagTicks + 1 }, () => ({ ...ZERO_FORCE }));
-  }
-
-  /** Whether the ball at `position` can touch this pool's fluid. */
-  near(position: readonly number[]): boolean {
-    const { min, max } = this.reach;
-    return [0, 1, 2].every((a) => position[a] > min[a] && position[a] < max[a]);
   }
 
   /** Advances the fluid by one tick with the ball in the state Havok has it. */
   tick(ball: BallState): void {
-    const present = this.near(ball.position);
+    const present = insideBox(ball.position, this.reach);
     const s = this.solver;
     let remaining = TICK_SECONDS;
     let steps = 0;
@@ -81,19 +128,9 @@ export class CpuFluidPool {
     let contacts = 0;
     let elapsed = 0;
     while (remaining > TICK_SECONDS * 1e-9) {
-      const p = present
-        ? ([0, 1, 2].map((a) => ball.position[a] + ball.velocity[a] * elapsed) as Vec3)
-        : this.parked;
-      s.setBodyState(BALL_BODY, {
-        position: p,
-        orientation: ball.orientation,
-        velocity: present ? ball.velocity : [0, 0, 0],
-        angularVelocity: present ? ball.angularVelocity : [0, 0, 0],
-      });
+      s.setBodyState(BALL_BODY, ballInFluid(ball, elapsed, present, this.parked));
       s.updateForces();
-      let dt = s.params.timeStep ?? s.stableTimeStep();
-      if (dt >= remaining) dt = remaining;
-      else if (dt * 1.5 > remaining) dt = remaining / 2;
+      const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
       const body = s.bodies[BALL_BODY];
       for (let a = 0; a < 3; a++) {
         impulse[a] += body.force[a] * dt;
@@ -119,6 +156,12 @@ export class CpuFluidPool {
     if (this.tickCount <= this.lagTicks) return ZERO_FORCE;
     return this.ring[(this.tickCount - 1 - this.lagTicks) % this.ring.length];
   }
+
+  settle(): Promise<void> {
+    return Promise.resolve();
+  }
+
+  dispose(): void {}
 
   info(): PoolInfo {
     return {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { BALL_MATERIALS, WATER_DENSITY, type BallMaterialName } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
+import type { CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { waterLevel } from '../fluid/tanks';
 import { NONE, POOL_FLOOR, POOL_SURFACE, capFraction, levelWith, poolLevel, withFluidSim } from './pools';
 
@@ -25,7 +26,7 @@ describe('the ball in a pool of SPH water (GameSimulation, CPU fluid)', () => {
           // The level rises by what the ball displaces: measure it away from the ball.
           const [bx, , bz] = s.ball.position;
           const level = waterLevel(
-            sim.fluidPools[0].solver,
+            (sim.fluidPools[0] as CpuFluidPool).solver,
             d,
             (x, z) => Math.hypot(x - bx, z - bz) > R + 0.3,
           );

@@ -10,6 +10,11 @@ export interface BuildContext {
   world: PhysicsWorld;
   root: TransformNode;
   looks: LookCache;
+  /**
+   * Elements the fluid draws and simulates itself (pools, and geysers standing in them): they get
+   * no placeholder mesh. Empty under the analytic fallback.
+   */
+  fluidElements: ReadonlySet<object>;
 }
 
 /** Per-tick hooks of a built level element; all optional. */

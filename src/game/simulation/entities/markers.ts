@@ -74,8 +74,9 @@ export function buildGoal(goal: LevelData['goal'], ctx: BuildContext): LevelEnti
   return { dispose: owned(ctx, zone) };
 }
 
-/** Flat translucent placeholder until the fluid arrives. */
+/** The analytic fallback's translucent box (an SPH pool draws its own particles). */
 export function buildWater(el: ElementOf<'water'>, ctx: BuildContext): LevelEntity {
+  if (ctx.fluidElements.has(el)) return { dispose: () => undefined };
   const box = CreateBox('water', { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
   box.position.set(...el.position);
   box.material = ctx.looks.get([0.15, 0.42, 0.8], 0.55, 0.6);
@@ -83,6 +84,7 @@ export function buildWater(el: ElementOf<'water'>, ctx: BuildContext): LevelEnti
 }
 
 export function buildGeyser(el: ElementOf<'geyser'>, ctx: BuildContext): LevelEntity {
+  if (ctx.fluidElements.has(el)) return { dispose: () => undefined };
   const column = CreateCylinder(
     'geyser',
     { diameter: el.radius * 2, height: el.height, tessellation: 24 },

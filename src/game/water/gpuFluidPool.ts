@@ -1,0 +1,146 @@
+import type { BodyForce } from '../../fluid/bodies';
+import { FluidUnstableError } from '../../fluid/cpuSolver';
+import type { GpuContext } from '../../fluid/gpu/context';
+import { GpuSolver } from '../../fluid/gpu/gpuSolver';
+import { buildScene } from '../../fluid/scene';
+import type { Box, Vec3 } from '../../fluid/vec';
+import { TICK_SECONDS } from '../rules/tickRate';
+import {
+  COUPLING_LAG_TICKS,
+  ZERO_FORCE,
+  ballInFluid,
+  ballReach,
+  insideBox,
+  nextSubStep,
+  type BallState,
+  type FluidPool,
+  type PoolInfo,
+} from './fluidPool';
+import { BALL_BODY, type PoolScene } from './poolScene';
+
+/** Ticks of arrived forces kept, so the fixed lag finds its tick even when read-backs bunch up. */
+const HISTORY = 8;
+
+/**
+ * One pool on the GPU solver, on the caller's device (the game passes Babylon's). A tick records
+ * and submits its CFL sub-steps without waiting; only the last asks for the step statistics, so
+ * a tick maps at most one read-back buffer. The ball's force arrives with them 1–3 ticks later:
+ * ballForce() gives the force of tick t − lagTicks once it has arrived, else the newest there
+ * is. settle() waits for what is in flight (test mode: results then do not depend on speed).
+ */
+export class GpuFluidPool implements FluidPool {
+  readonly id: string;
+  private readonly reach: Box;
+  private readonly parked: Vec3;
+  /** Solver step whose statistics were requested → the tick it ended. */
+  private readonly stepTicks = new Map<number, number>();
+  private readonly arrived = new Map<number, BodyForce>();
+  private newestArrived = -1;
+  private tickCount = 0;
+  private lastSubSteps = 0;
+  ballContacts = 0;
+
+  private readonly spacingMetres: number;
+
+  private constructor(
+    pool: PoolScene,
+    readonly solver: GpuSolver,
+    readonly lagTicks: number,
+  ) {
+    this.id = pool.id;
+    this.spacingMetres = pool.scene.spacing;
+    solver.statsEveryStep = false;
+    const body = solver.bodies[BALL_BODY];
+    this.parked = [...body.position];
+    this.reach = ballReach(solver.domain, solver.params.smoothingRadius, body.extent);
+  }
+
+  static async create(
+    ctx: GpuContext,
+    pool: PoolScene,
+    lagTicks = COUPLING_LAG_TICKS,
+  ): Promise<GpuFluidPool> {
+    const setup = buildScene(pool.scene);
+    const solver = await GpuSolver.create(ctx, { ...setup, integrateBodies: false });
+    return new GpuFluidPool(pool, solver, lagTicks);
+  }
+
+  /** The solver's particle positions (vec4 per particle), for drawing straight from GPU memory. */
+  get positions(): GPUBuffer {
+    return this.solver.buffers.positions;
+  }
+
+  get velocities(): GPUBuffer {
+    return this.solver.buffers.velocities;
+  }
+
+  /** The lattice spacing d (m). */
+  get spacing(): number {
+    return this.spacingMetres;
+  }
+
+  tick(ball: BallState): void {
+    this.collect();
+    const stats = this.solver.latestStats;
+    if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);
+    const present = insideBox(ball.position, this.reach);
+    let remaining = TICK_SECONDS;
+    let elapsed = 0;
+    let steps = 0;
+    while (remaining > TICK_SECONDS * 1e-9) {
+      const s = this.solver;
+      const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
+      s.setBodyState(BALL_BODY, ballInFluid(ball, elapsed, present, this.parked));
+      if (remaining - dt <= TICK_SECONDS * 1e-9) {
+        s.requestStats();
+        this.stepTicks.set(s.stepCount, this.tickCount);
+      }
+      s.step(dt);
+      remaining -= dt;
+      elapsed += dt;
+      steps++;
+    }
+    this.lastSubSteps = steps;
+    this.tickCount++;
+  }
+
+  /** Files the newest read-back under the tick it ended. */
+  private collect(): void {
+    const stats = this.solver.latestStats;
+    if (!stats) return;
+    const tick = this.stepTicks.get(stats.step);
+    if (tick === undefined || tick <= this.newestArrived) return;
+    const body = stats.bodies[BALL_BODY];
+    this.arrived.set(tick, { force: [...body.force], torque: [...body.torque], contacts: body.contacts });
+    this.newestArrived = tick;
+    this.ballContacts = body.contacts;
+    for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
+    for (const t of this.arrived.keys()) if (t < tick - HISTORY) this.arrived.delete(t);
+  }
+
+  ballForce(): Readonly<BodyForce> {
+    this.collect();
+    const wanted = this.tickCount - 1 - this.lagTicks;
+    if (wanted < 0) return ZERO_FORCE;
+    return this.arrived.get(wanted) ?? this.arrived.get(this.newestArrived) ?? ZERO_FORCE;
+  }
+
+  async settle(): Promise<void> {
+    await this.solver.settleStats(0);
+    this.collect();
+  }
+
+  info(): PoolInfo {
+    return {
+      id: this.id,
+      solver: 'gpu',
+      particles: this.solver.count,
+      simulatedSeconds: this.solver.time,
+      subSteps: this.lastSubSteps,
+    };
+  }
+
+  dispose(): void {
+    this.solver.dispose();
+  }
+}

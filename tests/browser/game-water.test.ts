@@ -1,0 +1,115 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launchChromium, saveScreenshot } from './chromium';
+import { gameState, openTestPage, stepWith } from './gameHelpers';
+import { decodePng } from './image';
+
+/** Share of pixels of the particles' deep blue (the sky is a pale blue: its red is well above 60). */
+function waterShare(png: Buffer): number {
+  const { width, height, channels, pixels } = decodePng(png);
+  let n = 0;
+  for (let i = 0; i < width * height; i++) {
+    const [r, g, b] = [pixels[i * channels], pixels[i * channels + 1], pixels[i * channels + 2]];
+    if (r < 60 && b > 100 && b > g + 40) n++;
+  }
+  return n / (width * height);
+}
+
+/** A 2 × 1.5 × 2 m pool at d = 0.125 m (3,072 particles: SwiftShader runs it at several ticks a second). */
+function poolLevel(material: string): string {
+  return JSON.stringify({
+    schemaVersion: 2,
+    id: 'pool-test',
+    name: 'Pool',
+    timeOfDay: 12,
+    spawn: { position: [0, 0.7, 0], material },
+    goal: { position: [0, 1, 60], size: [2, 2, 2] },
+    killHeight: -10,
+    medals: { gold: 10, silver: 20, bronze: 30 },
+    elements: [
+      { type: 'box', position: [0, -1.75, 0], size: [3, 0.5, 3] },
+      { type: 'water', position: [0, -0.75, 0], size: [2, 1.5, 2], spacing: 0.125 },
+    ],
+  });
+}
+const SURFACE = 0;
+const FLOOR = -1.5;
+const R = 0.5;
+
+/** Counts GPUBuffer.mapAsync calls on the page (every read-back goes through it). */
+function countMapAsync(): void {
+  const original = GPUBuffer.prototype.mapAsync;
+  (window as unknown as { mapAsyncCalls: number }).mapAsyncCalls = 0;
+  GPUBuffer.prototype.mapAsync = function (...args: Parameters<GPUBuffer['mapAsync']>) {
+    (window as unknown as { mapAsyncCalls: number }).mapAsyncCalls++;
+    return original.apply(this, args);
+  };
+}
+
+describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)', () => {
+  let browser: Browser;
+  let page: Page;
+  let errors: string[];
+  beforeAll(async () => {
+    browser = await launchChromium();
+    ({ page, errors } = await openTestPage(browser));
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  it('a pool runs on the GPU: wood dropped in stays afloat, rock goes below the surface', async () => {
+    const wood = await page.evaluate(
+      (t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'),
+      poolLevel('wood'),
+    );
+    expect(wood.water).toHaveLength(1);
+    expect(wood.water[0]).toMatchObject({ id: 'water-0', solver: 'gpu' });
+    expect(wood.water[0].particles).toBe(16 * 12 * 16);
+    const floating = await stepWith(page, 180);
+    console.log(
+      `wood after 1.5 s: y = ${floating.ball!.position[1].toFixed(3)} m (surface ${SURFACE}), water ${JSON.stringify(floating.water[0])}`,
+    );
+    expect(floating.water[0].simulatedSeconds).toBeCloseTo(1.5, 6);
+    expect(floating.water[0].subSteps).toBeGreaterThan(0);
+    // Afloat: its centre within a radius of the surface, far above where a sunk ball would rest.
+    expect(Math.abs(floating.ball!.position[1] - SURFACE)).toBeLessThan(R);
+    expect(floating.ball!.position[1]).toBeGreaterThan(FLOOR + R + 0.3);
+
+    await page.evaluate(() => window.eoe!.render());
+    const png = await saveScreenshot(page, 'test-results/screenshots/pool-gpu.png');
+    // The particles are drawn from the solver's buffer (no placeholder box under SPH water).
+    const share = waterShare(png);
+    console.log(`deep-blue water pixels: ${(share * 100).toFixed(1)}% of the frame`);
+    expect(share).toBeGreaterThan(0.01);
+
+    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'), poolLevel('rock'));
+    const sunk = await stepWith(page, 180);
+    console.log(`rock after 1.5 s: y = ${sunk.ball!.position[1].toFixed(3)} m (floor ${FLOOR})`);
+    // All of it below the surface, on the floor.
+    expect(sunk.ball!.position[1] + R).toBeLessThan(SURFACE - 0.2);
+    expect(sunk.ball!.position[1] - R).toBeLessThan(FLOOR + 0.05);
+    expect(errors).toEqual([]);
+  });
+
+  it('a tick maps at most one read-back buffer per pool (the coupling ring), however many sub-steps it runs', async () => {
+    await page.evaluate(countMapAsync);
+    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'), poolLevel('wood'));
+    const before = await page.evaluate(() => (window as unknown as { mapAsyncCalls: number }).mapAsyncCalls);
+    const perTick: number[] = [];
+    for (let t = 0; t < 12; t++) {
+      const start = await page.evaluate(() => (window as unknown as { mapAsyncCalls: number }).mapAsyncCalls);
+      await stepWith(page, 1);
+      perTick.push(
+        (await page.evaluate(() => (window as unknown as { mapAsyncCalls: number }).mapAsyncCalls)) - start,
+      );
+    }
+    const state = await gameState(page);
+    console.log(
+      `mapAsync per tick: ${perTick.join(' ')} (${state.water[0].subSteps} sub-steps in the last tick); ${before} before`,
+    );
+    expect(state.water[0].subSteps).toBeGreaterThan(1);
+    expect(Math.max(...perTick)).toBeLessThanOrEqual(1);
+    expect(perTick.reduce((a, b) => a + b, 0)).toBeGreaterThan(0);
+  });
+});
