@@ -45,6 +45,8 @@ export class LevelSession {
   private waterLooks: WaterParticles[] = [];
   private readonly restoreObserver: { remove(): void } | null;
   private disposed = false;
+  /** The rebuild after the last device loss (resolved when there was none). */
+  private waterRestoring: Promise<void> = Promise.resolve();
 
   private constructor(
     readonly level: LevelData,
@@ -64,7 +66,9 @@ export class LevelSession {
     // Babylon re-creates a lost device by itself; our pools' buffers died with the old one.
     const observer =
       water.choice === 'gpu'
-        ? scene.getEngine().onContextRestoredObservable.add(() => void this.restoreWater())
+        ? scene.getEngine().onContextRestoredObservable.add(() => {
+            this.waterRestoring = this.restoreWater();
+          })
         : null;
     this.restoreObserver = observer
       ? { remove: () => scene.getEngine().onContextRestoredObservable.remove(observer) }
@@ -193,7 +197,14 @@ export class LevelSession {
     this.waterLooks = [];
     const mode = waterMode(this.scene.getEngine(), this.water.choice);
     if (typeof mode === 'function') await this.simulation.rebuildWater(mode);
+    if (this.disposed) return;
+    this.latest = this.simulation.snapshot();
     if (!this.disposed) this.showWater();
+  }
+
+  /** Resolves once the pools run again after the last device loss (tests). */
+  whenWaterRestored(): Promise<void> {
+    return this.waterRestoring;
   }
 
   dispose(): void {

@@ -44,6 +44,11 @@ export interface EoeTestApi {
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
   sounds(): SoundName[];
+  /**
+   * Destroys the WebGPU device as a driver reset would, waits for Babylon to restore it and for
+   * the pools to be rebuilt on the new device; resolves with the state then.
+   */
+  loseGpuDevice(): Promise<EoeState>;
 }
 
 declare global {
@@ -173,6 +178,17 @@ export function installTestApi(app: GameApp): EoeTestApi {
     },
     render,
     sounds: () => [...ctx.sounds.played],
+    async loseGpuDevice() {
+      const engine = ctx.engine;
+      if (!engine.isWebGPU) throw new Error('eoe.loseGpuDevice: the engine is not WebGPU');
+      const restored = new Promise<void>((resolve) =>
+        engine.onContextRestoredObservable.addOnce(() => resolve()),
+      );
+      (engine as unknown as { _device: GPUDevice })._device.destroy();
+      await restored;
+      await ctx.session?.whenWaterRestored();
+      return state();
+    },
   };
   window.eoe = api;
   return api;

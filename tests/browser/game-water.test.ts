@@ -112,4 +112,29 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
     expect(Math.max(...perTick)).toBeLessThanOrEqual(1);
     expect(perTick.reduce((a, b) => a + b, 0)).toBeGreaterThan(0);
   });
+
+  it('a lost GPU device: Babylon restores it, every pool is rebuilt on the new device at rest, the ball keeps its state', async () => {
+    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'), poolLevel('wood'));
+    const before = await stepWith(page, 90);
+    expect(before.water[0].simulatedSeconds).toBeCloseTo(0.75, 6);
+    const after = await page.evaluate(() => window.eoe!.loseGpuDevice());
+    expect(after.ball!.position).toEqual(before.ball!.position);
+    expect(after.ball!.velocity).toEqual(before.ball!.velocity);
+    // Re-seeded: a new solver, no fluid time yet, the same particles.
+    expect(after.water[0]).toMatchObject({
+      solver: 'gpu',
+      particles: before.water[0].particles,
+      simulatedSeconds: 0,
+    });
+    const later = await stepWith(page, 90);
+    console.log(
+      `after the device loss: wood at y = ${later.ball!.position[1].toFixed(3)} m, ${JSON.stringify(later.water[0])}`,
+    );
+    expect(later.water[0].simulatedSeconds).toBeCloseTo(0.75, 6);
+    expect(Math.abs(later.ball!.position[1] - SURFACE)).toBeLessThan(R);
+    await page.evaluate(() => window.eoe!.render());
+    expect(
+      waterShare(await saveScreenshot(page, 'test-results/screenshots/pool-gpu-restored.png')),
+    ).toBeGreaterThan(0.01);
+  });
 });
