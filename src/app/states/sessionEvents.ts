@@ -44,6 +44,12 @@ export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTra
         ctx.hud.flash('The paper is soaking up water…', now, 1.2);
         ctx.sounds.play('dissolve');
         break;
+      case 'waterSlowed':
+        ctx.hud.flash('The GPU is behind: the water slows down (try a lower water quality)', now, 2.5);
+        break;
+      case 'waterReset':
+        ctx.hud.flash('The water went unstable and was reset', now, 2);
+        break;
       case 'gameOver':
         ctx.sounds.play('game-over');
         transition = { kind: 'gameOver' };

@@ -28,6 +28,8 @@ export type GameEvent =
   | { type: 'viewRotated'; tick: number; heading: number }
   /** A pool's fluid went unstable and was rebuilt at rest (the ball keeps its state). */
   | { type: 'waterReset'; tick: number; pool: string }
+  /** A pool's GPU fell behind: its water slows down until it catches up (the game does not wait). */
+  | { type: 'waterSlowed'; tick: number; pool: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };
 
 export type GameEventType = GameEvent['type'];

@@ -65,6 +65,9 @@ export interface GameSnapshot {
 export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
 export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
 
+/** A GPU that keeps falling behind is reported at most this often (ticks). */
+const SLOW_REPORT_TICKS = 10 * 120;
+
 const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
 
 export interface GameSimulationOptions {
@@ -100,6 +103,9 @@ export class GameSimulation {
   private makePool: PoolFactory;
   /** Pools being rebuilt after going unstable: they sit out until ready. */
   private readonly rebuilding = new Set<number>();
+  /** Per pool: whether it was behind last tick (to report each slow-down once). */
+  private readonly waterBehind: boolean[] = [];
+  private lastSlowReport = -Infinity;
   private events: GameEvent[] = [];
   private disposed = false;
   private heading: number;
@@ -248,6 +254,14 @@ export class GameSimulation {
         this.rebuildPool(k);
         return;
       }
+      if (pool.behind !== this.waterBehind[k]) {
+        this.waterBehind[k] = pool.behind;
+        const tick = this.rules.tick + 1;
+        if (pool.behind && tick - this.lastSlowReport >= SLOW_REPORT_TICKS) {
+          this.lastSlowReport = tick;
+          this.events.push({ type: 'waterSlowed', tick, pool: pool.id });
+        }
+      }
       const f = pool.ballForce();
       for (let a = 0; a < 3; a++) {
         force[a] += f.force[a];
@@ -339,6 +353,7 @@ export class GameSimulation {
       particles: 0,
       simulatedSeconds: 0,
       subSteps: 0,
+      heldTicks: 0,
     }));
   }
 

@@ -20,8 +20,10 @@ export interface PoolInfo {
   particles: number;
   /** Fluid time simulated since the pool was built (s). */
   simulatedSeconds: number;
-  /** Solver steps in the last tick. */
+  /** Solver steps in the last tick (0: held, see heldTicks). */
   subSteps: number;
+  /** Ticks the water stood still because its GPU was behind (it slows down; the game never waits). */
+  heldTicks: number;
 }
 
 /** The ball as the fluid sees it each tick (from Havok). */
@@ -37,6 +39,8 @@ export interface FluidPool {
   readonly ballContacts: number;
   /** Advances the fluid by one tick with the ball in the state Havok has it; throws FluidUnstableError. */
   tick(ball: BallState): void;
+  /** Whether the last tick was held because the solver's device is behind. */
+  readonly behind: boolean;
   /** The fluid's force and torque on the ball from `lagTicks` ticks ago, or the newest that has arrived. */
   ballForce(): Readonly<BodyForce>;
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
@@ -104,6 +108,8 @@ export class CpuFluidPool implements FluidPool {
   private lastSubSteps = 0;
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
   ballContacts = 0;
+  /** The CPU pool runs in the tick's own time: never behind. */
+  readonly behind = false;
 
   constructor(
     pool: PoolScene,
@@ -170,6 +176,7 @@ export class CpuFluidPool implements FluidPool {
       particles: this.solver.count,
       simulatedSeconds: this.solver.time,
       subSteps: this.lastSubSteps,
+      heldTicks: 0,
     };
   }
 }

@@ -22,6 +22,12 @@ import { BALL_BODY, type PoolScene } from './poolScene';
 const HISTORY = 8;
 
 /**
+ * Read-backs in flight at which the GPU counts as behind: each tick asks for one, so this many
+ * unanswered means the GPU is this many ticks behind the game. The solver's ring has 3 slots.
+ */
+export const BEHIND_IN_FLIGHT = 3;
+
+/**
  * One pool on the GPU solver, on the caller's device (the game passes Babylon's). A tick records
  * and submits its CFL sub-steps without waiting; only the last asks for the step statistics, so
  * a tick maps at most one read-back buffer. The ball's force arrives with them 1–3 ticks later:
@@ -39,6 +45,10 @@ export class GpuFluidPool implements FluidPool {
   private tickCount = 0;
   private lastSubSteps = 0;
   ballContacts = 0;
+  /** Ticks the water stood still since the pool was built because the GPU was behind. */
+  heldTicks = 0;
+  /** Whether the last tick was held (the water slows down instead of the game stalling). */
+  behind = false;
 
   private readonly spacingMetres: number;
 
@@ -83,6 +93,15 @@ export class GpuFluidPool implements FluidPool {
     this.collect();
     const stats = this.solver.latestStats;
     if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);
+    // Behind: submit nothing this tick. The water slows down (less fluid time per tick) and the
+    // game's tick never waits for the GPU.
+    this.behind = this.solver.statsInFlight >= BEHIND_IN_FLIGHT;
+    if (this.behind) {
+      this.heldTicks++;
+      this.lastSubSteps = 0;
+      this.tickCount++;
+      return;
+    }
     const present = insideBox(ball.position, this.reach);
     let remaining = TICK_SECONDS;
     let elapsed = 0;
@@ -137,6 +156,7 @@ export class GpuFluidPool implements FluidPool {
       particles: this.solver.count,
       simulatedSeconds: this.solver.time,
       subSteps: this.lastSubSteps,
+      heldTicks: this.heldTicks,
     };
   }
 

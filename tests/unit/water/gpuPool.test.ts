@@ -1,0 +1,71 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { BEHIND_IN_FLIGHT, GpuFluidPool } from '../../../src/game/water/gpuFluidPool';
+import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
+import { poolScenes } from '../../../src/game/water/poolScene';
+import { testGpu } from '../fluid/gpu/gpuContext';
+import { poolLevel } from './pools';
+
+const restingBall = (y: number): BallState => ({
+  position: [0, y, 0],
+  orientation: [0, 0, 0, 1],
+  velocity: [0, 0, 0],
+  angularVelocity: [0, 0, 0],
+});
+
+/** The GPU pool the page runs (Babylon's device there, SwiftShader in Node here). */
+describe('GpuFluidPool', () => {
+  const pools: GpuFluidPool[] = [];
+  afterAll(() => pools.forEach((p) => p.dispose()));
+  const [scene] = poolScenes(poolLevel('wood', 0, { spacing: 0.125 }));
+
+  it('a ball lowered into the water at 0.5 m/s feels the CPU twin’s lift, two ticks late once read-backs are awaited', async () => {
+    const gpu = await GpuFluidPool.create(await testGpu(), scene);
+    pools.push(gpu);
+    const cpu = new CpuFluidPool(scene);
+    const lifts: [number, number][] = [];
+    // From 0.1 m above the surface to 0.4 m into it over one second.
+    for (let t = 0; t < 120; t++) {
+      const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
+      await gpu.settle();
+      gpu.tick(ball);
+      cpu.tick(ball);
+      lifts.push([gpu.ballForce().force[1], cpu.ballForce().force[1]]);
+    }
+    console.log(
+      `lift (GPU / CPU) every 10 ticks, N: ${lifts
+        .filter((_, t) => t % 10 === 9)
+        .map(([g, c]) => `${g.toFixed(0)}/${c.toFixed(0)}`)
+        .join(' ')}`,
+    );
+    // Nothing for the first two ticks: the fixed lag.
+    expect(lifts[0]).toEqual([0, 0]);
+    expect(lifts[1]).toEqual([0, 0]);
+    // At the end the ball's lowest point is 0.4 m under the nominal surface: the cap holds about 0.18 m³.
+    const mean = (k: 0 | 1) => lifts.slice(100).reduce((s, l) => s + l[k], 0) / 20;
+    const [g, c] = [mean(0), mean(1)];
+    expect(c).toBeGreaterThan(1500);
+    // The GPU applies each tick's last sub-step, the CPU the tick's mean.
+    expect(Math.abs(g - c) / c).toBeLessThan(0.1);
+    expect(gpu.info()).toMatchObject({ solver: 'gpu', particles: cpu.info().particles, heldTicks: 0 });
+  });
+
+  it('when the GPU falls behind, ticks hold the water instead of waiting, and it moves again once the GPU catches up', async () => {
+    const gpu = await GpuFluidPool.create(await testGpu(), scene);
+    pools.push(gpu);
+    const ball = restingBall(2);
+    // Ticks as fast as the game would call them, never awaiting the GPU.
+    for (let t = 0; t < BEHIND_IN_FLIGHT + 3; t++) gpu.tick(ball);
+    expect(gpu.info().heldTicks).toBeGreaterThan(0);
+    expect(gpu.behind).toBe(true);
+    expect(gpu.info().subSteps).toBe(0);
+    const heldAt = gpu.info().simulatedSeconds;
+    // Each tick that ran simulated a whole tick; the held ones none.
+    const ran = BEHIND_IN_FLIGHT + 3 - gpu.info().heldTicks;
+    expect(heldAt).toBeCloseTo(ran / 120, 9);
+    await gpu.settle();
+    gpu.tick(ball);
+    expect(gpu.behind).toBe(false);
+    expect(gpu.info().subSteps).toBeGreaterThan(0);
+    expect(gpu.info().simulatedSeconds).toBeCloseTo(heldAt + 1 / 120, 9);
+  });
+});
