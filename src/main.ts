@@ -42,7 +42,7 @@ async function main(): Promise<void> {
   window.eoeBoot = report;
   label.textContent = `${choice.kind === 'webgpu' ? 'WebGPU' : 'WebGL2'} · ${choice.adapter}`;
 
-  const app = new GameApp(choice.engine, canvas, testMode);
+  const app = new GameApp(choice.engine, canvas, testMode, label.textContent);
   if (testMode) installTestApi(app);
   choice.engine.runRenderLoop(() => {
     app.frame();

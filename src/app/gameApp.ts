@@ -4,6 +4,7 @@ import { SoundEffects } from '../audio/soundEffects';
 import { PlayerInput } from '../input/playerInput';
 import { createTitleBackdrop } from '../render/titleBackdrop';
 import { Hud } from '../ui/hud';
+import { DebugOverlay } from '../ui/debugOverlay';
 import { Overlay } from '../ui/overlay';
 import type { GameContext } from './gameContext';
 import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
@@ -31,8 +32,21 @@ export class GameApp {
   private readonly drawWaiters: (() => void)[] = [];
   framesRendered = 0;
 
-  constructor(engine: AbstractEngine, canvas: HTMLCanvasElement, testMode: boolean) {
+  private readonly debug: DebugOverlay;
+
+  constructor(
+    engine: AbstractEngine,
+    canvas: HTMLCanvasElement,
+    testMode: boolean,
+    private readonly deviceLabel = '',
+  ) {
     const overlay = new Overlay();
+    this.debug = new DebugOverlay(overlay.root);
+    window.addEventListener('keydown', (event) => {
+      if (event.code !== 'F3') return;
+      event.preventDefault();
+      this.debug.toggle();
+    });
     const levels = new LevelCatalog();
     const sounds = new SoundEffects();
     const progress = new ProgressStore(levels.entries[0]?.id ?? 'level-1');
@@ -137,6 +151,14 @@ export class GameApp {
     this.lastDrawMs = now;
     current.render(this.ctx, this.ctx.testMode ? 0 : dt);
     this.framesRendered++;
+    const session = this.ctx.session;
+    if (this.debug.visible && session)
+      this.debug.update({
+        fps: this.ctx.engine.getFps(),
+        device: this.deviceLabel,
+        fluidMsPerTick: session.simulation.fluidMsPerTick,
+        pools: session.snapshot().water,
+      });
     // Resolve after the engine ends this frame (the loop presents right after this callback).
     for (const resolve of this.drawWaiters.splice(0)) setTimeout(resolve, 0);
   }

@@ -111,6 +111,16 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
     expect(state.water[0].subSteps).toBeGreaterThan(1);
     expect(Math.max(...perTick)).toBeLessThanOrEqual(1);
     expect(perTick.reduce((a, b) => a + b, 0)).toBeGreaterThan(0);
+
+    // F3 shows what runs: fps, the device, the pool's solver, particles and sub-steps.
+    await page.keyboard.press('F3');
+    await page.evaluate(() => window.eoe!.render());
+    const overlay = await page.textContent('#debug-overlay');
+    console.log(`F3 overlay:\n${overlay}`);
+    expect(overlay).toContain('WebGPU');
+    expect(overlay).toMatch(/water-0: gpu, 3,072 particles, \d+ sub-steps/);
+    expect(overlay).toMatch(/fluid \d+\.\d\d ms\/tick/);
+    await page.keyboard.press('F3');
   });
 
   it('a lost GPU device: Babylon restores it, every pool is rebuilt on the new device at rest, the ball keeps its state', async () => {

@@ -106,6 +106,8 @@ export class GameSimulation {
   /** Per pool: whether it was behind last tick (to report each slow-down once). */
   private readonly waterBehind: boolean[] = [];
   private lastSlowReport = -Infinity;
+  /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
+  fluidMsPerTick = 0;
   private events: GameEvent[] = [];
   private disposed = false;
   private heading: number;
@@ -242,6 +244,7 @@ export class GameSimulation {
    */
   private applyFluidForces(): void {
     if (this.pools.length === 0) return;
+    const started = performance.now();
     const state = this.ball.state();
     const force: Vec3 = [0, 0, 0];
     const torque: Vec3 = [0, 0, 0];
@@ -270,6 +273,7 @@ export class GameSimulation {
     });
     this.ball.applyForce(force);
     this.ball.applyTorque(torque);
+    this.fluidMsPerTick = performance.now() - started;
   }
 
   /** Replaces pool k by a new one at rest (after it went unstable); the ball keeps its state. */
