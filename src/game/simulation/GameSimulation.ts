@@ -15,7 +15,8 @@ import type { LevelEntity } from './entities/levelEntity';
 import { LookCache } from './entities/looks';
 import type { PushBoxEntity } from './entities/movingElements';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
-import { CpuFluidPool, type FluidPool, type PoolInfo } from '../water/fluidPool';
+import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
+import { AddedMassCorrection, submergedShare } from '../water/addedMass';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
 
 export { TICK_RATE } from '../rules/tickRate';
@@ -79,6 +80,8 @@ export interface GameSimulationOptions {
   /** Default 'analytic'. */
   water?: WaterMode;
   waterQuality?: WaterQuality;
+  /** The added-mass correction of the lagged coupling (game/water/addedMass.ts); default on. */
+  addedMassCorrection?: boolean;
 }
 
 /**
@@ -105,6 +108,9 @@ export class GameSimulation {
   private readonly rebuilding = new Set<number>();
   /** Per pool: whether it was behind last tick (to report each slow-down once). */
   private readonly waterBehind: boolean[] = [];
+  /** Per coupled body (the ball, then the push boxes): its added-mass correction. */
+  private readonly addedMass: AddedMassCorrection[];
+  private readonly correctAddedMass: boolean;
   private lastSlowReport = -Infinity;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   fluidMsPerTick = 0;
@@ -161,6 +167,14 @@ export class GameSimulation {
       ? []
       : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
+    const lag = pools[0]?.lagTicks ?? COUPLING_LAG_TICKS;
+    this.correctAddedMass = opts.addedMassCorrection ?? true;
+    this.addedMass = [
+      new AddedMassCorrection({ shape: 'sphere', radius: BALL_MATERIALS.wood.radius }, lag),
+      ...elementsOfType(level, 'pushBox').map(
+        (b) => new AddedMassCorrection({ shape: 'box', halfSize: b.size.map((v) => v / 2) as Vec3 }, lag),
+      ),
+    ];
   }
 
   /** Whether the pools run a fluid solver (not the analytic fallback). */
@@ -245,13 +259,13 @@ export class GameSimulation {
   private applyFluidForces(): void {
     if (this.pools.length === 0) return;
     const started = performance.now();
-    const state = this.ball.state();
-    const force: Vec3 = [0, 0, 0];
-    const torque: Vec3 = [0, 0, 0];
+    // Body 0 is the ball, then the push boxes in level order (PoolScene.bodyIds).
+    const states = [this.ball.state(), ...this.pushBoxes.map((b) => b.state())];
+    const forces = states.map(() => [0, 0, 0, 0, 0, 0]);
     this.pools.forEach((pool, k) => {
       if (this.rebuilding.has(k)) return;
       try {
-        pool.tick(state);
+        pool.tick(states);
       } catch (error) {
         if (!(error instanceof FluidUnstableError)) throw error;
         this.rebuildPool(k);
@@ -265,14 +279,32 @@ export class GameSimulation {
           this.events.push({ type: 'waterSlowed', tick, pool: pool.id });
         }
       }
-      const f = pool.ballForce();
-      for (let a = 0; a < 3; a++) {
-        force[a] += f.force[a];
-        torque[a] += f.torque[a];
-      }
+      forces.forEach((sum, b) => {
+        const f = pool.bodyForce(b);
+        for (let a = 0; a < 3; a++) {
+          sum[a] += f.force[a];
+          sum[3 + a] += f.torque[a];
+        }
+      });
     });
-    this.ball.applyForce(force);
-    this.ball.applyTorque(torque);
+    // The added-mass correction keeps light bodies stable under the lagged force (addedMass.ts).
+    forces.forEach((f, b) => {
+      if (!this.correctAddedMass) return;
+      const correction = this.addedMass[b];
+      const share = Math.max(
+        0,
+        ...this.poolScenes.map((p) => submergedShare(correction.shape, states[b].position, p.water)),
+      );
+      const extra = correction.addedMass(share);
+      const c = correction.correction(states[b].velocity, extra);
+      for (let a = 0; a < 3; a++) f[a] += c[a];
+      if (b === 0) this.ball.setExtraMass(extra);
+      else this.pushBoxes[b - 1].setExtraMass(extra);
+    });
+    const [ball, ...boxes] = forces;
+    this.ball.applyForce([ball[0], ball[1], ball[2]]);
+    this.ball.applyTorque([ball[3], ball[4], ball[5]]);
+    boxes.forEach((f, i) => this.pushBoxes[i].applyForceAndTorque([f[0], f[1], f[2]], [f[3], f[4], f[5]]));
     this.fluidMsPerTick = performance.now() - started;
   }
 
@@ -311,6 +343,7 @@ export class GameSimulation {
         this.ball.setMaterial(event.to);
         break;
       case 'respawn':
+        for (const c of this.addedMass) c.reset();
         this.ball.setMaterial(event.material);
         this.ball.teleport(event.position);
         if (event.reason === 'levelRestart') this.heading = this.level.spawn.heading;

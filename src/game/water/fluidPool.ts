@@ -37,37 +37,52 @@ export interface FluidPool {
   readonly lagTicks: number;
   /** Particles touching the ball in the newest tick whose result has arrived. */
   readonly ballContacts: number;
-  /** Advances the fluid by one tick with the ball in the state Havok has it; throws FluidUnstableError. */
-  tick(ball: BallState): void;
   /** Whether the last tick was held because the solver's device is behind. */
   readonly behind: boolean;
-  /** The fluid's force and torque on the ball from `lagTicks` ticks ago, or the newest that has arrived. */
-  ballForce(): Readonly<BodyForce>;
+  /**
+   * Advances the fluid by one tick with every coupled body (the ball, then the level's push boxes,
+   * in PoolScene.bodyIds order) in the state Havok has it; throws FluidUnstableError.
+   */
+  tick(bodies: readonly BallState[]): void;
+  /** The fluid's force and torque on body k from `lagTicks` ticks ago, or the newest that has arrived. */
+  bodyForce(k: number): Readonly<BodyForce>;
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
   settle(): Promise<void>;
   info(): PoolInfo;
   dispose(): void;
 }
 
-/** Where the ball is for the fluid this sub-step: moving along its velocity in reach, else parked. */
-export function ballInFluid(
-  ball: BallState,
+/** Where a body is for the fluid this sub-step: moving along its velocity in reach, else parked. */
+export function bodyInFluid(
+  body: BallState,
   elapsed: number,
   present: boolean,
   parked: Vec3,
 ): RigidBodyState {
   if (!present)
-    return {
-      position: parked,
-      orientation: ball.orientation,
-      velocity: [0, 0, 0],
-      angularVelocity: [0, 0, 0],
-    };
+    return { position: parked, orientation: [0, 0, 0, 1], velocity: [0, 0, 0], angularVelocity: [0, 0, 0] };
   return {
-    position: [0, 1, 2].map((a) => ball.position[a] + ball.velocity[a] * elapsed) as Vec3,
-    orientation: ball.orientation,
-    velocity: ball.velocity,
-    angularVelocity: ball.angularVelocity,
+    position: [0, 1, 2].map((a) => body.position[a] + body.velocity[a] * elapsed) as Vec3,
+    orientation: body.orientation,
+    velocity: body.velocity,
+    angularVelocity: body.angularVelocity,
+  };
+}
+
+/** Each coupled body's parking place and the box within which it is in the fluid. */
+export interface BodySlots {
+  parked: Vec3[];
+  reach: Box[];
+}
+
+export function bodySlots(
+  bodies: readonly { position: readonly number[]; extent: number }[],
+  domain: Box,
+  smoothingRadius: number,
+): BodySlots {
+  return {
+    parked: bodies.map((b) => [...b.position] as Vec3),
+    reach: bodies.map((b) => ballReach(domain, smoothingRadius, b.extent)),
   };
 }
 
@@ -92,18 +107,17 @@ export function nextSubStep(stable: number, remaining: number): number {
 }
 
 /**
- * One pool on the CPU reference solver: each tick the ball's state goes in, the fluid advances by
- * one tick in CFL sub-steps with the ball moving along its velocity, and the tick's mean force
- * and torque on the ball (impulse / tick) go into a ring that hands them back L ticks later.
- * Away from the pool the ball is parked above it, where no particle reaches it.
+ * One pool on the CPU reference solver: each tick the bodies' states go in, the fluid advances by
+ * one tick in CFL sub-steps with the bodies moving along their velocities, and each body's mean
+ * force and torque over the tick (impulse / tick) go into a ring that hands them back L ticks
+ * later. A body away from the pool is parked above it, where no particle reaches it.
  */
 export class CpuFluidPool implements FluidPool {
   readonly id: string;
   readonly solver: CpuSolver;
-  /** The domain grown by the kernel radius and the ball's radius: closer than this, the ball is in the fluid. */
-  private readonly reach: Box;
-  private readonly parked: Vec3;
-  private readonly ring: BodyForce[];
+  private readonly slots: BodySlots;
+  /** ring[tick % (L + 1)][body] */
+  private readonly ring: BodyForce[][];
   private tickCount = 0;
   private lastSubSteps = 0;
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
@@ -118,31 +132,31 @@ export class CpuFluidPool implements FluidPool {
     this.id = pool.id;
     const setup = buildScene(pool.scene);
     this.solver = new CpuSolver({ ...setup, integrateBodies: false });
-    const body = this.solver.bodies[BALL_BODY];
-    this.parked = [...body.position];
-    this.reach = ballReach(this.solver.domain, this.solver.params.smoothingRadius, body.extent);
-    this.ring = Array.from({ length: lagTicks + 1 }, () => ({ ...ZERO_FORCE }));
+    this.slots = bodySlots(this.solver.bodies, this.solver.domain, this.solver.params.smoothingRadius);
+    this.ring = Array.from({ length: lagTicks + 1 }, () => this.solver.bodies.map(() => ({ ...ZERO_FORCE })));
   }
 
-  /** Advances the fluid by one tick with the ball in the state Havok has it. */
-  tick(ball: BallState): void {
-    const present = insideBox(ball.position, this.reach);
+  tick(bodies: readonly BallState[]): void {
     const s = this.solver;
+    const n = s.bodies.length;
+    const present = s.bodies.map((_, k) => insideBox(bodies[k].position, this.slots.reach[k]));
     let remaining = TICK_SECONDS;
     let steps = 0;
-    const impulse: [number, number, number, number, number, number] = [0, 0, 0, 0, 0, 0];
+    const impulses = s.bodies.map(() => [0, 0, 0, 0, 0, 0]);
     let contacts = 0;
     let elapsed = 0;
     while (remaining > TICK_SECONDS * 1e-9) {
-      s.setBodyState(BALL_BODY, ballInFluid(ball, elapsed, present, this.parked));
+      for (let k = 0; k < n; k++)
+        s.setBodyState(k, bodyInFluid(bodies[k], elapsed, present[k], this.slots.parked[k]));
       s.updateForces();
       const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
-      const body = s.bodies[BALL_BODY];
-      for (let a = 0; a < 3; a++) {
-        impulse[a] += body.force[a] * dt;
-        impulse[3 + a] += body.torque[a] * dt;
-      }
-      contacts = Math.max(contacts, body.contacts);
+      s.bodies.forEach((body, k) => {
+        for (let a = 0; a < 3; a++) {
+          impulses[k][a] += body.force[a] * dt;
+          impulses[k][3 + a] += body.torque[a] * dt;
+        }
+      });
+      contacts = Math.max(contacts, s.bodies[BALL_BODY].contacts);
       s.step(dt);
       remaining -= dt;
       elapsed += dt;
@@ -151,16 +165,17 @@ export class CpuFluidPool implements FluidPool {
     this.lastSubSteps = steps;
     this.ballContacts = contacts;
     const slot = this.ring[this.tickCount % this.ring.length];
-    slot.force = [impulse[0] / elapsed, impulse[1] / elapsed, impulse[2] / elapsed];
-    slot.torque = [impulse[3] / elapsed, impulse[4] / elapsed, impulse[5] / elapsed];
-    slot.contacts = contacts;
+    impulses.forEach((j, k) => {
+      slot[k].force = [j[0] / elapsed, j[1] / elapsed, j[2] / elapsed];
+      slot[k].torque = [j[3] / elapsed, j[4] / elapsed, j[5] / elapsed];
+      slot[k].contacts = s.bodies[k].contacts;
+    });
     this.tickCount++;
   }
 
-  /** The force and torque on the ball computed `lagTicks` ticks ago (zero before that). */
-  ballForce(): Readonly<BodyForce> {
+  bodyForce(k: number): Readonly<BodyForce> {
     if (this.tickCount <= this.lagTicks) return ZERO_FORCE;
-    return this.ring[(this.tickCount - 1 - this.lagTicks) % this.ring.length];
+    return this.ring[(this.tickCount - 1 - this.lagTicks) % this.ring.length][k];
   }
 
   settle(): Promise<void> {

@@ -3,14 +3,14 @@ import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { GpuContext } from '../../fluid/gpu/context';
 import { GpuSolver } from '../../fluid/gpu/gpuSolver';
 import { buildScene } from '../../fluid/scene';
-import type { Box, Vec3 } from '../../fluid/vec';
 import { TICK_SECONDS } from '../rules/tickRate';
 import {
   COUPLING_LAG_TICKS,
   ZERO_FORCE,
-  ballInFluid,
-  ballReach,
+  bodyInFluid,
+  bodySlots,
   insideBox,
+  type BodySlots,
   nextSubStep,
   type BallState,
   type FluidPool,
@@ -30,17 +30,17 @@ export const BEHIND_IN_FLIGHT = 3;
 /**
  * One pool on the GPU solver, on the caller's device (the game passes Babylon's). A tick records
  * and submits its CFL sub-steps without waiting; only the last asks for the step statistics, so
- * a tick maps at most one read-back buffer. The ball's force arrives with them 1–3 ticks later:
- * ballForce() gives the force of tick t − lagTicks once it has arrived, else the newest there
+ * a tick maps at most one read-back buffer. The bodies' forces arrive with them 1–3 ticks later:
+ * bodyForce(k) gives the force of tick t − lagTicks once it has arrived, else the newest there
  * is. settle() waits for what is in flight (test mode: results then do not depend on speed).
  */
 export class GpuFluidPool implements FluidPool {
   readonly id: string;
-  private readonly reach: Box;
-  private readonly parked: Vec3;
+  private readonly slots: BodySlots;
   /** Solver step whose statistics were requested → the tick it ended. */
   private readonly stepTicks = new Map<number, number>();
-  private readonly arrived = new Map<number, BodyForce>();
+  /** Tick → every body's force in it. */
+  private readonly arrived = new Map<number, BodyForce[]>();
   private newestArrived = -1;
   private tickCount = 0;
   private lastSubSteps = 0;
@@ -60,9 +60,7 @@ export class GpuFluidPool implements FluidPool {
     this.id = pool.id;
     this.spacingMetres = pool.scene.spacing;
     solver.statsEveryStep = false;
-    const body = solver.bodies[BALL_BODY];
-    this.parked = [...body.position];
-    this.reach = ballReach(solver.domain, solver.params.smoothingRadius, body.extent);
+    this.slots = bodySlots(solver.bodies, solver.domain, solver.params.smoothingRadius);
   }
 
   static async create(
@@ -89,7 +87,7 @@ export class GpuFluidPool implements FluidPool {
     return this.spacingMetres;
   }
 
-  tick(ball: BallState): void {
+  tick(bodies: readonly BallState[]): void {
     this.collect();
     const stats = this.solver.latestStats;
     if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);
@@ -102,14 +100,15 @@ export class GpuFluidPool implements FluidPool {
       this.tickCount++;
       return;
     }
-    const present = insideBox(ball.position, this.reach);
+    const present = this.solver.bodies.map((_, k) => insideBox(bodies[k].position, this.slots.reach[k]));
     let remaining = TICK_SECONDS;
     let elapsed = 0;
     let steps = 0;
     while (remaining > TICK_SECONDS * 1e-9) {
       const s = this.solver;
       const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
-      s.setBodyState(BALL_BODY, ballInFluid(ball, elapsed, present, this.parked));
+      for (let k = 0; k < present.length; k++)
+        s.setBodyState(k, bodyInFluid(bodies[k], elapsed, present[k], this.slots.parked[k]));
       if (remaining - dt <= TICK_SECONDS * 1e-9) {
         s.requestStats();
         this.stepTicks.set(s.stepCount, this.tickCount);
@@ -129,19 +128,21 @@ export class GpuFluidPool implements FluidPool {
     if (!stats) return;
     const tick = this.stepTicks.get(stats.step);
     if (tick === undefined || tick <= this.newestArrived) return;
-    const body = stats.bodies[BALL_BODY];
-    this.arrived.set(tick, { force: [...body.force], torque: [...body.torque], contacts: body.contacts });
+    this.arrived.set(
+      tick,
+      stats.bodies.map((b) => ({ force: [...b.force], torque: [...b.torque], contacts: b.contacts })),
+    );
     this.newestArrived = tick;
-    this.ballContacts = body.contacts;
+    this.ballContacts = stats.bodies[BALL_BODY].contacts;
     for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
     for (const t of this.arrived.keys()) if (t < tick - HISTORY) this.arrived.delete(t);
   }
 
-  ballForce(): Readonly<BodyForce> {
+  bodyForce(k: number): Readonly<BodyForce> {
     this.collect();
     const wanted = this.tickCount - 1 - this.lagTicks;
     if (wanted < 0) return ZERO_FORCE;
-    return this.arrived.get(wanted) ?? this.arrived.get(this.newestArrived) ?? ZERO_FORCE;
+    return (this.arrived.get(wanted) ?? this.arrived.get(this.newestArrived))?.[k] ?? ZERO_FORCE;
   }
 
   async settle(): Promise<void> {

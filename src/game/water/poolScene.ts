@@ -29,8 +29,11 @@ export const DEFAULT_POOL_BUDGET = 32_768;
  */
 export const FINEST_DEFAULT_SPACING = 0.1;
 
-/** Ball body index in every pool scene. */
+/** Ball body index in every pool scene; the level's push boxes follow it, in level order. */
 export const BALL_BODY = 0;
+
+/** Bodies a pool couples (the GPU solver's limit, MAX_GPU_BODIES): the ball and up to 7 push boxes. */
+export const MAX_POOL_BODIES = 8;
 
 export interface PoolScene {
   /** The water element's id, else `water-<index among water elements>`. */
@@ -42,6 +45,8 @@ export interface PoolScene {
   scene: SceneDescription;
   /** Index in level.elements of the geyser behind each of scene.emitters. */
   geyserElements: number[];
+  /** What each of scene.bodies is: 'ball', then the push boxes' ids. */
+  bodyIds: string[];
 }
 
 /** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
@@ -223,19 +228,33 @@ export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): 
       );
     const emitters = geysers.map(([g]) => emitterOf(g, water, d, sinkFor(g.position, water)));
     const ball = BALL_MATERIALS.wood;
-    // The ball waits above the water until setBodyState brings it to where Havok has it.
-    const parked: Vec3 = [
+    // Bodies wait high in the headroom until setBodyState brings them to where Havok has them.
+    const parkedAbove = (halfHeight: number): Vec3 => [
       0.5 * (domain.min[0] + domain.max[0]),
-      Math.max(water.max[1] + ball.radius + 2 * d, domain.max[1] - ball.radius),
+      Math.min(domain.max[1] - 1e-3, Math.max(water.max[1] + halfHeight + 2 * d, domain.max[1] - halfHeight)),
       0.5 * (domain.min[2] + domain.max[2]),
     ];
+    const pushBoxes = elementsOfType(level, 'pushBox');
+    if (pushBoxes.length + 1 > MAX_POOL_BODIES)
+      throw new Error(
+        `${level.id}: ${pushBoxes.length} push boxes; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
+      );
+    const boxBodies = pushBoxes.map((b) => ({
+      shape: 'box' as const,
+      size: [...b.size] as Vec3,
+      density: b.mass / (b.size[0] * b.size[1] * b.size[2]),
+      position: parkedAbove(b.size[1] / 2),
+    }));
     const scene = parseScene({
       name: `${level.id} pool ${index}`,
       domain: { ...domain, open: ['+y'] },
       spacing: d,
       fluid: [water],
       obstacles,
-      bodies: [{ shape: 'sphere', radius: ball.radius, density: ball.density, position: parked }],
+      bodies: [
+        { shape: 'sphere', radius: ball.radius, density: ball.density, position: parkedAbove(ball.radius) },
+        ...boxBodies,
+      ],
       emitters,
       duration: 1,
       recordEvery: 1,
@@ -246,6 +265,7 @@ export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): 
       water,
       scene,
       geyserElements: geysers.map(([, i]) => i),
+      bodyIds: ['ball', ...pushBoxes.map((b) => b.id)],
     });
   });
   return pools;

@@ -27,9 +27,9 @@ describe('GpuFluidPool', () => {
     for (let t = 0; t < 120; t++) {
       const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
       await gpu.settle();
-      gpu.tick(ball);
-      cpu.tick(ball);
-      lifts.push([gpu.ballForce().force[1], cpu.ballForce().force[1]]);
+      gpu.tick([ball]);
+      cpu.tick([ball]);
+      lifts.push([gpu.bodyForce(0).force[1], cpu.bodyForce(0).force[1]]);
     }
     console.log(
       `lift (GPU / CPU) every 10 ticks, N: ${lifts
@@ -54,7 +54,7 @@ describe('GpuFluidPool', () => {
     pools.push(gpu);
     const ball = restingBall(2);
     // Ticks as fast as the game would call them, never awaiting the GPU.
-    for (let t = 0; t < BEHIND_IN_FLIGHT + 3; t++) gpu.tick(ball);
+    for (let t = 0; t < BEHIND_IN_FLIGHT + 3; t++) gpu.tick([ball]);
     expect(gpu.info().heldTicks).toBeGreaterThan(0);
     expect(gpu.behind).toBe(true);
     expect(gpu.info().subSteps).toBe(0);
@@ -63,7 +63,7 @@ describe('GpuFluidPool', () => {
     const ran = BEHIND_IN_FLIGHT + 3 - gpu.info().heldTicks;
     expect(heldAt).toBeCloseTo(ran / 120, 9);
     await gpu.settle();
-    gpu.tick(ball);
+    gpu.tick([ball]);
     expect(gpu.behind).toBe(false);
     expect(gpu.info().subSteps).toBeGreaterThan(0);
     expect(gpu.info().simulatedSeconds).toBeCloseTo(heldAt + 1 / 120, 9);

@@ -7,6 +7,7 @@ import type { Vec3 } from '../../rules/vec';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { PhysicsWorld } from '../../../physics/physicsWorld';
 import type { LookCache } from './looks';
+import { bodyPose, type BodyPose } from './movingElements';
 
 /** The player's ball: one Havok sphere whose mass, damping and surface follow the material table. */
 export class BallEntity {
@@ -36,23 +37,38 @@ export class BallEntity {
     this.setMaterial(material);
   }
 
+  /** Inertia Havok adds for the water dragged along (added-mass correction, game/water/addedMass). */
+  private extraMass = 0;
+
   setMaterial(name: BallMaterialName): void {
     const m = BALL_MATERIALS[name];
     this.material = name;
+    this.applyMass(m);
+    this.body.setLinearDamping(m.linearDamping);
+    this.body.setAngularDamping(m.angularDamping);
+    this.mesh.scaling.setAll(m.radius * 2);
+    this.mesh.material = this.looks.get(m.look.color, 1, m.look.specular);
+  }
+
+  /** Raises the ball's inertia by `kg` (0 out of the water); updated only when it changes by 0.5% or more. */
+  setExtraMass(kg: number): void {
+    const m = BALL_MATERIALS[this.material];
+    if (Math.abs(kg - this.extraMass) <= 0.005 * (ballMass(m) + this.extraMass)) return;
+    this.extraMass = kg;
+    this.applyMass(m);
+  }
+
+  private applyMass(m: (typeof BALL_MATERIALS)[BallMaterialName]): void {
     const shape = this.body.shape;
     if (shape) shape.material = { friction: m.friction, restitution: m.restitution };
     // Havok takes the inertia per unit mass: a solid sphere's 2/5·r² (ballInertia / mass).
     const inertia = ballInertia(m) / ballMass(m);
     this.body.setMassProperties({
-      mass: ballMass(m),
+      mass: ballMass(m) + this.extraMass,
       centerOfMass: Vector3.Zero(),
       inertia: new Vector3(inertia, inertia, inertia),
       inertiaOrientation: Quaternion.Identity(),
     });
-    this.body.setLinearDamping(m.linearDamping);
-    this.body.setAngularDamping(m.angularDamping);
-    this.mesh.scaling.setAll(m.radius * 2);
-    this.mesh.material = this.looks.get(m.look.color, 1, m.look.specular);
   }
 
   position(): Vec3 {
@@ -80,20 +96,8 @@ export class BallEntity {
   }
 
   /** Pose and velocities, as the fluid solver takes them. */
-  state(): {
-    position: Vec3;
-    orientation: [number, number, number, number];
-    velocity: Vec3;
-    angularVelocity: Vec3;
-  } {
-    const q = this.mesh.rotationQuaternion ?? Quaternion.Identity();
-    const w = this.body.getAngularVelocity();
-    return {
-      position: this.position(),
-      orientation: [q.x, q.y, q.z, q.w],
-      velocity: this.velocity(),
-      angularVelocity: [w.x, w.y, w.z],
-    };
+  state(): BodyPose {
+    return bodyPose(this.mesh, this.body);
   }
 
   teleport(position: Vec3): void {

@@ -133,6 +133,32 @@ export function buildBridge(el: ElementOf<'bridge'>, ctx: BuildContext): LevelEn
 export interface PushBoxEntity extends LevelEntity {
   readonly id: string;
   position(): [number, number, number];
+  /** Pose and velocities, as the fluid solver takes them. */
+  state(): BodyPose;
+  /** A force at the centre of mass and a torque, for the next Havok step (the water's push). */
+  applyForceAndTorque(force: [number, number, number], torque: [number, number, number]): void;
+  /** Raises the box's inertia by `kg` (the added-mass correction; 0 out of the water). */
+  setExtraMass(kg: number): void;
+}
+
+export interface BodyPose {
+  position: [number, number, number];
+  orientation: [number, number, number, number];
+  velocity: [number, number, number];
+  angularVelocity: [number, number, number];
+}
+
+/** A Havok body's pose and velocities (its mesh holds the pose after each step). */
+export function bodyPose(mesh: Mesh, body: PhysicsBody): BodyPose {
+  const q = mesh.rotationQuaternion ?? Quaternion.Identity();
+  const v = body.getLinearVelocity();
+  const w = body.getAngularVelocity();
+  return {
+    position: [mesh.position.x, mesh.position.y, mesh.position.z],
+    orientation: [q.x, q.y, q.z, q.w],
+    velocity: [v.x, v.y, v.z],
+    angularVelocity: [w.x, w.y, w.z],
+  };
 }
 
 export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushBoxEntity {
@@ -149,9 +175,22 @@ export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushB
   });
   const home = new Vector3(...el.position);
   const goHome = () => teleport(ctx.world, body, home, Quaternion.Identity());
+  const force = new Vector3();
+  const torque = new Vector3();
+  let extraMass = 0;
   return {
+    setExtraMass: (kg) => {
+      if (Math.abs(kg - extraMass) <= 0.005 * (el.mass + extraMass)) return;
+      extraMass = kg;
+      body.setMassProperties({ mass: el.mass + kg });
+    },
     id: el.id,
     position: () => [mesh.position.x, mesh.position.y, mesh.position.z],
+    state: () => bodyPose(mesh, body),
+    applyForceAndTorque: (f, t) => {
+      body.applyForce(force.set(...f), mesh.position);
+      body.applyTorque(torque.set(...t));
+    },
     // A box pushed off the level or into a corner comes back when the ball respawns, unless it
     // has already opened its gate (then it has done its job and stays on the plate).
     respawned: (rules) => {
