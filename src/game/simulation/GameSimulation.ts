@@ -111,6 +111,7 @@ export class GameSimulation {
   /** Per coupled body (the ball, then the push boxes): its added-mass correction. */
   private readonly addedMass: AddedMassCorrection[];
   private readonly correctAddedMass: boolean;
+  private readonly waterQuality: WaterQuality | undefined;
   private lastSlowReport = -Infinity;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   fluidMsPerTick = 0;
@@ -169,6 +170,7 @@ export class GameSimulation {
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
     const lag = pools[0]?.lagTicks ?? COUPLING_LAG_TICKS;
     this.correctAddedMass = opts.addedMassCorrection ?? true;
+    this.waterQuality = opts.waterQuality;
     this.addedMass = [
       new AddedMassCorrection({ shape: 'sphere', radius: BALL_MATERIALS.wood.radius }, lag),
       ...elementsOfType(level, 'pushBox').map(
@@ -308,13 +310,19 @@ export class GameSimulation {
     this.fluidMsPerTick = performance.now() - started;
   }
 
+  /** Every pool's scene with its water seeded around where the bodies are now. */
+  private scenesNow(): PoolScene[] {
+    const at = [this.ball.position(), ...this.pushBoxes.map((b) => b.position())];
+    return poolScenes(this.level, this.waterQuality, at);
+  }
+
   /** Replaces pool k by a new one at rest (after it went unstable); the ball keeps its state. */
   private rebuildPool(k: number): void {
     const old = this.pools[k];
     this.rebuilding.add(k);
     this.events.push({ type: 'waterReset', tick: this.rules.tick + 1, pool: old.id });
     old.dispose();
-    void this.makePool(this.poolScenes[k]).then((pool) => {
+    void this.makePool(this.scenesNow()[k]).then((pool) => {
       if (this.disposed) return pool.dispose();
       this.pools[k] = pool;
       this.rebuilding.delete(k);
@@ -327,7 +335,7 @@ export class GameSimulation {
    */
   async rebuildWater(makePool: PoolFactory): Promise<void> {
     this.makePool = makePool;
-    const fresh = await Promise.all(this.poolScenes.map((scene) => makePool(scene)));
+    const fresh = await Promise.all(this.scenesNow().map((scene) => makePool(scene)));
     for (const pool of this.pools) pool.dispose();
     fresh.forEach((pool, k) => (this.pools[k] = pool));
     this.rebuilding.clear();

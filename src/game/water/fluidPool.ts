@@ -76,12 +76,13 @@ export interface BodySlots {
 }
 
 export function bodySlots(
-  bodies: readonly { position: readonly number[]; extent: number }[],
+  bodies: readonly { extent: number }[],
+  parked: readonly Vec3[],
   domain: Box,
   smoothingRadius: number,
 ): BodySlots {
   return {
-    parked: bodies.map((b) => [...b.position] as Vec3),
+    parked: parked.map((p) => [...p] as Vec3),
     reach: bodies.map((b) => ballReach(domain, smoothingRadius, b.extent)),
   };
 }
@@ -132,7 +133,12 @@ export class CpuFluidPool implements FluidPool {
     this.id = pool.id;
     const setup = buildScene(pool.scene);
     this.solver = new CpuSolver({ ...setup, integrateBodies: false });
-    this.slots = bodySlots(this.solver.bodies, this.solver.domain, this.solver.params.smoothingRadius);
+    this.slots = bodySlots(
+      this.solver.bodies,
+      pool.parked,
+      this.solver.domain,
+      this.solver.params.smoothingRadius,
+    );
     this.ring = Array.from({ length: lagTicks + 1 }, () => this.solver.bodies.map(() => ({ ...ZERO_FORCE })));
   }
 

@@ -60,7 +60,7 @@ export class GpuFluidPool implements FluidPool {
     this.id = pool.id;
     this.spacingMetres = pool.scene.spacing;
     solver.statsEveryStep = false;
-    this.slots = bodySlots(solver.bodies, solver.domain, solver.params.smoothingRadius);
+    this.slots = bodySlots(solver.bodies, pool.parked, solver.domain, solver.params.smoothingRadius);
   }
 
   static async create(

@@ -47,6 +47,8 @@ export interface PoolScene {
   geyserElements: number[];
   /** What each of scene.bodies is: 'ball', then the push boxes' ids. */
   bodyIds: string[];
+  /** Where each body waits while it is away from the pool: high in the headroom, clear of the water. */
+  parked: Vec3[];
 }
 
 /** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
@@ -196,7 +198,12 @@ function geyserInPool(g: ElementOf<'geyser'>, water: Box): boolean {
  * radii where it is axis-aligned, and becomes an obstacle. Moving elements (gates, platforms,
  * bridges, push boxes) are not part of the water yet.
  */
-export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): PoolScene[] {
+export function poolScenes(
+  level: LevelData,
+  quality: WaterQuality = 'medium',
+  /** Where the bodies are when the pool starts (default: the spawn and the push boxes' homes). */
+  bodiesAt?: readonly Vec3[],
+): PoolScene[] {
   const pools: PoolScene[] = [];
   let waterIndex = 0;
   level.elements.forEach((element, elementIndex) => {
@@ -239,11 +246,17 @@ export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): 
       throw new Error(
         `${level.id}: ${pushBoxes.length} push boxes; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
       );
-    const boxBodies = pushBoxes.map((b) => ({
+    const parked = [parkedAbove(ball.radius), ...pushBoxes.map((b) => parkedAbove(b.size[1] / 2))];
+    // A body that starts in the pool starts there (the water is seeded around it), else parked.
+    const starts = bodiesAt ?? [level.spawn.position, ...pushBoxes.map((b) => b.position)];
+    const inDomain = (p: readonly number[]) =>
+      [0, 1, 2].every((a) => p[a] > domain.min[a] && p[a] < domain.max[a]);
+    const start = (k: number): Vec3 => (inDomain(starts[k]) ? ([...starts[k]] as Vec3) : parked[k]);
+    const boxBodies = pushBoxes.map((b, i) => ({
       shape: 'box' as const,
       size: [...b.size] as Vec3,
       density: b.mass / (b.size[0] * b.size[1] * b.size[2]),
-      position: parkedAbove(b.size[1] / 2),
+      position: start(i + 1),
     }));
     const scene = parseScene({
       name: `${level.id} pool ${index}`,
@@ -252,7 +265,7 @@ export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): 
       fluid: [water],
       obstacles,
       bodies: [
-        { shape: 'sphere', radius: ball.radius, density: ball.density, position: parkedAbove(ball.radius) },
+        { shape: 'sphere', radius: ball.radius, density: ball.density, position: start(0) },
         ...boxBodies,
       ],
       emitters,
@@ -266,6 +279,7 @@ export function poolScenes(level: LevelData, quality: WaterQuality = 'medium'): 
       scene,
       geyserElements: geysers.map(([, i]) => i),
       bodyIds: ['ball', ...pushBoxes.map((b) => b.id)],
+      parked,
     });
   });
   return pools;

@@ -51,8 +51,33 @@ describe('level → fluid scene (pure)', () => {
     expect(pool.scene.domain).toMatchObject({ min: [-2, -2, -3], max: [2, 1.5, 3], open: ['+y'] });
     expect(pool.scene.fluid).toEqual([{ min: [-2, -2, -3], max: [2, 0, 3] }]);
     const [ball] = pool.scene.bodies!;
-    expect(ball).toMatchObject({ shape: 'sphere', radius: 0.5 });
-    expect(ball.position[1] - 0.5).toBeGreaterThan(0);
+    expect(ball).toMatchObject({ shape: 'sphere', radius: 0.5, position: [0, 1, 0] });
+    expect(pool.bodyIds).toEqual(['ball']);
+    // Away from the pool it waits clear of the water, inside the domain.
+    expect(pool.parked[0][1] - 0.5).toBeGreaterThan(0);
+    expect(pool.parked[0][1]).toBeLessThan(1.5);
+  });
+
+  it('a body that starts in the water (a rebuild after a device loss, a push box placed in a pool) displaces it', () => {
+    // Faces on the lattice's cell boundaries (the cells of side d = 0.2 m start at the pool's corner):
+    // it then takes exactly its own cells. Elsewhere a cell it cuts is emptied too.
+    const box = { type: 'pushBox', id: 'raft', position: [-0.1, -1.1, -0.1], size: [1, 0.6, 1], mass: 300 };
+    const level = levelWith([water, box], { position: [0, 1, 0], material: 'wood' });
+    const count = (at?: [number, number, number][]) =>
+      buildScene(poolScenes(level, 'medium', at)[0].scene, { balanceAtWalls: false }).positions.length / 4;
+    const [inWater, parked] = [
+      count(),
+      count([
+        [0, 1, 0],
+        [0, 5, 0],
+      ]),
+    ];
+    const cells = (1 * 0.6 * 1) / 0.2 ** 3;
+    console.log(
+      `particles with the box in the water: ${inWater}, with it parked: ${parked} (its volume: ${cells} cells)`,
+    );
+    expect(parked - inWater).toBe(Math.round(cells));
+    expect(poolScenes(level)[0].bodyIds).toEqual(['ball', 'raft']);
   });
 
   it('level geometry sharing volume with the pool becomes obstacles; geometry beside or away from it does not', () => {
