@@ -11,9 +11,11 @@ import { createEnvironment } from '../render/environment';
 import { BallLook } from '../render/ballLook';
 import { decorateLevel } from '../render/levelDecor';
 import { WaterParticles } from '../render/waterParticles';
+import { WaterInstances } from '../render/waterInstances';
+import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import type { WaterQuality } from '../game/water/poolScene';
-import { waterMode, type WaterChoice } from './waterSetup';
+import { WORKER_POOL_BUDGET, waterMode, type WaterChoice } from './waterSetup';
 
 export interface WaterOptions {
   choice: WaterChoice;
@@ -43,6 +45,7 @@ export class LevelSession {
   private readonly events: GameEvent[] = [];
   private readonly ballLook: BallLook;
   private waterLooks: WaterParticles[] = [];
+  private workerLooks: { pool: WorkerFluidPool; look: WaterInstances }[] = [];
   private readonly restoreObserver: { remove(): void } | null;
   private disposed = false;
   /** The rebuild after the last device loss (resolved when there was none). */
@@ -93,7 +96,9 @@ export class LevelSession {
         level,
         settings,
         water: waterMode(engine, water.choice),
-        waterQuality: water.quality,
+        // The worker's CPU carries the low budget whatever the setting says.
+        waterQuality: water.choice === 'worker' ? 'low' : water.quality,
+        waterBudget: water.choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
       });
       decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun, simulation.fluidWater);
       return new LevelSession(level, scene, simulation, camera, water);
@@ -163,6 +168,7 @@ export class LevelSession {
       Quaternion.SlerpToRef(this.previousSpin, this.currentSpin, Math.min(1, Math.max(0, alpha)), spin);
     }
     this.ballLook.update(this.latest.ball.opacity);
+    for (const { pool, look } of this.workerLooks) if (pool.positions) look.update(pool.positions);
     try {
       this.scene.render();
     } finally {
@@ -171,9 +177,13 @@ export class LevelSession {
     }
   }
 
-  /** Draws every GPU pool's particles from its own buffers. */
+  /** Draws every GPU pool's particles from its own buffers, and the worker pools' as instances. */
   private showWater(): void {
     for (const look of this.waterLooks) look.dispose();
+    for (const { look } of this.workerLooks) look.dispose();
+    this.workerLooks = this.simulation.fluidPools
+      .filter((pool): pool is WorkerFluidPool => pool instanceof WorkerFluidPool)
+      .map((pool) => ({ pool, look: new WaterInstances(this.scene, pool.particles, pool.spacing, pool.id) }));
     this.waterLooks = this.simulation.fluidPools
       .filter((pool): pool is GpuFluidPool => pool instanceof GpuFluidPool)
       .map(
@@ -211,6 +221,7 @@ export class LevelSession {
     this.disposed = true;
     this.restoreObserver?.remove();
     for (const look of this.waterLooks) look.dispose();
+    for (const { look } of this.workerLooks) look.dispose();
     this.simulation.dispose();
     this.ballLook.dispose();
     this.scene.dispose();

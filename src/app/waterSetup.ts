@@ -4,23 +4,33 @@ import { browserShaderFiles } from '../fluid/gpu/browserShaders';
 import { gpuContextFromDevice } from '../fluid/gpu/context';
 import type { WaterMode } from '../game/simulation/GameSimulation';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
+import { WorkerFluidPool } from '../game/water/workerFluidPool';
 
 /**
- * Which solver runs the pools: the GPU solver on Babylon's own device under WebGPU; the labelled
- * analytic fallback under WebGL2 (the CPU solver in a worker comes later). `?water=gpu|cpu|analytic`
- * overrides it (tests; `cpu` runs the reference solver on the page's thread, for small pools).
+ * Which solver runs the pools: the GPU solver on Babylon's own device under WebGPU; under WebGL2
+ * the CPU reference solver in a Web Worker, at the low budget. `?water=gpu|worker|cpu|analytic`
+ * overrides it (tests; `cpu` runs the reference solver on the page's thread, for small pools;
+ * `analytic` is the labelled fallback with no fluid).
  */
-export type WaterChoice = 'gpu' | 'cpu' | 'analytic';
+export type WaterChoice = 'gpu' | 'worker' | 'cpu' | 'analytic';
+
+/**
+ * Particles per pool in the worker. On the 2-core test machine a worker tick of 2,048 particles
+ * takes about 20 ms (five sub-steps): the water then runs at about 40% speed, held ticks between
+ * (npm run bench -- --game prints the numbers); about 800 keep up with 120 ticks a second.
+ */
+export const WORKER_POOL_BUDGET = 2048;
 
 export function chooseWater(engine: AbstractEngine, search: string): WaterChoice {
   const asked = new URLSearchParams(search).get('water');
-  if (asked === 'cpu' || asked === 'analytic') return asked;
-  if (asked === 'gpu' && !engine.isWebGPU) return 'analytic';
-  return engine.isWebGPU ? 'gpu' : 'analytic';
+  if (asked === 'worker' || asked === 'cpu' || asked === 'analytic') return asked;
+  if (asked === 'gpu' && !engine.isWebGPU) return 'worker';
+  return engine.isWebGPU ? 'gpu' : 'worker';
 }
 
 /** The simulation's water mode for a choice, on the engine's current device. */
 export function waterMode(engine: AbstractEngine, choice: WaterChoice): WaterMode {
+  if (choice === 'worker') return (pool) => WorkerFluidPool.create(pool);
   if (choice !== 'gpu') return choice;
   const ctx = gpuContextFromDevice((engine as WebGPUEngine)._device, browserShaderFiles);
   return (pool) => GpuFluidPool.create(ctx, pool);

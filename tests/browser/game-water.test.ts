@@ -1,6 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium, saveScreenshot } from './chromium';
+import { inject } from 'vitest';
+import { collectErrors, launchChromium, saveScreenshot } from './chromium';
 import { gameState, openTestPage, stepWith } from './gameHelpers';
 import { decodePng } from './image';
 
@@ -149,5 +150,38 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
     expect(
       waterShare(await saveScreenshot(page, 'test-results/screenshots/pool-gpu-restored.png')),
     ).toBeGreaterThan(0.01);
+  });
+
+  it('without WebGPU (WebGL2), the same pool runs on the CPU solver in a worker: wood floats there too', async () => {
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    await context.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    await page.goto(`${inject('baseUrl')}?test`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
+    expect(await page.evaluate(() => window.eoeBoot!.engine)).toBe('webgl2');
+    const loaded = await page.evaluate(
+      (t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'),
+      poolLevel('wood'),
+    );
+    // The worker's budget: at most 2,048 particles (coarser than the level asks).
+    expect(loaded.water[0]).toMatchObject({ id: 'water-0', solver: 'cpu' });
+    expect(loaded.water[0].particles).toBeGreaterThan(1000);
+    expect(loaded.water[0].particles).toBeLessThanOrEqual(2048);
+    const floating = await stepWith(page, 180);
+    console.log(
+      `WebGL2 + worker: wood after 1.5 s at y = ${floating.ball!.position[1].toFixed(3)} m, ${JSON.stringify(floating.water[0])}`,
+    );
+    // The worker reports what it has answered: the tick before the one just posted.
+    expect(floating.water[0].simulatedSeconds).toBeCloseTo(1.5 - 1 / 120, 6);
+    expect(Math.abs(floating.ball!.position[1] - SURFACE)).toBeLessThan(R);
+    await page.evaluate(() => window.eoe!.render());
+    expect(
+      waterShare(await saveScreenshot(page, 'test-results/screenshots/pool-webgl2-worker.png')),
+    ).toBeGreaterThan(0.01);
+    expect(errors).toEqual([]);
+    await context.close();
   });
 });

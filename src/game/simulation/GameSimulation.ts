@@ -82,6 +82,8 @@ export interface GameSimulationOptions {
   waterQuality?: WaterQuality;
   /** The added-mass correction of the lagged coupling (game/water/addedMass.ts); default on. */
   addedMassCorrection?: boolean;
+  /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
+  waterBudget?: number;
 }
 
 /**
@@ -112,6 +114,7 @@ export class GameSimulation {
   private readonly addedMass: AddedMassCorrection[];
   private readonly correctAddedMass: boolean;
   private readonly waterQuality: WaterQuality | undefined;
+  private readonly waterBudget: number | undefined;
   private lastSlowReport = -Infinity;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   fluidMsPerTick = 0;
@@ -123,7 +126,7 @@ export class GameSimulation {
   static async create(opts: GameSimulationOptions): Promise<GameSimulation> {
     const mode = opts.water ?? 'analytic';
     const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
-    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality) : [];
+    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality, undefined, opts.waterBudget) : [];
     const pools: FluidPool[] = [];
     try {
       for (const scene of scenes) pools.push(await makePool!(scene));
@@ -171,6 +174,7 @@ export class GameSimulation {
     const lag = pools[0]?.lagTicks ?? COUPLING_LAG_TICKS;
     this.correctAddedMass = opts.addedMassCorrection ?? true;
     this.waterQuality = opts.waterQuality;
+    this.waterBudget = opts.waterBudget;
     this.addedMass = [
       new AddedMassCorrection({ shape: 'sphere', radius: BALL_MATERIALS.wood.radius }, lag),
       ...elementsOfType(level, 'pushBox').map(
@@ -313,7 +317,7 @@ export class GameSimulation {
   /** Every pool's scene with its water seeded around where the bodies are now. */
   private scenesNow(): PoolScene[] {
     const at = [this.ball.position(), ...this.pushBoxes.map((b) => b.position())];
-    return poolScenes(this.level, this.waterQuality, at);
+    return poolScenes(this.level, this.waterQuality, at, this.waterBudget);
   }
 
   /** Replaces pool k by a new one at rest (after it went unstable); the ball keeps its state. */

@@ -203,13 +203,16 @@ export function poolScenes(
   quality: WaterQuality = 'medium',
   /** Where the bodies are when the pool starts (default: the spawn and the push boxes' homes). */
   bodiesAt?: readonly Vec3[],
+  /** At most this many particles per pool (coarser spacing where needed): the CPU worker's budget. */
+  maxParticles = Infinity,
 ): PoolScene[] {
   const pools: PoolScene[] = [];
   let waterIndex = 0;
   level.elements.forEach((element, elementIndex) => {
     if (element.type !== 'water') return;
     const index = waterIndex++;
-    const d = poolSpacing(element, quality);
+    const volume = element.size[0] * element.size[1] * element.size[2];
+    const d = Math.max(poolSpacing(element, quality), Math.cbrt(volume / maxParticles));
     const water = waterBox(element);
     const domain: Box = {
       min: [...water.min],

@@ -1,0 +1,113 @@
+import type { BodyForce } from '../../fluid/bodies';
+import { FluidUnstableError } from '../../fluid/cpuSolver';
+import { COUPLING_LAG_TICKS, ZERO_FORCE, type BallState, type FluidPool, type PoolInfo } from './fluidPool';
+import type { WorkerReply, WorkerRequest } from './fluidWorker';
+import type { PoolScene } from './poolScene';
+
+/**
+ * A pool on the CPU solver in a Web Worker: the WebGL2 fallback. One tick is in flight at a time;
+ * a tick that finds the worker busy holds the water (it slows down, the game does not wait), like
+ * a GPU that is behind. Forces come back with their tick number and are applied with the same
+ * fixed lag as the GPU's; positions come back in a transferred buffer for drawing.
+ */
+export class WorkerFluidPool implements FluidPool {
+  readonly id: string;
+  ballContacts = 0;
+  behind = false;
+  heldTicks = 0;
+  /** The newest particle positions (vec4 per particle), or null before the first answer. */
+  positions: Float32Array | null = null;
+  /** Worker milliseconds of the newest tick. */
+  workerMs = 0;
+  private tickCount = 0;
+  private inFlight: number | null = null;
+  private readonly arrived = new Map<number, BodyForce[]>();
+  private newestArrived = -1;
+  private latestInfo: PoolInfo;
+  private failure: FluidUnstableError | null = null;
+  private waiters: (() => void)[] = [];
+
+  private constructor(
+    pool: PoolScene,
+    private readonly worker: Worker,
+    readonly particles: number,
+    readonly spacing: number,
+    readonly lagTicks: number,
+  ) {
+    this.id = pool.id;
+    this.latestInfo = {
+      id: pool.id,
+      solver: 'cpu',
+      particles,
+      simulatedSeconds: 0,
+      subSteps: 0,
+      heldTicks: 0,
+    };
+    worker.onmessage = (event: MessageEvent<WorkerReply>) => this.receive(event.data);
+  }
+
+  static create(pool: PoolScene, lagTicks = COUPLING_LAG_TICKS): Promise<WorkerFluidPool> {
+    const worker = new Worker(new URL('./fluidWorker.ts', import.meta.url), { type: 'module' });
+    return new Promise((resolve, reject) => {
+      worker.onerror = (e) => reject(new Error(`fluid worker failed to start: ${e.message}`));
+      worker.onmessage = (event: MessageEvent<WorkerReply>) => {
+        if (event.data.type !== 'ready') return;
+        resolve(new WorkerFluidPool(pool, worker, event.data.particles, pool.scene.spacing, lagTicks));
+      };
+      const init: WorkerRequest = { type: 'init', pool };
+      worker.postMessage(init);
+    });
+  }
+
+  private receive(reply: WorkerReply): void {
+    if (reply.type === 'ticked') {
+      this.arrived.set(reply.tick, reply.forces);
+      this.newestArrived = Math.max(this.newestArrived, reply.tick);
+      for (const t of this.arrived.keys()) if (t < reply.tick - 8) this.arrived.delete(t);
+      this.ballContacts = reply.forces[0]?.contacts ?? 0;
+      this.positions = reply.positions;
+      this.workerMs = reply.ms;
+      this.latestInfo = { ...reply.info, heldTicks: this.heldTicks };
+    } else if (reply.type === 'failed' && reply.unstable) {
+      this.failure = new FluidUnstableError(reply.tick, 1);
+    }
+    this.inFlight = null;
+    for (const resolve of this.waiters.splice(0)) resolve();
+  }
+
+  tick(bodies: readonly BallState[]): void {
+    if (this.failure) throw this.failure;
+    this.behind = this.inFlight !== null;
+    if (this.behind) this.heldTicks++;
+    else {
+      this.inFlight = this.tickCount;
+      const request: WorkerRequest = {
+        type: 'tick',
+        tick: this.tickCount,
+        bodies: bodies.map((b) => ({ ...b })),
+      };
+      this.worker.postMessage(request);
+    }
+    this.tickCount++;
+  }
+
+  bodyForce(k: number): Readonly<BodyForce> {
+    const wanted = this.tickCount - 1 - this.lagTicks;
+    if (wanted < 0) return ZERO_FORCE;
+    return (this.arrived.get(wanted) ?? this.arrived.get(this.newestArrived))?.[k] ?? ZERO_FORCE;
+  }
+
+  settle(): Promise<void> {
+    if (this.inFlight === null) return Promise.resolve();
+    return new Promise((resolve) => this.waiters.push(resolve));
+  }
+
+  info(): PoolInfo {
+    return { ...this.latestInfo, heldTicks: this.heldTicks };
+  }
+
+  dispose(): void {
+    this.worker.terminate();
+    for (const resolve of this.waiters.splice(0)) resolve();
+  }
+}
