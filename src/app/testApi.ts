@@ -19,6 +19,8 @@ export interface EoeState {
   ball: { position: number[]; velocity: number[]; radius: number; opacity: number } | null;
   /** One entry per pool: which solver runs it (gpu, cpu or the analytic fallback), particles, fluid time. */
   water: PoolInfo[];
+  /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
+  fluidMsPerTick: number;
   error?: string;
 }
 
@@ -79,6 +81,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         viewHeading: 0,
         ball: null,
         water: [],
+        fluidMsPerTick: 0,
         error,
       };
     }
@@ -100,6 +103,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         opacity: snap.ball.opacity,
       },
       water: snap.water.map((w) => ({ ...w })),
+      fluidMsPerTick: session.simulation.fluidMsPerTick,
     };
   };
 

@@ -1,5 +1,6 @@
 /**
  * npm run bench [-- --quick] [-- --gpu [--adapter auto|swiftshader|system]] (GPU options: tools/bench/gpu.ts)
+ *   [-- --game [--frames N] [--levels a,b] [--qualities low,medium,high]] (tools/bench/game.ts)
  * Timings are not tests: this prints tables with the machine and the command, and compares
  * variants as ratios measured in the same run.
  */
@@ -13,6 +14,11 @@ async function main(args: string[]): Promise<void> {
   console.log(`machine: ${describeMachine()}`);
   if (args.includes('--adapter') && !args.includes('--gpu'))
     throw new Error('--adapter applies to --gpu only');
+  if (args.includes('--game')) {
+    const { runGameBenchmark } = await import('./game');
+    await runGameBenchmark(args.filter((a) => a !== '--game'));
+    return;
+  }
   if (args.includes('--gpu')) {
     // Loaded only here, so the CPU benchmark never touches WebGPU.
     const gpuModule = './gpu';
