@@ -9,7 +9,16 @@ const noBabylon = {
 };
 
 export default tseslint.config(
-  { ignores: ['dist-test/**', 'dist-bench/**', 'dist/**', 'node_modules/**', 'test-results/**', 'bench-results/**'] },
+  {
+    ignores: [
+      'dist-test/**',
+      'dist-bench/**',
+      'dist/**',
+      'node_modules/**',
+      'test-results/**',
+      'bench-results/**',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

@@ -1,4 +1,5 @@
 import { parseReplay, ReplayPlayer } from '../game/replay';
+import { DriftMeter } from '../game/replay/replayFormat';
 import { NEUTRAL_INPUT, type TickInput } from '../input/inputFrame';
 import type { SoundName } from '../audio/soundEffects';
 import type { GameApp } from './gameApp';
@@ -39,10 +40,14 @@ export interface EoeTestApi {
   setInput(input: Partial<TickInput>): void;
   /** Runs n ticks; each waits for the fluid's read-backs first, so results do not depend on the GPU's speed. */
   step(n: number, options?: StepOptions): Promise<EoeState>;
+  /**
+   * Plays a replay's inputs; `drift` is how far the ball strayed from the recorded states (m),
+   * and the first tick it passed `driftTolerance` (default 0.05 m), or null.
+   */
   playReplay(
     data: unknown,
-    options?: { renderEvery?: number; stopAtGoal?: boolean; maxTicks?: number },
-  ): Promise<EoeState & { ticksPlayed: number }>;
+    options?: { renderEvery?: number; stopAtGoal?: boolean; maxTicks?: number; driftTolerance?: number },
+  ): Promise<EoeState & { ticksPlayed: number; drift: { maxError: number; firstTickOver: number | null } }>;
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
   sounds(): SoundName[];
@@ -116,13 +121,14 @@ export function installTestApi(app: GameApp): EoeTestApi {
    * Runs `n` ticks with `next()` as the input, then lets the current screen react. Before each
    * tick the pools' read-backs are awaited: the coupling's fixed lag then holds exactly.
    */
-  const runTicks = async (n: number, next: () => TickInput) => {
+  const runTicks = async (n: number, next: () => TickInput, afterTick?: (position: number[]) => void) => {
     const session = ctx.session;
     if (!session) throw new Error('eoe.step: no level loaded');
     const fluid = session.snapshot().water.some((w) => w.solver !== 'analytic');
     for (let i = 0; i < n; i++) {
       if (fluid) await session.simulation.settleWater();
       session.tick(next());
+      afterTick?.(session.simulation.ballState().position);
     }
     ctx.states.current?.afterTicks?.(ctx);
   };
@@ -164,13 +170,18 @@ export function installTestApi(app: GameApp): EoeTestApi {
       const replay = parseReplay(data);
       await app.startLevel(replay.levelId);
       const player = new ReplayPlayer(replay);
+      const drift = new DriftMeter(replay, options.driftTolerance ?? 0.05);
       const chunk = 240;
       let played = 0;
       let chunks = 0;
       const limit = Math.min(replay.ticks, options.maxTicks ?? Infinity);
       while (!player.done && played < limit) {
         const count = Math.min(chunk, limit - played);
-        await runTicks(count, () => player.next());
+        await runTicks(
+          count,
+          () => player.next(),
+          (p) => drift.observe(p),
+        );
         played += count;
         chunks++;
         if (options.stopAtGoal !== false && ctx.session?.snapshot().status === 'complete') break;
@@ -178,7 +189,11 @@ export function installTestApi(app: GameApp): EoeTestApi {
         if (options.renderEvery && chunks % options.renderEvery === 0) await render();
         else await new Promise((resolve) => setTimeout(resolve, 0));
       }
-      return { ...state(), ticksPlayed: played };
+      return {
+        ...state(),
+        ticksPlayed: played,
+        drift: { maxError: drift.maxError, firstTickOver: drift.firstTickOver },
+      };
     },
     render,
     sounds: () => [...ctx.sounds.played],

@@ -39,8 +39,17 @@ describe('shipped replays reach the goal in the browser', () => {
       const replay = readReplay(levelId);
       // Frames drawn during playback (every 2nd chunk of 240 ticks) must not change the outcome:
       // drawing shows the ball between ticks and has to leave the simulation's state untouched.
-      const result = await page.evaluate((data) => window.eoe!.playReplay(data, { renderEvery: 2 }), replay);
+      const result = await page.evaluate(
+        (data) => window.eoe!.playReplay(data, { renderEvery: 2, driftTolerance: 1e-3 }),
+        replay,
+      );
       expect(result.status, JSON.stringify(result)).toBe('complete');
+      // Chromium's Havok is the same wasm as Node's: the ball follows the recorded states to their
+      // rounding (0.5 mm per axis, 0.87 mm at most).
+      console.log(
+        `${levelId}: playback drifted at most ${(result.drift.maxError * 1000).toFixed(2)} mm from the recorded states`,
+      );
+      expect(result.drift.firstTickOver).toBeNull();
       expect(result.level).toBe(levelId);
       expect(result.screen).toBe('levelComplete');
       const recorded = (replay as { result?: { elapsedSeconds: number } }).result;

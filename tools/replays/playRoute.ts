@@ -26,6 +26,7 @@ export async function recordRoute(
       const input = pilot.next(state, new Map(boxes.map((b) => [b.name, [b.position.x, b.position.z]])));
       recorder.record(input);
       sim.tick(input);
+      recorder.recordState(sim.ballState());
       if (t % ghostEvery === 0)
         ghost.push(state.ball.position.map((v) => Math.round(v * 1000) / 1000) as [number, number, number]);
       for (const event of sim.drainEvents())

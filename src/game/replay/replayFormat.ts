@@ -4,12 +4,24 @@ import { TICK_RATE } from '../rules/tickRate';
 /**
  * Input replays: the input of every physics tick, run-length encoded as
  * segments keyed by the tick where they start (a segment holds until the next
- * one). Deterministic on one engine build and device; the optional ghost
- * (ball position every `ghostEvery` ticks) lets a playback be drawn without
- * re-simulating.
+ * one), and (version 2) the ball's state after every tick. Input playback is
+ * deterministic only on one engine build and device (GPU sums differ between
+ * devices): the states are what a playback is checked against, and what a
+ * ghost can be drawn from without re-simulating. Version 1 files (inputs and a
+ * sparse ghost) still load.
  */
 export const REPLAY_FORMAT = 'eoe-replay';
-export const REPLAY_VERSION = 1;
+export const REPLAY_VERSION = 2;
+
+/** Integers per tick in `states`: position (mm), orientation (quaternion × 10⁴), velocity (mm/s). */
+export const STATE_STRIDE = 10;
+
+/** The ball after one tick, as `states` holds it (quantized: 0.5 mm, 5e-5, 0.5 mm/s). */
+export interface BallStateRecord {
+  position: [number, number, number];
+  orientation: [number, number, number, number];
+  velocity: [number, number, number];
+}
 
 /** One input frame (same fields as the simulation's InputFrame). */
 export interface ReplayInput {
@@ -34,12 +46,16 @@ const segment = z.tuple([
 
 export const replaySchema = z.strictObject({
   format: z.literal(REPLAY_FORMAT),
-  version: z.literal(REPLAY_VERSION),
+  version: z.union([z.literal(1), z.literal(REPLAY_VERSION)]),
+  /** Which solver ran the pools when it was recorded (version 1: the analytic water). */
+  water: z.enum(['analytic', 'gpu', 'cpu', 'worker']).default('analytic'),
   levelId: z.string().min(1),
   tickRate: z.literal(TICK_RATE),
   /** Number of ticks to play. */
   ticks: z.number().int().positive(),
   segments: z.array(segment),
+  /** STATE_STRIDE integers per tick, the ball after that tick (version 2). */
+  states: z.array(z.number().int()).optional(),
   ghostEvery: z.number().int().positive().optional(),
   ghost: z.array(z.tuple([z.number(), z.number(), z.number()])).optional(),
   /** What the recording reached, for checking playback. */
@@ -64,10 +80,18 @@ export function quantizeAxis(v: number): number {
   return Math.round(Math.max(-1, Math.min(1, v)) * 1000) / 1000 || 0;
 }
 
-/** Builds the segments of a replay from per-tick inputs (already quantized). */
+/** Builds the segments of a replay from per-tick inputs (already quantized), and the states. */
 export class ReplayRecorder {
   private readonly segments: ReplaySegment[] = [];
+  private readonly states: number[] = [];
   private ticks = 0;
+
+  /** The ball after the tick just recorded. */
+  recordState(state: BallStateRecord): void {
+    for (const v of state.position) this.states.push(Math.round(v * 1000));
+    for (const v of state.orientation) this.states.push(Math.round(v * 10_000));
+    for (const v of state.velocity) this.states.push(Math.round(v * 1000));
+  }
 
   record(input: ReplayInput): void {
     const seg: ReplaySegment = [
@@ -83,16 +107,59 @@ export class ReplayRecorder {
     this.ticks++;
   }
 
-  finish(levelId: string, extra: Partial<Pick<Replay, 'ghost' | 'ghostEvery' | 'result'>> = {}): Replay {
+  finish(
+    levelId: string,
+    extra: Partial<Pick<Replay, 'ghost' | 'ghostEvery' | 'result' | 'water'>> = {},
+  ): Replay {
     return {
       format: REPLAY_FORMAT,
       version: REPLAY_VERSION,
+      water: 'analytic',
       levelId,
       tickRate: TICK_RATE,
       ticks: this.ticks,
       segments: this.segments.map((s) => [...s] as ReplaySegment),
+      ...(this.states.length > 0 ? { states: [...this.states] } : {}),
       ...extra,
     };
+  }
+}
+
+/** The recorded ball after tick `tick` (0-based), or null where the replay holds no states. */
+export function recordedState(replay: Replay, tick: number): BallStateRecord | null {
+  const s = replay.states;
+  if (!s || (tick + 1) * STATE_STRIDE > s.length) return null;
+  const o = tick * STATE_STRIDE;
+  return {
+    position: [s[o] / 1000, s[o + 1] / 1000, s[o + 2] / 1000],
+    orientation: [s[o + 3] / 1e4, s[o + 4] / 1e4, s[o + 5] / 1e4, s[o + 6] / 1e4],
+    velocity: [s[o + 7] / 1000, s[o + 8] / 1000, s[o + 9] / 1000],
+  };
+}
+
+/**
+ * How far a playback's ball strays from the recording: the largest position error so far and the
+ * first tick it passed `tolerance` (m). A run that drifts is reported, never silently wrong.
+ */
+export class DriftMeter {
+  maxError = 0;
+  firstTickOver: number | null = null;
+  private tick = 0;
+
+  constructor(
+    readonly replay: Replay,
+    readonly tolerance: number,
+  ) {}
+
+  /** The ball's position after the next tick of playback. */
+  observe(position: readonly number[]): void {
+    const recorded = recordedState(this.replay, this.tick);
+    if (recorded) {
+      const e = Math.hypot(...recorded.position.map((v, a) => v - position[a]));
+      this.maxError = Math.max(this.maxError, e);
+      if (e > this.tolerance && this.firstTickOver === null) this.firstTickOver = this.tick;
+    }
+    this.tick++;
   }
 }
 
@@ -121,6 +188,8 @@ export class ReplayPlayer {
 export function parseReplay(json: unknown): Replay {
   const value = typeof json === 'string' ? JSON.parse(json) : json;
   const result = replaySchema.safeParse(value);
+  if (result.success && result.data.states && result.data.states.length % STATE_STRIDE !== 0)
+    throw new Error(`replay: states: expected ${STATE_STRIDE} integers per tick`);
   if (!result.success) {
     const issue = result.error.issues[0];
     throw new Error(`replay: ${issue.path.join('.') || '(root)'}: ${issue.message}`);

@@ -205,6 +205,12 @@ export class GameSimulation {
     return this.ball.mesh;
   }
 
+  /** The ball's pose and velocities (what replays record per tick). */
+  ballState(): { position: Vec3; orientation: [number, number, number, number]; velocity: Vec3 } {
+    const s = this.ball.state();
+    return { position: s.position, orientation: s.orientation, velocity: s.velocity };
+  }
+
   /** Moves the ball and sets its velocity (tests and tools: a throw or a run-up in one call). */
   placeBall(position: Vec3, velocity: Vec3 = [0, 0, 0]): void {
     this.ball.teleport(position);

@@ -1,8 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import {
+  DriftMeter,
   ReplayPlayer,
   ReplayRecorder,
+  STATE_STRIDE,
   parseReplay,
+  recordedState,
   quantizeAxis,
   type ReplayInput,
 } from '../../../src/game/replay/replayFormat';
@@ -24,7 +27,8 @@ describe('replay format', () => {
     const replay = parseReplay(JSON.stringify(recorder.finish('level-1')));
     expect(replay).toMatchObject({
       format: 'eoe-replay',
-      version: 1,
+      version: 2,
+      water: 'analytic',
       levelId: 'level-1',
       tickRate: 120,
       ticks: 500,
@@ -45,6 +49,50 @@ describe('replay format', () => {
   });
 
   it('rejects a replay of another version, naming the field', () => {
-    expect(() => parseReplay({ format: 'eoe-replay', version: 2 })).toThrow(/version/);
+    expect(() => parseReplay({ format: 'eoe-replay', version: 3 })).toThrow(/version/);
+  });
+
+  it('version 1 files still load: no states, recorded on the analytic water', () => {
+    const v1 = {
+      format: 'eoe-replay',
+      version: 1,
+      levelId: 'level-1',
+      tickRate: 120,
+      ticks: 3,
+      segments: [[0, 0, 1, 0, 0, 0]],
+    };
+    const replay = parseReplay(JSON.stringify(v1));
+    expect(replay).toMatchObject({ version: 1, water: 'analytic' });
+    expect(recordedState(replay, 0)).toBeNull();
+  });
+
+  it('records the ball after every tick (0.5 mm, 5e-5, 0.5 mm/s) and measures how far a playback drifts', () => {
+    const recorder = new ReplayRecorder();
+    const path = (t: number) => ({
+      position: [0.001 * t, 0.5, 2 + 0.0123456 * t] as [number, number, number],
+      orientation: [0, Math.sin(t / 100), 0, Math.cos(t / 100)] as [number, number, number, number],
+      velocity: [0.12, 0, 1.4815] as [number, number, number],
+    });
+    for (let t = 0; t < 50; t++) {
+      recorder.record({ moveX: 0, moveY: 1, rotateView: 0, raiseView: false, restart: false });
+      recorder.recordState(path(t));
+    }
+    const replay = parseReplay(JSON.stringify(recorder.finish('x', { water: 'gpu' })));
+    expect(replay.water).toBe('gpu');
+    expect(replay.states).toHaveLength(50 * STATE_STRIDE);
+    const back = recordedState(replay, 37)!;
+    back.position.forEach((v, a) => expect(Math.abs(v - path(37).position[a])).toBeLessThanOrEqual(5e-4));
+    back.orientation.forEach((v, a) =>
+      expect(Math.abs(v - path(37).orientation[a])).toBeLessThanOrEqual(5e-5),
+    );
+    back.velocity.forEach((v, a) => expect(Math.abs(v - path(37).velocity[a])).toBeLessThanOrEqual(5e-4));
+    // A playback that leaves the recorded path at tick 30 by 2 cm is reported there.
+    const meter = new DriftMeter(replay, 0.01);
+    for (let t = 0; t < 50; t++) {
+      const p = path(t).position;
+      meter.observe(t < 30 ? p : [p[0] + 0.02, p[1], p[2]]);
+    }
+    expect(meter.firstTickOver).toBe(30);
+    expect(meter.maxError).toBeCloseTo(0.02, 3);
   });
 });
