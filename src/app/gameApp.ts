@@ -108,6 +108,7 @@ export class GameApp {
         entry.level,
         { restartFromCheckpoint: this.ctx.progress.settings.restartFromCheckpoint },
         { choice: this.ctx.water, quality: this.ctx.progress.settings.waterQuality },
+        { track: this.ctx.progress.ghost(entry.level.id), show: this.ctx.progress.settings.showGhost },
       );
       if (token !== this.loadToken) {
         session.dispose(); // a newer load started meanwhile

@@ -16,6 +16,15 @@ import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import type { WaterQuality } from '../game/water/poolScene';
 import { WORKER_POOL_BUDGET, waterMode, type WaterChoice } from './waterSetup';
+import { GhostRecorder, type GhostTrack } from '../game/replay/ghost';
+import { TICK_RATE } from '../game/rules/tickRate';
+import { GhostLook } from '../render/ghostLook';
+
+export interface GhostOptions {
+  /** The level's best run, if one was kept. */
+  track?: GhostTrack;
+  show: boolean;
+}
 
 export interface WaterOptions {
   choice: WaterChoice;
@@ -47,6 +56,11 @@ export class LevelSession {
   private waterLooks: WaterParticles[] = [];
   private workerLooks: { pool: WorkerFluidPool; look: WaterInstances }[] = [];
   private readonly restoreObserver: { remove(): void } | null;
+  /** This run, for the ghost if it becomes the best. */
+  readonly ghostRecorder = new GhostRecorder();
+  private readonly ghostLook: GhostLook | null;
+  /** Where the ghost was drawn last (tests). */
+  ghostAt: [number, number, number] | null = null;
   private disposed = false;
   /** The rebuild after the last device loss (resolved when there was none). */
   private waterRestoring: Promise<void> = Promise.resolve();
@@ -57,6 +71,7 @@ export class LevelSession {
     readonly simulation: GameSimulation,
     readonly camera: FollowCamera,
     readonly water: WaterOptions,
+    ghost: GhostOptions,
   ) {
     this.latest = simulation.snapshot();
     this.currentBall = toVector(this.latest.ball.position);
@@ -66,6 +81,9 @@ export class LevelSession {
     this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material);
     camera.snapTo(this.currentBall, this.latest.viewHeading);
     this.showWater();
+    this.ghostLook =
+      ghost.show && ghost.track ? new GhostLook(scene, ghost.track, this.latest.ball.radius) : null;
+    this.ghostRecorder.record(this.levelTick(), this.latest.ball.position);
     // Babylon re-creates a lost device by itself; our pools' buffers died with the old one.
     const observer =
       water.choice === 'gpu'
@@ -84,6 +102,7 @@ export class LevelSession {
     level: LevelData,
     settings: Partial<GameSettings>,
     water: WaterOptions = { choice: 'analytic', quality: 'medium' },
+    ghost: GhostOptions = { show: false },
   ): Promise<LevelSession> {
     const scene = new Scene(engine);
     try {
@@ -101,7 +120,7 @@ export class LevelSession {
         waterBudget: water.choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
       });
       decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun, simulation.fluidWater);
-      return new LevelSession(level, scene, simulation, camera, water);
+      return new LevelSession(level, scene, simulation, camera, water, ghost);
     } catch (error) {
       scene.dispose();
       throw error;
@@ -119,6 +138,7 @@ export class LevelSession {
     this.readSpin(this.currentSpin);
     for (const event of this.simulation.drainEvents()) {
       this.events.push(event);
+      if (event.type === 'levelRestarted') this.ghostRecorder.reset();
       // A respawn moves the ball across the level: cut, do not ease.
       if (event.type === 'respawn') {
         this.previousBall.copyFrom(this.currentBall);
@@ -127,6 +147,12 @@ export class LevelSession {
       }
       if (event.type === 'materialChanged') this.ballLook.setMaterial(event.to, true);
     }
+    this.ghostRecorder.record(this.levelTick(), this.latest.ball.position);
+  }
+
+  /** The level timer in ticks (it restarts with the level and stops at the goal). */
+  private levelTick(): number {
+    return Math.round(this.latest.elapsedSeconds * TICK_RATE);
   }
 
   /** The ball's orientation after the last tick (identity before physics has set one). */
@@ -168,6 +194,7 @@ export class LevelSession {
       Quaternion.SlerpToRef(this.previousSpin, this.currentSpin, Math.min(1, Math.max(0, alpha)), spin);
     }
     this.ballLook.update(this.latest.ball.opacity);
+    if (this.ghostLook) this.ghostAt = this.ghostLook.update(this.levelTick());
     for (const { pool, look } of this.workerLooks) if (pool.positions) look.update(pool.positions);
     try {
       this.scene.render();
@@ -222,6 +249,7 @@ export class LevelSession {
     this.restoreObserver?.remove();
     for (const look of this.waterLooks) look.dispose();
     for (const { look } of this.workerLooks) look.dispose();
+    this.ghostLook?.dispose();
     this.simulation.dispose();
     this.ballLook.dispose();
     this.scene.dispose();

@@ -8,6 +8,7 @@ import {
   type SaveProblem,
   type StorageLike,
 } from '../game/save';
+import type { GhostTrack } from '../game/replay';
 
 /** window.localStorage, or memory when the browser blocks it (private modes, sandboxed frames). */
 function browserStorage(): StorageLike {
@@ -51,9 +52,14 @@ export class ProgressStore {
     return this.data.bestTimes[levelId];
   }
 
-  /** Returns whether the time is a new best. */
-  complete(levelId: string, seconds: number, nextLevelId?: string): boolean {
-    const best = recordCompletion(this.data, levelId, seconds, nextLevelId);
+  /** The ghost of the level's best run, if one was kept. */
+  ghost(levelId: string): GhostTrack | undefined {
+    return this.data.ghosts[levelId];
+  }
+
+  /** Returns whether the time is a new best (its ghost, if given, is kept then). */
+  complete(levelId: string, seconds: number, nextLevelId?: string, ghost?: GhostTrack | null): boolean {
+    const best = recordCompletion(this.data, levelId, seconds, nextLevelId, ghost);
     saveAll(this.storage, this.data);
     return best;
   }

@@ -22,6 +22,8 @@ export interface EoeState {
   water: PoolInfo[];
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   fluidMsPerTick: number;
+  /** Where the best run's ghost was drawn in the last frame, or null (none kept, hidden, or not started). */
+  ghost: number[] | null;
   error?: string;
 }
 
@@ -87,6 +89,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         ball: null,
         water: [],
         fluidMsPerTick: 0,
+        ghost: null,
         error,
       };
     }
@@ -109,6 +112,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
       },
       water: snap.water.map((w) => ({ ...w })),
       fluidMsPerTick: session.simulation.fluidMsPerTick,
+      ghost: session.ghostAt && [...session.ghostAt],
     };
   };
 

@@ -7,6 +7,7 @@ export interface SettingsView {
   restartFromCheckpoint: boolean;
   sfxVolume: number;
   waterQuality: WaterQualityName;
+  showGhost: boolean;
 }
 
 const QUALITIES: readonly WaterQualityName[] = ['low', 'medium', 'high'];
@@ -16,6 +17,8 @@ const VOLUME_STEP = 0.2;
 const restartLabel = (on: boolean) => `R restarts from the last checkpoint: ${on ? 'on' : 'off'}`;
 const volumeLabel = (volume: number) => `Sound volume: ${Math.round(volume * 100)}%`;
 const qualityLabel = (q: WaterQualityName) => `Water quality: ${q} (from the next level start)`;
+const ghostLabel = (on: boolean) =>
+  `Ghost of the best run: ${on ? 'shown' : 'hidden'} (from the next level start)`;
 
 /**
  * Settings that matter in this build: the R key, the sound volume and the water quality. Each
@@ -55,6 +58,15 @@ export function settingsScreen(
         state.waterQuality = QUALITIES[(QUALITIES.indexOf(state.waterQuality) + 1) % QUALITIES.length];
         relabel('cycle-water-quality', qualityLabel(state.waterQuality));
         actions.change({ waterQuality: state.waterQuality });
+      },
+    },
+    {
+      id: 'toggle-ghost',
+      label: ghostLabel(state.showGhost),
+      action: () => {
+        state.showGhost = !state.showGhost;
+        relabel('toggle-ghost', ghostLabel(state.showGhost));
+        actions.change({ showGhost: state.showGhost });
       },
     },
     { id: 'back', label: 'Back', action: actions.back },

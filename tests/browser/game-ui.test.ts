@@ -7,8 +7,10 @@ import {
   openTestPage,
   readReplay,
   setPadButton,
+  stepWith,
   waitFrames,
 } from './gameHelpers';
+import { parseReplay, recordedState, type Replay } from '../../src/game/replay/replayFormat';
 
 describe('menus and play through the UI (headless Chromium)', () => {
   let browser: Browser;
@@ -77,6 +79,41 @@ describe('menus and play through the UI (headless Chromium)', () => {
     await page.waitForSelector('#level-select');
     expect(await page.locator('[data-id="level-level-2"]').isDisabled()).toBe(false);
     expect(await page.locator('[data-id="level-level-1"]').textContent()).toContain('best');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('the best run is kept as a ghost: the next attempt shows it where the run was at the same level time', async () => {
+    const { page, errors } = await openTestPage(browser);
+    const replay = readReplay('level-1') as Replay;
+    const done = await page.evaluate((data) => window.eoe!.playReplay(data), replay);
+    expect(done.screen).toBe('levelComplete');
+    const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('eoe.ghosts') ?? 'null'));
+    expect(saved.data['level-1'].seconds).toBeCloseTo(done.elapsedSeconds, 6);
+    const fresh = await page.evaluate(() => window.eoe!.loadLevel('level-1'));
+    expect(fresh.ghost).toBeNull(); // nothing drawn yet
+    // Two seconds in, standing still: the ghost is where the recorded run was after 240 ticks.
+    await stepWith(page, 240);
+    await page.evaluate(() => window.eoe!.render());
+    const state = await gameState(page);
+    const recorded = recordedState(parseReplay(replay), 239)!.position;
+    console.log(
+      `ghost at ${state.ghost!.map((v) => v.toFixed(3))}, the recorded run at ${recorded.map((v) => v.toFixed(3))}, the ball at ${state.ball!.position.map((v) => v.toFixed(3))}`,
+    );
+    expect(Math.hypot(...state.ghost!.map((v, a) => v - recorded[a]))).toBeLessThan(0.005);
+    expect(Math.hypot(...state.ghost!.map((v, a) => v - state.ball!.position[a]))).toBeGreaterThan(1);
+    // Hidden by the setting (from the next level start).
+    await page.evaluate(() => {
+      const s = JSON.parse(localStorage.getItem('eoe.settings')!);
+      s.data.showGhost = false;
+      localStorage.setItem('eoe.settings', JSON.stringify(s));
+    });
+    await page.reload();
+    await page.waitForFunction(() => document.body.dataset.state === 'title');
+    await page.evaluate(() => window.eoe!.loadLevel('level-1'));
+    await stepWith(page, 240);
+    await page.evaluate(() => window.eoe!.render());
+    expect((await gameState(page)).ghost).toBeNull();
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -115,6 +115,7 @@ export class PausedState extends SessionState {
           restartFromCheckpoint: settings.restartFromCheckpoint,
           sfxVolume: settings.sfxVolume,
           waterQuality: settings.waterQuality,
+          showGhost: settings.showGhost,
         },
         {
           change: (next) => {
@@ -197,7 +198,12 @@ export class LevelCompleteState extends SessionState {
     const session = this.session(ctx);
     const level = session.level;
     const next = ctx.levels.next(level.id);
-    const newBest = ctx.progress.complete(level.id, this.seconds, next?.id);
+    const newBest = ctx.progress.complete(
+      level.id,
+      this.seconds,
+      next?.id,
+      session.ghostRecorder.finish(this.seconds),
+    );
     const best = ctx.progress.bestTime(level.id) ?? this.seconds;
     const medal = medalFor(this.seconds, level.medals) ?? undefined;
     ctx.overlay.show(

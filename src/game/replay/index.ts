@@ -1,1 +1,2 @@
 export * from './replayFormat';
+export * from './ghost';

@@ -1,4 +1,5 @@
 import { z } from 'zod';
+import { ghostTrackSchema, type GhostTrack } from '../replay/ghost';
 
 /**
  * Progress, best times and settings, persisted over a Storage-like interface
@@ -11,6 +12,7 @@ export const SAVE_KEYS = {
   progress: 'eoe.progress',
   bestTimes: 'eoe.bestTimes',
   settings: 'eoe.settings',
+  ghosts: 'eoe.ghosts',
 } as const;
 export type SavePart = keyof typeof SAVE_KEYS;
 
@@ -29,19 +31,25 @@ const settingsSchema = z.strictObject({
   invertCameraY: z.boolean(),
   /** Pools' particle spacing (game/water/poolScene QUALITY_SPACING_SCALE); absent in older saves. */
   waterQuality: z.enum(['low', 'medium', 'high']).default('medium'),
+  /** Show the translucent ghost of the best run on each level. */
+  showGhost: z.boolean().default(true),
 });
 const progressSchema = z.strictObject({ unlocked: z.array(z.string().min(1)) });
 const bestTimesSchema = z.record(z.string().min(1), z.number().finite().positive());
+/** The ghost of each level's best run, by level id. */
+const ghostsSchema = z.record(z.string().min(1), ghostTrackSchema);
 
 export type GameSettings = z.output<typeof settingsSchema>;
 export type Progress = z.output<typeof progressSchema>;
 /** Seconds by level id. */
 export type BestTimes = z.output<typeof bestTimesSchema>;
+export type Ghosts = z.output<typeof ghostsSchema>;
 
 export interface SaveData {
   progress: Progress;
   bestTimes: BestTimes;
   settings: GameSettings;
+  ghosts: Ghosts;
 }
 
 export const DEFAULT_SETTINGS: GameSettings = {
@@ -50,13 +58,24 @@ export const DEFAULT_SETTINGS: GameSettings = {
   sfxVolume: 0.8,
   invertCameraY: false,
   waterQuality: 'medium',
+  showGhost: true,
 };
 
 export function defaultSaveData(firstLevelId = 'level-1'): SaveData {
-  return { progress: { unlocked: [firstLevelId] }, bestTimes: {}, settings: { ...DEFAULT_SETTINGS } };
+  return {
+    progress: { unlocked: [firstLevelId] },
+    bestTimes: {},
+    settings: { ...DEFAULT_SETTINGS },
+    ghosts: {},
+  };
 }
 
-const schemas = { progress: progressSchema, bestTimes: bestTimesSchema, settings: settingsSchema };
+const schemas = {
+  progress: progressSchema,
+  bestTimes: bestTimesSchema,
+  settings: settingsSchema,
+  ghosts: ghostsSchema,
+};
 
 export interface SaveProblem {
   part: SavePart;
@@ -144,10 +163,12 @@ export function recordCompletion(
   levelId: string,
   seconds: number,
   nextLevelId?: string,
+  ghost?: GhostTrack | null,
 ): boolean {
   const previous = data.bestTimes[levelId];
   const isBest = previous === undefined || seconds < previous;
   if (isBest) data.bestTimes[levelId] = seconds;
+  if (isBest && ghost) data.ghosts[levelId] = ghost;
   if (nextLevelId && !data.progress.unlocked.includes(nextLevelId)) data.progress.unlocked.push(nextLevelId);
   return isBest;
 }

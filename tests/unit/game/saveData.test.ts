@@ -80,7 +80,7 @@ describe('save data', () => {
     };
     const { data, problems } = loadSave(broken);
     expect(data).toEqual(defaultSaveData());
-    expect(problems).toHaveLength(3);
+    expect(problems).toHaveLength(Object.keys(SAVE_KEYS).length);
     expect(() => saveAll(broken, data)).not.toThrow();
   });
 

@@ -81,7 +81,10 @@ describe('the ball in a pool of SPH water (GameSimulation, CPU fluid)', () => {
     const level = poolLevel('wood', POOL_SURFACE + 0.1, {
       length: 3,
       spawnX: -0.75,
-      extra: [{ type: 'geyser', position: [-0.75, POOL_FLOOR, 0], radius: 0.4, height: 1.8 }],
+      // A 7 m/s jet (height 2.5 m in free flight). The ball starts in the water, which is seeded around it.
+      // A 1.8 m geyser lifts it 0.87 m. It read 1.2 m while the ball started inside fresh water,
+      // whose overlap blast threw it up.
+      extra: [{ type: 'geyser', position: [-0.75, POOL_FLOOR, 0], radius: 0.4, height: 2.5 }],
     });
     // Where wood floats: the cap below the surface holding 70% of the ball.
     let depth = 0;
