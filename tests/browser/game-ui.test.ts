@@ -5,6 +5,7 @@ import {
   fakeGamepadScript,
   gameState,
   openTestPage,
+  openWebGl2Page,
   readReplay,
   setPadButton,
   stepWith,
@@ -171,14 +172,8 @@ describe('menus and play through the UI (headless Chromium)', () => {
   });
 
   it('falls back to WebGL2 without WebGPU, and a replay still completes level 1', async () => {
-    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
-    await context.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
-    const page = await context.newPage();
-    const errors = collectErrors(page);
-    await page.goto(`${inject('baseUrl')}?test`);
-    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
-      timeout: 120_000,
-    });
+    const { page, errors } = await openWebGl2Page(browser);
+    const context = page.context();
     const boot = await page.evaluate(() => window.eoeBoot!);
     expect(boot.engine).toBe('webgl2');
     expect(boot.fallbackReason).toBeTruthy();

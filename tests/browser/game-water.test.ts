@@ -1,8 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { inject } from 'vitest';
-import { collectErrors, launchChromium, saveScreenshot } from './chromium';
-import { gameState, openTestPage, stepWith } from './gameHelpers';
+import { launchChromium, saveScreenshot } from './chromium';
+import { gameState, openTestPage, openWebGl2Page, stepWith } from './gameHelpers';
 import { decodePng } from './image';
 
 /** Share of pixels of the particles' deep blue (the sky is a pale blue: its red is well above 60). */
@@ -153,14 +152,8 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
   });
 
   it('without WebGPU (WebGL2), the same pool runs on the CPU solver in a worker: wood floats there too', async () => {
-    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
-    await context.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
-    const page = await context.newPage();
-    const errors = collectErrors(page);
-    await page.goto(`${inject('baseUrl')}?test`);
-    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
-      timeout: 120_000,
-    });
+    const { page, errors } = await openWebGl2Page(browser);
+    const context = page.context();
     expect(await page.evaluate(() => window.eoeBoot!.engine)).toBe('webgl2');
     const loaded = await page.evaluate(
       (t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'),

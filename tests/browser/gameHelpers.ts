@@ -39,6 +39,19 @@ export async function openTestPage(
   return { page, errors };
 }
 
+/** Opens the game with `?test` in a page whose `navigator.gpu` is gone: Babylon falls back to WebGL2. */
+export async function openWebGl2Page(browser: Browser): Promise<{ page: Page; errors: string[] }> {
+  const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+  await context.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
+  const page = await context.newPage();
+  const errors = collectErrors(page);
+  await page.goto(`${inject('baseUrl')}?test`);
+  await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+    timeout: 120_000,
+  });
+  return { page, errors };
+}
+
 export function gameState(page: Page): Promise<EoeState> {
   return page.evaluate(() => window.eoe!.state());
 }

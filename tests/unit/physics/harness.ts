@@ -45,9 +45,10 @@ export async function withSim<T>(
     tick: (input?: InputFrame, n?: number) => GameSnapshot;
     events: GameEvent[];
   }) => T | Promise<T>,
+  water?: Parameters<typeof createHeadlessSimulation>[3],
 ): Promise<T> {
   const havok = await loadHavokNode();
-  const { sim, dispose } = await createHeadlessSimulation(data, havok);
+  const { sim, dispose } = await createHeadlessSimulation(data, havok, undefined, water);
   const events: GameEvent[] = [];
   const tick = (input: InputFrame = NONE, n = 1) => {
     for (let i = 0; i < n; i++) {

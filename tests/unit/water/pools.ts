@@ -3,8 +3,7 @@ import { parseLevel } from '../../../src/game/levels/parseLevel';
 import type { BallMaterialName } from '../../../src/game/rules/materials';
 import type { GameEvent } from '../../../src/game/rules/events';
 import type { GameSimulation, GameSnapshot, InputFrame } from '../../../src/game/simulation/GameSimulation';
-import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
-import { loadHavokNode } from '../../../src/physics/havokNode';
+import { withSim } from '../physics/harness';
 
 export const NONE: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
 
@@ -54,7 +53,7 @@ export const POOL_FLOOR = -1.5;
 export const POOL_SURFACE = -0.5;
 
 /** Runs a level headless with the CPU fluid; `run` gets a ticker that collects every event. */
-export async function withFluidSim<T>(
+export function withFluidSim<T>(
   data: LevelData,
   run: (api: {
     sim: GameSimulation;
@@ -62,18 +61,7 @@ export async function withFluidSim<T>(
     events: GameEvent[];
   }) => T | Promise<T>,
 ): Promise<T> {
-  const { sim, dispose } = await createHeadlessSimulation(data, await loadHavokNode(), {}, { water: 'cpu' });
-  const events: GameEvent[] = [];
-  const tick = (input: InputFrame = NONE) => {
-    sim.tick(input);
-    events.push(...sim.drainEvents());
-    return sim.snapshot();
-  };
-  try {
-    return await run({ sim, tick, events });
-  } finally {
-    dispose();
-  }
+  return withSim(data, run, { water: 'cpu' });
 }
 
 /** Volume fraction of a sphere of radius R below a level `depth` above its lowest point. */
