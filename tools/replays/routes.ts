@@ -39,11 +39,11 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [0, 16], speed: 4 },
     { to: [0, 30], speed: 3 },
     { to: [0, 31.5], speed: 3 },
-    // Rock to weigh down the plate, then rubber (it floats) for the second pool.
+    // Rock to weigh down the plate, and rock again for the second pool: it rolls along the floor
+    // under the barrier that stops a floating ball, then up the exit ramp.
     { to: [-3, 33], speed: 3, stop: true, radius: 0.4 },
     { to: [3, 36], speed: 3, stop: true, radius: 0.3 },
     { to: [0, 39.5], speed: 3 },
-    { to: [3, 41], speed: 2, stop: true, radius: 0.4 },
     { to: [0, 43], speed: 3 },
     { to: [0, 60], speed: 3 },
     { to: [0, 64], speed: 3, stop: true, radius: 0.3 },

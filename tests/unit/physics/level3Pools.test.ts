@@ -6,7 +6,7 @@ import type { BallMaterialName } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { FORWARD, withSim } from './harness';
 
-/** Level 3 as shipped: only a floating ball crosses a pool; rock (for the plate) sinks, paper dissolves. */
+/** Level 3 as shipped: only a floating ball crosses the first pool (rock sinks, paper dissolves); only rock passes the second's barrier. */
 const LEVEL_3 = parseLevel(readFileSync('levels/level-3.json', 'utf8'), 'levels/level-3.json');
 
 function startingAt(position: [number, number, number], material: BallMaterialName): LevelData {
@@ -52,5 +52,28 @@ describe('level 3: crossing the pools needs a floating ball', () => {
   it('the plate before the second pool opens its gate for rock only', async () => {
     expect(await rollOntoPlate('wood')).toBe(false);
     expect(await rollOntoPlate('rock')).toBe(true);
+  });
+
+  /** From the second checkpoint into the second pool, for 12 s: the gate is opened first. */
+  const crossSecondPool = (material: BallMaterialName) =>
+    withSim(
+      { ...startingAt([0, 0.5, 40], material), elements: LEVEL_3.elements.filter((e) => e.type !== 'gate') },
+      ({ tick }) => {
+        let s = tick(FORWARD);
+        for (let i = 0; i < 12 * TICK_RATE; i++) s = tick(FORWARD);
+        return s.ball.position;
+      },
+    );
+
+  it('the second pool is a channel: rock rolls along its floor under the barrier, a floating ball is stopped by it', async () => {
+    const barrier = LEVEL_3.elements.find(
+      (e) => e.type === 'box' && e.surface === 'wood' && e.position[2] > 45,
+    )!;
+    const barrierZ = (barrier as { position: number[] }).position[2];
+    const rock = await crossSecondPool('rock');
+    const wood = await crossSecondPool('wood');
+    expect(rock[2]).toBeGreaterThan(barrierZ + 5);
+    expect(wood[2]).toBeLessThan(barrierZ);
+    expect(wood[1]).toBeGreaterThan(-1); // afloat against it
   });
 });
