@@ -14,7 +14,14 @@ import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import { createKernels, type ComputeKernel } from './kernels';
 import { EMITTER, SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
-import { BufferReader, parseStats, STATS_BYTES, StatsRing, type StepStats } from './readback';
+import {
+  BODY_STATS_BYTES,
+  BufferReader,
+  parseStats,
+  STATS_BYTES,
+  StatsRing,
+  type StepStats,
+} from './readback';
 import { PASS_NAMES } from './shaderSources';
 import {
   createSolverBuffers,
@@ -86,6 +93,7 @@ export class GpuSolver {
    */
   statsEveryStep = true;
   private statsRequested = false;
+  private averageRestart = false;
   /** Particles the emitters asked for so far (what stats[5] should reach when every sink held enough). */
   emitRequested = 0;
   private readonly spacing: number;
@@ -313,8 +321,21 @@ export class GpuSolver {
     return solverBufferBytes(this.buffers);
   }
 
+  /**
+   * The bodies' impulses (Σ F·dt, Σ τ·dt, Σ dt in the stats) start again from zero at the next
+   * step: a game tick calls it before its first sub-step, so the read-back holds the tick's mean.
+   */
+  beginForceAverage(): void {
+    this.averageRestart = true;
+  }
+
   private encodeForces(encoder: GPUCommandEncoder): void {
     encoder.clearBuffer(this.buffers.stats, 0, 8); // the maxima; escape and NaN counters accumulate
+    if (this.averageRestart) {
+      for (let k = 0; k < this.bodies.length; k++)
+        encoder.clearBuffer(this.buffers.stats, STATS_BYTES + BODY_STATS_BYTES * k + 32, 32);
+      this.averageRestart = false;
+    }
     this.forcesStep = this.stepCount;
     if (this.bodies.length > 0) this.uploadBodySamples();
     this.sort.encode(encoder);
@@ -543,7 +564,7 @@ export class GpuSolver {
       { buffer: b.accelerations, size: 16 * n },
       { buffer: current ? b.sortedIds : b.ids, size: 4 * n },
       { buffer: b.cellStarts, size: 4 * (this.grid.cellCount + 1) },
-      { buffer: b.stats, size: STATS_BYTES + 32 * this.bodies.length },
+      { buffer: b.stats, size: STATS_BYTES + BODY_STATS_BYTES * this.bodies.length },
     ]);
     return {
       count: n,

@@ -69,23 +69,42 @@ export interface StepStats {
   recycled: number;
   /** Particles emitters took from their sinks, since the start. */
   emitted: number;
-  /** The fluid's force and torque on each body in that step. */
-  bodies: { force: [number, number, number]; torque: [number, number, number]; contacts: number }[];
+  /** The fluid's force and torque on each body in that step, and their sums over the averaging window. */
+  bodies: BodyStats[];
 }
+
+export interface BodyStats {
+  force: [number, number, number];
+  torque: [number, number, number];
+  contacts: number;
+  /** Σ F·dt and Σ τ·dt over the steps since beginForceAverage(), and their Σ dt. */
+  impulse: [number, number, number];
+  angularImpulse: [number, number, number];
+  elapsed: number;
+}
+
+/** Bytes per body after the statistics: (force, contacts), (torque, 0), (Σ F·dt, Σ dt), (Σ τ·dt, 0). */
+export const BODY_STATS_BYTES = 64;
 
 /** maxV², maxA², escaped, nonFinite, recycled, emitted, 2 words of padding: bodies start on a vec4. */
 export const STATS_BYTES = 32;
 
-/** (force, torque, contacts) of each body from the stats buffer's floats, after the 8 words of statistics. */
+/** Each body's BodyStats from the stats buffer's floats, after the 8 words of statistics. */
 function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] {
-  return Array.from({ length: bodies }, (_, k) => ({
-    force: [f[8 + 8 * k], f[9 + 8 * k], f[10 + 8 * k]],
-    torque: [f[12 + 8 * k], f[13 + 8 * k], f[14 + 8 * k]],
-    contacts: f[11 + 8 * k],
-  }));
+  return Array.from({ length: bodies }, (_, k) => {
+    const o = 8 + 16 * k;
+    return {
+      force: [f[o], f[o + 1], f[o + 2]],
+      contacts: f[o + 3],
+      torque: [f[o + 4], f[o + 5], f[o + 6]],
+      impulse: [f[o + 8], f[o + 9], f[o + 10]],
+      elapsed: f[o + 11],
+      angularImpulse: [f[o + 12], f[o + 13], f[o + 14]],
+    };
+  });
 }
 
-/** The stats buffer's bytes (STATS_BYTES, then 32 per body) as StepStats of `step`. */
+/** The stats buffer's bytes (STATS_BYTES, then BODY_STATS_BYTES per body) as StepStats of `step`. */
 export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): StepStats {
   const u = new Uint32Array(bytes);
   const f = new Float32Array(bytes);
@@ -121,7 +140,7 @@ export class StatsRing {
     slots = 3,
     private readonly bodies = 0,
   ) {
-    this.bytes = STATS_BYTES + 32 * bodies;
+    this.bytes = STATS_BYTES + BODY_STATS_BYTES * bodies;
     for (let s = 0; s < slots; s++) {
       const b = device.createBuffer({
         label: `GpuSolver.statsReadback${s}`,

@@ -1,6 +1,6 @@
 import type { FluidSetup } from '../cpuSolver';
 import { CellSort, gather, type GridGeometry } from '../grid';
-import { STATS_BYTES } from './readback';
+import { BODY_STATS_BYTES, STATS_BYTES } from './readback';
 import { EMITTER, SIM_PARAMS } from './layout';
 
 /**
@@ -82,7 +82,7 @@ export function createSolverBuffers(
     boundary: make('boundary', setup.boundary.length * 4),
     boundaryCellStarts: make('boundaryCellStarts', 4 * cells),
     neighbourCounts: make('neighbourCounts', 4 * n),
-    stats: make('stats', STATS_BYTES + 32 * bodies.bodies),
+    stats: make('stats', STATS_BYTES + BODY_STATS_BYTES * bodies.bodies),
     bodySamples: make('bodySamples', 48 * bodies.samples),
     bodyCellStarts: make('bodyCellStarts', 4 * cells),
     bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),

@@ -1,5 +1,6 @@
 import type { BodyForce } from '../../fluid/bodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
+import type { Vec3 } from '../../fluid/vec';
 import type { GpuContext } from '../../fluid/gpu/context';
 import { GpuSolver } from '../../fluid/gpu/gpuSolver';
 import { buildScene } from '../../fluid/scene';
@@ -30,7 +31,8 @@ export const BEHIND_IN_FLIGHT = 3;
 /**
  * One pool on the GPU solver, on the caller's device (the game passes Babylon's). A tick records
  * and submits its CFL sub-steps without waiting; only the last asks for the step statistics, so
- * a tick maps at most one read-back buffer. The bodies' forces arrive with them 1–3 ticks later:
+ * a tick maps at most one read-back buffer. The bodies' mean forces over the tick (impulses summed
+ * on the GPU from beginForceAverage()) arrive with them 1–3 ticks later:
  * bodyForce(k) gives the force of tick t − lagTicks once it has arrived, else the newest there
  * is. settle() waits for what is in flight (test mode: results then do not depend on speed).
  */
@@ -104,6 +106,7 @@ export class GpuFluidPool implements FluidPool {
     let remaining = TICK_SECONDS;
     let elapsed = 0;
     let steps = 0;
+    this.solver.beginForceAverage();
     while (remaining > TICK_SECONDS * 1e-9) {
       const s = this.solver;
       const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
@@ -128,9 +131,18 @@ export class GpuFluidPool implements FluidPool {
     if (!stats) return;
     const tick = this.stepTicks.get(stats.step);
     if (tick === undefined || tick <= this.newestArrived) return;
+    // The tick's mean force and torque (impulse over the tick's fluid time), as on the CPU.
     this.arrived.set(
       tick,
-      stats.bodies.map((b) => ({ force: [...b.force], torque: [...b.torque], contacts: b.contacts })),
+      stats.bodies.map((b) =>
+        b.elapsed > 0
+          ? {
+              force: b.impulse.map((v) => v / b.elapsed) as Vec3,
+              torque: b.angularImpulse.map((v) => v / b.elapsed) as Vec3,
+              contacts: b.contacts,
+            }
+          : { force: [...b.force], torque: [...b.torque], contacts: b.contacts },
+      ),
     );
     this.newestArrived = tick;
     this.ballContacts = stats.bodies[BALL_BODY].contacts;

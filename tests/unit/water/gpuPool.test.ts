@@ -44,8 +44,8 @@ describe('GpuFluidPool', () => {
     const mean = (k: 0 | 1) => lifts.slice(100).reduce((s, l) => s + l[k], 0) / 20;
     const [g, c] = [mean(0), mean(1)];
     expect(c).toBeGreaterThan(1500);
-    // The GPU applies each tick's last sub-step, the CPU the tick's mean.
-    expect(Math.abs(g - c) / c).toBeLessThan(0.1);
+    // Both apply the tick's mean force; f32 sums and rounding in the sort order separate them.
+    expect(Math.abs(g - c) / c).toBeLessThan(0.03);
     expect(gpu.info()).toMatchObject({ solver: 'gpu', particles: cpu.info().particles, heldTicks: 0 });
   });
 

@@ -29,8 +29,13 @@ fn bodyForceReduce(@builtin(workgroup_id) wid: vec3u, @builtin(local_invocation_
     workgroupBarrier();
   }
   if (lid == 0u) {
-    // bodyResults[0..1] are the 32 bytes of step statistics; body k follows as (force, contacts), torque.
-    bodyResults[2u + 2u * k] = sharedForces[0];
-    bodyResults[3u + 2u * k] = vec4f(sharedTorques[0], 0.0);
+    // bodyResults[0..1] are the 32 bytes of step statistics; body k follows as (force, contacts),
+    // (torque, 0), then its impulses since the solver's beginForceAverage(): (Σ F dt, Σ dt), (Σ τ dt, 0).
+    let base = 2u + 4u * k;
+    let dt = params.timeStep;
+    bodyResults[base] = sharedForces[0];
+    bodyResults[base + 1u] = vec4f(sharedTorques[0], 0.0);
+    bodyResults[base + 2u] += vec4f(sharedForces[0].xyz * dt, dt);
+    bodyResults[base + 3u] += vec4f(sharedTorques[0] * dt, 0.0);
   }
 }
