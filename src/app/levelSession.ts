@@ -3,7 +3,7 @@ import { Scene } from '@babylonjs/core/scene';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { GameSimulation, type GameSnapshot } from '../game/simulation';
 import type { GameEvent } from '../game/rules';
-import type { LevelData } from '../game/levels';
+import { LevelError, type LevelData } from '../game/levels';
 import type { GameSettings } from '../game/save';
 import type { TickInput } from '../input/inputFrame';
 import { FollowCamera } from '../render/followCamera';
@@ -109,18 +109,31 @@ export class LevelSession {
       const { sun } = createEnvironment(scene, level.timeOfDay);
       const camera = new FollowCamera(scene);
       scene.activeCamera = camera.camera;
-      const simulation = await GameSimulation.create({
-        scene,
-        havok,
-        level,
-        settings,
-        water: waterMode(engine, water.choice),
-        // The worker's CPU carries the low budget whatever the setting says.
-        waterQuality: water.choice === 'worker' ? 'low' : water.quality,
-        waterBudget: water.choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
-      });
+      const build = (choice: WaterChoice) =>
+        GameSimulation.create({
+          scene,
+          havok,
+          level,
+          settings,
+          water: waterMode(engine, choice),
+          // The worker's CPU carries the low budget whatever the setting says.
+          waterQuality: choice === 'worker' ? 'low' : water.quality,
+          waterBudget: choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
+        });
+      let used = water;
+      let simulation: GameSimulation;
+      try {
+        simulation = await build(water.choice);
+      } catch (error) {
+        // The GPU solver could not start on this device (limits, a pipeline that fails to build):
+        // the pools fall back to the CPU solver in a worker rather than the level failing.
+        if (water.choice !== 'gpu' || error instanceof LevelError) throw error;
+        console.warn(`GPU water failed to start, running the pools in a worker: ${(error as Error).message}`);
+        used = { ...water, choice: 'worker' };
+        simulation = await build('worker');
+      }
       decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun, simulation.fluidWater);
-      return new LevelSession(level, scene, simulation, camera, water, ghost);
+      return new LevelSession(level, scene, simulation, camera, used, ghost);
     } catch (error) {
       scene.dispose();
       throw error;

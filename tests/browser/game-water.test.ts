@@ -1,5 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
+import { inject } from 'vitest';
 import { launchChromium, saveScreenshot } from './chromium';
 import { gameState, openTestPage, openWebGl2Page, stepWith } from './gameHelpers';
 import { decodePng } from './image';
@@ -175,6 +176,32 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
       waterShare(await saveScreenshot(page, 'test-results/screenshots/pool-webgl2-worker.png')),
     ).toBeGreaterThan(0.01);
     expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('when the GPU solver cannot start on the device, the pools fall back to the CPU solver in a worker', async () => {
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    // The device refuses our solver's compute pipelines (Babylon's own rendering needs none).
+    await context.addInitScript(() => {
+      const original = GPUDevice.prototype.createComputePipeline;
+      GPUDevice.prototype.createComputePipeline = function (descriptor: GPUComputePipelineDescriptor) {
+        if (descriptor.label?.startsWith('GpuSolver')) throw new Error('test: compute pipelines refused');
+        return original.call(this, descriptor);
+      };
+    });
+    const page = await context.newPage();
+    await page.goto(`${inject('baseUrl')}?test`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
+    const loaded = await page.evaluate(
+      (t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'),
+      poolLevel('wood'),
+    );
+    expect(loaded.screen).toBe('playing');
+    expect(loaded.water[0]).toMatchObject({ solver: 'cpu' });
+    const later = await stepWith(page, 30);
+    expect(later.water[0].simulatedSeconds).toBeGreaterThan(0);
     await context.close();
   });
 });

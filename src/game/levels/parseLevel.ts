@@ -75,6 +75,11 @@ function checkReferences(level: LevelData, file: string): void {
     seen.set(element.id, index);
   });
 
+  // Every push box is a body in every pool, and the GPU solver carries 8 bodies with the ball.
+  const pushBoxes = level.elements.filter((e) => e.type === 'pushBox').length;
+  if (pushBoxes > 7 && level.elements.some((e) => e.type === 'water'))
+    fail('elements', `${pushBoxes} push boxes: a level with water may have at most 7`);
+
   level.elements.forEach((element, index) => {
     if (element.type === 'gate') {
       const trig = element.trigger;

@@ -141,6 +141,21 @@ describe('parseLevel', () => {
       reason: /Too big/,
     },
     {
+      name: 'too many push boxes for the pools',
+      json: levelJson([
+        { type: 'water', position: [0, -1, 0], size: [4, 1, 4] },
+        ...Array.from({ length: 8 }, (_, i) => ({
+          type: 'pushBox',
+          id: `b-${i}`,
+          position: [i, 0, 5],
+          size: [1, 1, 1],
+          mass: 50,
+        })),
+      ]),
+      path: 'elements',
+      reason: /at most 7/,
+    },
+    {
       name: 'ramp of zero length',
       json: levelJson([{ type: 'ramp', from: [0, 0, 0], to: [0, 0, 0], width: 2 }]),
       path: 'elements[0].to',
