@@ -43,6 +43,27 @@ describe('the ball in a pool of SPH water (GameSimulation, CPU fluid)', () => {
     });
   }
 
+  it('a ball dropped in makes a splash: water thrown well above the surface, where still water stays below it', async () => {
+    const highestWater = async (spawnY: number) =>
+      withFluidSim(poolLevel('rock', spawnY, { spacing: 0.125 }), ({ sim, tick }) => {
+        const solver = (sim.fluidPools[0] as CpuFluidPool).solver;
+        let highest = -Infinity;
+        for (let t = 1; t <= 0.8 * TICK_RATE; t++) {
+          tick();
+          for (let i = 0; i < solver.count; i++) highest = Math.max(highest, solver.positions[4 * i + 1]);
+        }
+        return highest;
+      });
+    // Dropped from 1 m above the water (it hits at 4.4 m/s), and the same pool with the ball far above it.
+    const splash = await highestWater(POOL_SURFACE + R + 1);
+    const still = await highestWater(40);
+    console.log(
+      `highest water: ${(splash - POOL_SURFACE).toFixed(2)} m above the surface after the drop, ${(still - POOL_SURFACE).toFixed(2)} m when still`,
+    );
+    expect(still - POOL_SURFACE).toBeLessThan(0.05);
+    expect(splash - POOL_SURFACE).toBeGreaterThan(0.3);
+  });
+
   it('rock (2600 kg/m³) sinks to the pool floor and stays there', async () => {
     await withFluidSim(poolLevel('rock', POOL_SURFACE + R + 0.1, { spacing: 0.125 }), ({ tick }) => {
       let s = tick();
