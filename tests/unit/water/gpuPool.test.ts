@@ -44,8 +44,10 @@ describe('GpuFluidPool', () => {
     const mean = (k: 0 | 1) => lifts.slice(100).reduce((s, l) => s + l[k], 0) / 20;
     const [g, c] = [mean(0), mean(1)];
     expect(c).toBeGreaterThan(1500);
-    // Both apply the tick's mean force; f32 sums and rounding in the sort order separate them.
-    expect(Math.abs(g - c) / c).toBeLessThan(0.03);
+    // Both apply the tick's mean force. The GPU's runs differ among themselves: the sort's atomics
+    // order the particles differently each run, and over 100 ticks the sums drift apart. Five runs
+    // here ended at 2,934 to 3,060 N against the CPU's 2,919 N, so 10%.
+    expect(Math.abs(g - c) / c).toBeLessThan(0.1);
     expect(gpu.info()).toMatchObject({ solver: 'gpu', particles: cpu.info().particles, heldTicks: 0 });
   });
 
