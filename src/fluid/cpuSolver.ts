@@ -9,7 +9,7 @@ import { Emitter, pickRecycled, type EmitterSetup } from './emitters';
 import { openFaceMask, respawnDims, respawnSlot, respawnVelocity, type OpenDomain } from './recycle';
 import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
-import { setupSpacing, type FluidParams } from './params';
+import { nextSubStep, setupSpacing, type FluidParams } from './params';
 import type { Box, Vec3 } from './vec';
 
 /** Everything a solver needs to start: the same input for the CPU and the GPU solver. */
@@ -598,10 +598,7 @@ export class CpuSolver {
     let steps = 0;
     while (remaining > duration * 1e-9) {
       if (!this.forcesCurrent) this.updateForces();
-      let dt = this.params.timeStep ?? this.stableTimeStep();
-      // Split the end evenly rather than leave a sliver of a step.
-      if (dt >= remaining) dt = remaining;
-      else if (dt * 1.5 > remaining) dt = remaining / 2;
+      const dt = nextSubStep(this.params.timeStep ?? this.stableTimeStep(), remaining);
       this.step(dt);
       remaining -= dt;
       steps++;

@@ -72,6 +72,19 @@ export interface OrientedBox {
   rotation: Quat;
 }
 
+/** The eight corners of an oriented box, in world space. */
+export function orientedBoxCorners(box: OrientedBox): Vec3[] {
+  const m = quatToMatrix(box.rotation);
+  const out: Vec3[] = [];
+  for (const sx of [-1, 1])
+    for (const sy of [-1, 1])
+      for (const sz of [-1, 1]) {
+        const r = rotate(m, [sx * box.halfSize[0], sy * box.halfSize[1], sz * box.halfSize[2]]);
+        out.push([box.center[0] + r[0], box.center[1] + r[1], box.center[2] + r[2]]);
+      }
+  return out;
+}
+
 export function orientedFromBox(b: Box): OrientedBox {
   return {
     center: [0, 1, 2].map((a) => 0.5 * (b.min[a] + b.max[a])) as Vec3,

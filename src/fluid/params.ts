@@ -58,6 +58,16 @@ export function setupSpacing(setup: { spacing?: number; params: { smoothingRadiu
   return setup.spacing ?? setup.params.smoothingRadius / SMOOTHING_RADIUS_PER_SPACING;
 }
 
+/**
+ * The step to take toward the end of an interval: the stable one, or the rest when it fits; the
+ * last stretch shorter than 1.5 steps is split in two even halves rather than leave a sliver.
+ */
+export function nextSubStep(stable: number, remaining: number): number {
+  if (stable >= remaining) return remaining;
+  if (stable * 1.5 > remaining) return remaining / 2;
+  return stable;
+}
+
 /** c = 10·√(2 g H): keeps the density error of weakly compressible SPH near (v_max/c)² ≈ 1%. */
 export function speedOfSoundFor(fluidHeight: number, gravityMagnitude: number): number {
   const vMax = Math.sqrt(2 * Math.max(gravityMagnitude, 1e-9) * Math.max(fluidHeight, 1e-9));

@@ -6,7 +6,7 @@ import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../
 import type { FluidSnapshot } from '../diagnostics';
 import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
-import { setupSpacing, type FluidParams } from '../params';
+import { nextSubStep, setupSpacing, type FluidParams } from '../params';
 import type { Box } from '../vec';
 import { GpuBitonicSort, GpuCountingSort, type GpuSort, type SortMethod } from './cellSorts';
 import type { GpuContext } from './context';
@@ -525,9 +525,7 @@ export class GpuSolver {
     let remaining = duration;
     let steps = 0;
     while (remaining > duration * 1e-9) {
-      let dt = this.params.timeStep ?? this.stableTimeStep();
-      if (dt >= remaining) dt = remaining;
-      else if (dt * 1.5 > remaining) dt = remaining / 2;
+      const dt = nextSubStep(this.params.timeStep ?? this.stableTimeStep(), remaining);
       this.step(dt);
       remaining -= dt;
       steps++;

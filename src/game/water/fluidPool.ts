@@ -3,7 +3,8 @@ import { CpuSolver } from '../../fluid/cpuSolver';
 import { buildScene } from '../../fluid/scene';
 import type { Box, Vec3 } from '../../fluid/vec';
 import { TICK_SECONDS } from '../rules/tickRate';
-import { BALL_BODY, type PoolScene } from './poolScene';
+import { nextSubStep } from '../../fluid/params';
+import { BALL_BODY, insideBox, type PoolScene } from './poolScene';
 
 /**
  * The coupling's fixed lag: the force applied to the ball at tick t is the fluid's force computed
@@ -83,28 +84,90 @@ export function bodySlots(
 ): BodySlots {
   return {
     parked: parked.map((p) => [...p] as Vec3),
-    reach: bodies.map((b) => ballReach(domain, smoothingRadius, b.extent)),
+    reach: bodies.map((b) => bodyReach(domain, smoothingRadius, b.extent)),
   };
 }
 
-/** The domain grown by the kernel radius and the ball's radius: closer than this, the ball is in the fluid. */
-export function ballReach(domain: Box, smoothingRadius: number, ballExtent: number): Box {
-  const margin = smoothingRadius + ballExtent;
+/** The domain grown by the kernel radius and a body's extent: closer than this, the body is in the fluid. */
+export function bodyReach(domain: Box, smoothingRadius: number, extent: number): Box {
+  const margin = smoothingRadius + extent;
   return {
     min: [domain.min[0] - margin, domain.min[1] - margin, domain.min[2] - margin],
     max: [domain.max[0] + margin, domain.max[1] + margin, domain.max[2] + margin],
   };
 }
 
-export function insideBox(position: readonly number[], box: Box): boolean {
-  return [0, 1, 2].every((a) => position[a] > box.min[a] && position[a] < box.max[a]);
+/** What a pool's solver offers the tick loop (CpuSolver and GpuSolver both do). */
+interface TickSolver {
+  readonly params: { timeStep: number | null };
+  readonly bodies: readonly unknown[];
+  stableTimeStep(): number;
+  setBodyState(k: number, state: RigidBodyState): void;
+  step(dt: number): number;
 }
 
-/** The CFL sub-step that ends a tick evenly (as CpuSolver.advance splits its end). */
-export function nextSubStep(stable: number, remaining: number): number {
-  if (stable >= remaining) return remaining;
-  if (stable * 1.5 > remaining) return remaining / 2;
-  return stable;
+/**
+ * One tick of a pool: CFL sub-steps to TICK_SECONDS, every body placed along its velocity (or
+ * parked) before each. `prepare` runs after the bodies are placed (the CPU computes its forces
+ * there, which the stable step needs); `beforeStep` sees each sub-step's dt and whether it is
+ * the tick's last. Returns the number of sub-steps.
+ */
+export function runTick(
+  solver: TickSolver,
+  bodies: readonly BallState[],
+  slots: BodySlots,
+  hooks: { prepare?: () => void; beforeStep?: (dt: number, last: boolean) => void } = {},
+): number {
+  const present = solver.bodies.map((_, k) => insideBox(bodies[k].position, slots.reach[k]));
+  let remaining = TICK_SECONDS;
+  let elapsed = 0;
+  let steps = 0;
+  while (remaining > TICK_SECONDS * 1e-9) {
+    for (let k = 0; k < present.length; k++)
+      solver.setBodyState(k, bodyInFluid(bodies[k], elapsed, present[k], slots.parked[k]));
+    hooks.prepare?.();
+    const dt = nextSubStep(solver.params.timeStep ?? solver.stableTimeStep(), remaining);
+    hooks.beforeStep?.(dt, remaining - dt <= TICK_SECONDS * 1e-9);
+    solver.step(dt);
+    remaining -= dt;
+    elapsed += dt;
+    steps++;
+  }
+  return steps;
+}
+
+/**
+ * Every body's force per tick as it arrives, handed back with the coupling's fixed lag: the force
+ * of tick t − L once it is there, else the newest there is (a GPU or worker that is late).
+ */
+export class LaggedForces {
+  private readonly byTick = new Map<number, readonly BodyForce[]>();
+  private newest = -1;
+  /** Ticks kept: enough for the lag, and for read-backs that bunch up. */
+  private readonly keep: number;
+
+  constructor(readonly lagTicks: number) {
+    this.keep = Math.max(8, lagTicks + 1);
+  }
+
+  /** The forces computed in `tick` (older arrivals than the newest are ignored). */
+  record(tick: number, forces: readonly BodyForce[]): void {
+    if (tick <= this.newest) return;
+    this.byTick.set(tick, forces);
+    this.newest = tick;
+    for (const t of this.byTick.keys()) if (t < tick - this.keep) this.byTick.delete(t);
+  }
+
+  get newestTick(): number {
+    return this.newest;
+  }
+
+  /** Body k's force to apply after `ticks` ticks have run: that of tick ticks − 1 − L. */
+  forBody(k: number, ticks: number): Readonly<BodyForce> {
+    const wanted = ticks - 1 - this.lagTicks;
+    if (wanted < 0) return ZERO_FORCE;
+    return (this.byTick.get(wanted) ?? this.byTick.get(this.newest))?.[k] ?? ZERO_FORCE;
+  }
 }
 
 /**
@@ -117,8 +180,7 @@ export class CpuFluidPool implements FluidPool {
   readonly id: string;
   readonly solver: CpuSolver;
   private readonly slots: BodySlots;
-  /** ring[tick % (L + 1)][body] */
-  private readonly ring: BodyForce[][];
+  private readonly forces: LaggedForces;
   private tickCount = 0;
   private lastSubSteps = 0;
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
@@ -139,49 +201,41 @@ export class CpuFluidPool implements FluidPool {
       this.solver.domain,
       this.solver.params.smoothingRadius,
     );
-    this.ring = Array.from({ length: lagTicks + 1 }, () => this.solver.bodies.map(() => ({ ...ZERO_FORCE })));
+    this.forces = new LaggedForces(lagTicks);
   }
 
   tick(bodies: readonly BallState[]): void {
     const s = this.solver;
-    const n = s.bodies.length;
-    const present = s.bodies.map((_, k) => insideBox(bodies[k].position, this.slots.reach[k]));
-    let remaining = TICK_SECONDS;
-    let steps = 0;
     const impulses = s.bodies.map(() => [0, 0, 0, 0, 0, 0]);
     let contacts = 0;
     let elapsed = 0;
-    while (remaining > TICK_SECONDS * 1e-9) {
-      for (let k = 0; k < n; k++)
-        s.setBodyState(k, bodyInFluid(bodies[k], elapsed, present[k], this.slots.parked[k]));
-      s.updateForces();
-      const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
-      s.bodies.forEach((body, k) => {
-        for (let a = 0; a < 3; a++) {
-          impulses[k][a] += body.force[a] * dt;
-          impulses[k][3 + a] += body.torque[a] * dt;
-        }
-      });
-      contacts = Math.max(contacts, s.bodies[BALL_BODY].contacts);
-      s.step(dt);
-      remaining -= dt;
-      elapsed += dt;
-      steps++;
-    }
-    this.lastSubSteps = steps;
-    this.ballContacts = contacts;
-    const slot = this.ring[this.tickCount % this.ring.length];
-    impulses.forEach((j, k) => {
-      slot[k].force = [j[0] / elapsed, j[1] / elapsed, j[2] / elapsed];
-      slot[k].torque = [j[3] / elapsed, j[4] / elapsed, j[5] / elapsed];
-      slot[k].contacts = s.bodies[k].contacts;
+    this.lastSubSteps = runTick(s, bodies, this.slots, {
+      prepare: () => s.updateForces(),
+      beforeStep: (dt) => {
+        s.bodies.forEach((body, k) => {
+          for (let a = 0; a < 3; a++) {
+            impulses[k][a] += body.force[a] * dt;
+            impulses[k][3 + a] += body.torque[a] * dt;
+          }
+        });
+        contacts = Math.max(contacts, s.bodies[BALL_BODY].contacts);
+        elapsed += dt;
+      },
     });
+    this.ballContacts = contacts;
+    this.forces.record(
+      this.tickCount,
+      impulses.map((j, k) => ({
+        force: [j[0] / elapsed, j[1] / elapsed, j[2] / elapsed],
+        torque: [j[3] / elapsed, j[4] / elapsed, j[5] / elapsed],
+        contacts: s.bodies[k].contacts,
+      })),
+    );
     this.tickCount++;
   }
 
   bodyForce(k: number): Readonly<BodyForce> {
-    if (this.tickCount <= this.lagTicks) return ZERO_FORCE;
-    return this.ring[(this.tickCount - 1 - this.lagTicks) % this.ring.length][k];
+    return this.forces.forBody(k, this.tickCount);
   }
 
   settle(): Promise<void> {

@@ -4,23 +4,17 @@ import type { Vec3 } from '../../fluid/vec';
 import type { GpuContext } from '../../fluid/gpu/context';
 import { GpuSolver } from '../../fluid/gpu/gpuSolver';
 import { buildScene } from '../../fluid/scene';
-import { TICK_SECONDS } from '../rules/tickRate';
 import {
   COUPLING_LAG_TICKS,
-  ZERO_FORCE,
-  bodyInFluid,
+  LaggedForces,
   bodySlots,
-  insideBox,
-  type BodySlots,
-  nextSubStep,
+  runTick,
   type BallState,
+  type BodySlots,
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
 import { BALL_BODY, type PoolScene } from './poolScene';
-
-/** Ticks of arrived forces kept, so the fixed lag finds its tick even when read-backs bunch up. */
-const HISTORY = 8;
 
 /**
  * Read-backs in flight at which the GPU counts as behind: each tick asks for one, so this many
@@ -41,9 +35,7 @@ export class GpuFluidPool implements FluidPool {
   private readonly slots: BodySlots;
   /** Solver step whose statistics were requested → the tick it ended. */
   private readonly stepTicks = new Map<number, number>();
-  /** Tick → every body's force in it. */
-  private readonly arrived = new Map<number, BodyForce[]>();
-  private newestArrived = -1;
+  private readonly forces: LaggedForces;
   private tickCount = 0;
   private lastSubSteps = 0;
   ballContacts = 0;
@@ -63,6 +55,7 @@ export class GpuFluidPool implements FluidPool {
     this.spacingMetres = pool.scene.spacing;
     solver.statsEveryStep = false;
     this.slots = bodySlots(solver.bodies, pool.parked, solver.domain, solver.params.smoothingRadius);
+    this.forces = new LaggedForces(lagTicks);
   }
 
   static async create(
@@ -102,26 +95,15 @@ export class GpuFluidPool implements FluidPool {
       this.tickCount++;
       return;
     }
-    const present = this.solver.bodies.map((_, k) => insideBox(bodies[k].position, this.slots.reach[k]));
-    let remaining = TICK_SECONDS;
-    let elapsed = 0;
-    let steps = 0;
-    this.solver.beginForceAverage();
-    while (remaining > TICK_SECONDS * 1e-9) {
-      const s = this.solver;
-      const dt = nextSubStep(s.params.timeStep ?? s.stableTimeStep(), remaining);
-      for (let k = 0; k < present.length; k++)
-        s.setBodyState(k, bodyInFluid(bodies[k], elapsed, present[k], this.slots.parked[k]));
-      if (remaining - dt <= TICK_SECONDS * 1e-9) {
+    const s = this.solver;
+    s.beginForceAverage();
+    this.lastSubSteps = runTick(s, bodies, this.slots, {
+      beforeStep: (_dt, last) => {
+        if (!last) return;
         s.requestStats();
         this.stepTicks.set(s.stepCount, this.tickCount);
-      }
-      s.step(dt);
-      remaining -= dt;
-      elapsed += dt;
-      steps++;
-    }
-    this.lastSubSteps = steps;
+      },
+    });
     this.tickCount++;
   }
 
@@ -130,9 +112,9 @@ export class GpuFluidPool implements FluidPool {
     const stats = this.solver.latestStats;
     if (!stats) return;
     const tick = this.stepTicks.get(stats.step);
-    if (tick === undefined || tick <= this.newestArrived) return;
+    if (tick === undefined || tick <= this.forces.newestTick) return;
     // The tick's mean force and torque (impulse over the tick's fluid time), as on the CPU.
-    this.arrived.set(
+    this.forces.record(
       tick,
       stats.bodies.map((b) =>
         b.elapsed > 0
@@ -144,17 +126,13 @@ export class GpuFluidPool implements FluidPool {
           : { force: [...b.force], torque: [...b.torque], contacts: b.contacts },
       ),
     );
-    this.newestArrived = tick;
     this.ballContacts = stats.bodies[BALL_BODY].contacts;
     for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
-    for (const t of this.arrived.keys()) if (t < tick - HISTORY) this.arrived.delete(t);
   }
 
   bodyForce(k: number): Readonly<BodyForce> {
     this.collect();
-    const wanted = this.tickCount - 1 - this.lagTicks;
-    if (wanted < 0) return ZERO_FORCE;
-    return (this.arrived.get(wanted) ?? this.arrived.get(this.newestArrived))?.[k] ?? ZERO_FORCE;
+    return this.forces.forBody(k, this.tickCount);
   }
 
   async settle(): Promise<void> {

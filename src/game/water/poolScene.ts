@@ -1,5 +1,6 @@
 import { parseScene, type SceneDescription } from '../../fluid/scene';
 import type { Obstacle } from '../../fluid/sceneSchema';
+import { orientedBoxCorners, yawQuat } from '../../fluid/geometry';
 import type { Box, Vec3 } from '../../fluid/vec';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
 import { BALL_MATERIALS, GRAVITY } from '../rules/materials';
@@ -66,31 +67,21 @@ function waterBox(w: ElementOf<'water'>): Box {
   };
 }
 
-/** Corners of an oriented box (centre, half extents, rotation about y in degrees) or a slab along a line. */
-function yawedCorners(center: Vec3, half: Vec3, degrees: number): Vec3[] {
-  const c = Math.cos((degrees * Math.PI) / 180);
-  const s = Math.sin((degrees * Math.PI) / 180);
-  const out: Vec3[] = [];
-  for (const sx of [-1, 1])
-    for (const sy of [-1, 1])
-      for (const sz of [-1, 1]) {
-        const x = sx * half[0];
-        const z = sz * half[2];
-        // The same yaw as yawQuat (and Babylon's RotationYawPitchRoll): x → (cos, 0, −sin).
-        out.push([center[0] + c * x + s * z, center[1] + sy * half[1], center[2] - s * x + c * z]);
-      }
-  return out;
-}
-
-function boundsOf(points: readonly Vec3[], pad = 0): Box {
+/** The box around `points`, grown by `pad` on every side, or by `half` per axis. */
+function boundsOf(points: readonly Vec3[], pad = 0, half: Vec3 = [pad, pad, pad]): Box {
   const min: Vec3 = [Infinity, Infinity, Infinity];
   const max: Vec3 = [-Infinity, -Infinity, -Infinity];
   for (const p of points)
     for (let a = 0; a < 3; a++) {
-      min[a] = Math.min(min[a], p[a] - pad);
-      max[a] = Math.max(max[a], p[a] + pad);
+      min[a] = Math.min(min[a], p[a] - half[a]);
+      max[a] = Math.max(max[a], p[a] + half[a]);
     }
   return { min, max };
+}
+
+/** Strictly inside a box (on a face is outside). */
+export function insideBox(position: readonly number[], box: Box): boolean {
+  return [0, 1, 2].every((a) => position[a] > box.min[a] && position[a] < box.max[a]);
 }
 
 /** Whether two boxes share volume (touching faces do not count). */
@@ -116,7 +107,10 @@ function obstacleOf(e: LevelElement): { obstacle: Obstacle; bounds: Box } | null
   switch (e.type) {
     case 'box': {
       const half = e.size.map((s) => s / 2) as Vec3;
-      const bounds = boundsOf(yawedCorners(e.position, half, e.rotationY));
+      // The engine's own yaw (yawQuat), which Babylon's RotationYawPitchRoll matches.
+      const bounds = boundsOf(
+        orientedBoxCorners({ center: [...e.position], halfSize: half, rotation: yawQuat(e.rotationY) }),
+      );
       if (e.rotationY % 360 === 0) return { obstacle: { min: bounds.min, max: bounds.max }, bounds };
       return { obstacle: { center: [...e.position], size: [...e.size], rotation: e.rotationY }, bounds };
     }
@@ -144,7 +138,7 @@ function obstacleOf(e: LevelElement): { obstacle: Obstacle; bounds: Box } | null
     case 'cylinder': {
       const side = e.radius * Math.sqrt(Math.PI);
       const half: Vec3 = [side / 2, e.height / 2, side / 2];
-      const bounds = boundsOf(yawedCorners(e.position, half, 0));
+      const bounds = boundsOf([e.position], 0, half);
       return { obstacle: { min: bounds.min, max: bounds.max }, bounds };
     }
     default:
@@ -252,9 +246,7 @@ export function poolScenes(
     const parked = [parkedAbove(ball.radius), ...pushBoxes.map((b) => parkedAbove(b.size[1] / 2))];
     // A body that starts in the pool starts there (the water is seeded around it), else parked.
     const starts = bodiesAt ?? [level.spawn.position, ...pushBoxes.map((b) => b.position)];
-    const inDomain = (p: readonly number[]) =>
-      [0, 1, 2].every((a) => p[a] > domain.min[a] && p[a] < domain.max[a]);
-    const start = (k: number): Vec3 => (inDomain(starts[k]) ? ([...starts[k]] as Vec3) : parked[k]);
+    const start = (k: number): Vec3 => (insideBox(starts[k], domain) ? ([...starts[k]] as Vec3) : parked[k]);
     const boxBodies = pushBoxes.map((b, i) => ({
       shape: 'box' as const,
       size: [...b.size] as Vec3,

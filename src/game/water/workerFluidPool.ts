@@ -1,6 +1,6 @@
 import type { BodyForce } from '../../fluid/bodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
-import { COUPLING_LAG_TICKS, ZERO_FORCE, type BallState, type FluidPool, type PoolInfo } from './fluidPool';
+import { COUPLING_LAG_TICKS, LaggedForces, type BallState, type FluidPool, type PoolInfo } from './fluidPool';
 import type { WorkerReply, WorkerRequest } from './fluidWorker';
 import type { PoolScene } from './poolScene';
 
@@ -21,8 +21,7 @@ export class WorkerFluidPool implements FluidPool {
   workerMs = 0;
   private tickCount = 0;
   private inFlight: number | null = null;
-  private readonly arrived = new Map<number, BodyForce[]>();
-  private newestArrived = -1;
+  private readonly forces: LaggedForces;
   private latestInfo: PoolInfo;
   private failure: FluidUnstableError | null = null;
   private waiters: (() => void)[] = [];
@@ -35,6 +34,7 @@ export class WorkerFluidPool implements FluidPool {
     readonly lagTicks: number,
   ) {
     this.id = pool.id;
+    this.forces = new LaggedForces(lagTicks);
     this.latestInfo = {
       id: pool.id,
       solver: 'cpu',
@@ -61,9 +61,7 @@ export class WorkerFluidPool implements FluidPool {
 
   private receive(reply: WorkerReply): void {
     if (reply.type === 'ticked') {
-      this.arrived.set(reply.tick, reply.forces);
-      this.newestArrived = Math.max(this.newestArrived, reply.tick);
-      for (const t of this.arrived.keys()) if (t < reply.tick - 8) this.arrived.delete(t);
+      this.forces.record(reply.tick, reply.forces);
       this.ballContacts = reply.forces[0]?.contacts ?? 0;
       this.positions = reply.positions;
       this.workerMs = reply.ms;
@@ -92,9 +90,7 @@ export class WorkerFluidPool implements FluidPool {
   }
 
   bodyForce(k: number): Readonly<BodyForce> {
-    const wanted = this.tickCount - 1 - this.lagTicks;
-    if (wanted < 0) return ZERO_FORCE;
-    return (this.arrived.get(wanted) ?? this.arrived.get(this.newestArrived))?.[k] ?? ZERO_FORCE;
+    return this.forces.forBody(k, this.tickCount);
   }
 
   settle(): Promise<void> {
