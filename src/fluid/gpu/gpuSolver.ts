@@ -12,7 +12,7 @@ import { GpuBitonicSort, GpuCountingSort, type GpuSort, type SortMethod } from '
 import type { GpuContext } from './context';
 import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import { createKernels, type ComputeKernel } from './kernels';
-import { EMITTER, SIM_PARAMS, writeStruct } from './layout';
+import { EMITTER, MAX_GPU_BODIES, SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
 import {
   BODY_STATS_BYTES,
@@ -48,8 +48,7 @@ export interface GpuFluidState extends FluidSnapshot {
 
 const WORKGROUP_SIZE = 64;
 
-/** Bodies per solver on the GPU: the bodyForces pass keeps one force and torque per body per thread. */
-export const MAX_GPU_BODIES = 8;
+export { MAX_GPU_BODIES };
 
 /** Emitters per solver on the GPU (the emit pass loops over them per particle). */
 export const MAX_GPU_EMITTERS = 8;

@@ -93,6 +93,12 @@ export function writeStruct(layout: StructLayout, values: StructValues, target?:
   return buffer;
 }
 
+/**
+ * Bodies per solver on the GPU: the bodyForces pass keeps one force and torque per body per
+ * thread (bodyForces.wgsl's MAX_BODIES must match).
+ */
+export const MAX_GPU_BODIES = 16;
+
 /** Uniforms of the SPH passes: grid, kernel constants, material, the step's dt. */
 export const SIM_PARAMS = defineStruct('SimParams', [
   ['count', 'u32', 'fluid particles'],
@@ -119,7 +125,7 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['artificialViscosityFactor', 'f32', '2 m alpha c h C_spiky (Monaghan, approaching pairs)'],
   ['noSlip', 'u32', '1: physical viscosity against resting wall samples'],
   ['boundaryPressureCoefficient', 'f32', 'pressureGradientCoefficient * boundaryPressureCorrection'],
-  ['bodyCount', 'u32', 'rigid bodies (at most 8)'],
+  ['bodyCount', 'u32', 'rigid bodies (at most 16, MAX_GPU_BODIES)'],
   ['bodyPartialCount', 'u32', 'workgroups of the bodyForces pass: partials per body'],
   ['respawnMin', 'vec3f', 'open domains: recycled particles re-enter in this box'],
   ['openFaces', 'u32', 'bit 2a (min side) / 2a+1 (max side) of axis a: no wall there'],

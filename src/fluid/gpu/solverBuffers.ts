@@ -1,7 +1,7 @@
 import type { FluidSetup } from '../cpuSolver';
 import { CellSort, gather, type GridGeometry } from '../grid';
 import { BODY_STATS_BYTES, STATS_BYTES } from './readback';
-import { EMITTER, SIM_PARAMS } from './layout';
+import { EMITTER, MAX_GPU_BODIES, SIM_PARAMS } from './layout';
 
 /**
  * The solver's GPU memory, structure of arrays as on the CPU: vec4 per particle for
@@ -86,7 +86,7 @@ export function createSolverBuffers(
     bodySamples: make('bodySamples', 48 * bodies.samples),
     bodyCellStarts: make('bodyCellStarts', 4 * cells),
     bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),
-    bodyBounds: make('bodyBounds', 16 * 8, GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST),
+    bodyBounds: make('bodyBounds', 16 * MAX_GPU_BODIES, GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST),
     emitters: make('emitters', EMITTER.size * emitters.count),
     emitterDisks: make('emitterDisks', 16 * emitters.diskPoints),
     emitterClaims: make('emitterClaims', 4 * emitters.count),

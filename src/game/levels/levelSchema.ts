@@ -109,6 +109,25 @@ const pushBox = z.strictObject({
   friction: z.number().min(0).max(2).default(0.6),
 });
 
+/**
+ * Planks floating on a pool from `from` to `to` (the centre line of the deck, y at the water
+ * surface), each hinged to the next and the two end planks hinged to the shores. They float by
+ * the fluid's pressure alone: a light ball crosses, a heavy one pushes them under.
+ */
+const floatingBridge = z.strictObject({
+  type: z.literal('floatingBridge'),
+  id,
+  from: vec3,
+  to: vec3,
+  width: positive,
+  planks: z.number().int().min(1).max(12),
+  thickness: positive.default(0.3),
+  /** kg/m³ of each plank (water is 1000). */
+  density: positive.default(500),
+  /** Space between planks, m (the hinges bridge it). Keep it 0 or over 2 spacings: water caught in a narrower slot is crushed and kicks the planks. */
+  gap: z.number().min(0).default(0),
+});
+
 const switcher = z.strictObject({
   type: z.literal('switcher'),
   position: vec3,
@@ -182,6 +201,7 @@ export const levelElementSchema = z.discriminatedUnion('type', [
   gate,
   movingPlatform,
   pushBox,
+  floatingBridge,
   switcher,
   checkpoint,
   extraLife,

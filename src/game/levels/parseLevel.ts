@@ -1,4 +1,5 @@
 import { LEVEL_SCHEMA_VERSION, levelSchema, type LevelData } from './levelSchema';
+import { floatingBodies, MAX_FLOATING_BODIES } from './floatingBodies';
 
 /** A level that does not load: names the file, the JSON path and the reason. */
 export class LevelError extends Error {
@@ -75,10 +76,22 @@ function checkReferences(level: LevelData, file: string): void {
     seen.set(element.id, index);
   });
 
-  // Every push box is a body in every pool, and the GPU solver carries 8 bodies with the ball.
-  const pushBoxes = level.elements.filter((e) => e.type === 'pushBox').length;
-  if (pushBoxes > 7 && level.elements.some((e) => e.type === 'water'))
-    fail('elements', `${pushBoxes} push boxes: a level with water may have at most 7`);
+  level.elements.forEach((element, index) => {
+    if (element.type !== 'floatingBridge') return;
+    const span = Math.hypot(element.to[0] - element.from[0], element.to[2] - element.from[2]);
+    if (span <= (element.planks + 1) * element.gap)
+      fail(
+        `elements[${index}].planks`,
+        `${element.planks} planks and their gaps do not fit in ${span.toFixed(2)} m`,
+      );
+  });
+  // Every push box and floating plank is a body in every pool; the GPU solver carries 16 with the ball.
+  const floaters = floatingBodies(level).length;
+  if (floaters > MAX_FLOATING_BODIES && level.elements.some((e) => e.type === 'water'))
+    fail(
+      'elements',
+      `${floaters} push boxes and planks: a level with water may have at most ${MAX_FLOATING_BODIES}`,
+    );
 
   level.elements.forEach((element, index) => {
     if (element.type === 'gate') {

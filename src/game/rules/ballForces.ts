@@ -118,3 +118,37 @@ export function clampHorizontalSpeed(v: Vec3, maxSpeed: number): Vec3 {
   const k = maxSpeed / h;
   return [v[0] * k, v[1], v[2] * k];
 }
+
+/**
+ * The analytic fallback's water force and torque on a floating box (a push box or a plank) where no
+ * fluid runs: Archimedes on the box's submerged height, taken level, with the same linear drag as
+ * the ball's and a matching drag on its spin.
+ */
+export function boxWaterForce(
+  size: Vec3,
+  mass: number,
+  position: Vec3,
+  velocity: Vec3,
+  angularVelocity: Vec3,
+  waters: readonly Aabb[],
+): { force: Vec3; torque: Vec3 } {
+  const half = size[1] / 2;
+  let fraction = 0;
+  for (const water of waters) {
+    if (!inFootprint(position, water)) continue;
+    const top = water.center[1] + water.size[1] / 2;
+    const bottom = water.center[1] - water.size[1] / 2;
+    if (position[1] + half < bottom) continue;
+    fraction = Math.max(fraction, Math.min(Math.max(top - (position[1] - half), 0), 2 * half) / size[1]);
+  }
+  const volume = size[0] * size[1] * size[2];
+  const spin = (mass * (size[0] ** 2 + size[1] ** 2 + size[2] ** 2)) / 12;
+  return {
+    force: [
+      -WATER_DRAG * fraction * mass * velocity[0],
+      WATER_DENSITY * fraction * volume * GRAVITY - WATER_DRAG * fraction * mass * velocity[1],
+      -WATER_DRAG * fraction * mass * velocity[2],
+    ],
+    torque: angularVelocity.map((w) => -WATER_DRAG * fraction * spin * w) as Vec3,
+  };
+}

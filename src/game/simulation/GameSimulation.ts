@@ -3,7 +3,13 @@ import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import { TransformNode } from '@babylonjs/core/Meshes/transformNode';
 import { PhysicsWorld } from '../../physics/physicsWorld';
 import { elementsOfType, type LevelData } from '../levels/levelSchema';
-import { ballForces, clampHorizontalSpeed, pushDirection, type GeyserZone } from '../rules/ballForces';
+import {
+  ballForces,
+  boxWaterForce,
+  clampHorizontalSpeed,
+  pushDirection,
+  type GeyserZone,
+} from '../rules/ballForces';
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
 import { BALL_MATERIALS, type BallMaterialName } from '../rules/materials';
@@ -13,7 +19,8 @@ import { BallEntity } from './entities/ballEntity';
 import { buildLevel } from './entities/buildLevel';
 import type { LevelEntity } from './entities/levelEntity';
 import { LookCache } from './entities/looks';
-import type { PushBoxEntity } from './entities/movingElements';
+import type { BodyPose, FloatingBodyEntity, PushBoxEntity } from './entities/movingElements';
+import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import { AddedMassCorrection, submergedShare } from '../water/addedMass';
@@ -100,6 +107,9 @@ export class GameSimulation {
   private readonly looks: LookCache;
   private readonly entities: LevelEntity[];
   private readonly pushBoxes: PushBoxEntity[];
+  /** Push boxes and floating planks: bodies 1… of every pool (floatingBodies order). */
+  private readonly floaters: FloatingBodyEntity[];
+  private readonly floaterShapes: FloatingBody[];
   /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
   private readonly waters: Aabb[];
   private readonly geysers: GeyserZone[];
@@ -160,6 +170,8 @@ export class GameSimulation {
     });
     this.entities = built.entities;
     this.pushBoxes = built.pushBoxes;
+    this.floaters = built.floaters;
+    this.floaterShapes = floatingBodies(level);
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;
@@ -177,10 +189,15 @@ export class GameSimulation {
     this.waterBudget = opts.waterBudget;
     this.addedMass = [
       new AddedMassCorrection({ shape: 'sphere', radius: BALL_MATERIALS.wood.radius }, lag),
-      ...elementsOfType(level, 'pushBox').map(
+      ...floatingBodies(level).map(
         (b) => new AddedMassCorrection({ shape: 'box', halfSize: b.size.map((v) => v / 2) as Vec3 }, lag),
       ),
     ];
+  }
+
+  /** Havok's pose of each push box and floating plank (floatingBodies order): for tests and tools. */
+  floatingBodyStates(): BodyPose[] {
+    return this.floaters.map((b) => b.state());
   }
 
   /** Whether the pools run a fluid solver (not the analytic fallback). */
@@ -235,6 +252,7 @@ export class GameSimulation {
       this.ball.teleport(this.level.spawn.position);
     } else {
       this.applyFluidForces();
+      this.applyAnalyticFloat();
       this.ball.applyForce(
         ballForces({
           material: this.ball.material,
@@ -271,8 +289,8 @@ export class GameSimulation {
   private applyFluidForces(): void {
     if (this.pools.length === 0) return;
     const started = performance.now();
-    // Body 0 is the ball, then the push boxes in level order (PoolScene.bodyIds).
-    const states = [this.ball.state(), ...this.pushBoxes.map((b) => b.state())];
+    // Body 0 is the ball, then the push boxes and planks in level order (PoolScene.bodyIds).
+    const states = [this.ball.state(), ...this.floaters.map((b) => b.state())];
     const forces = states.map(() => [0, 0, 0, 0, 0, 0]);
     this.pools.forEach((pool, k) => {
       if (this.rebuilding.has(k)) return;
@@ -311,18 +329,36 @@ export class GameSimulation {
       const c = correction.correction(states[b].velocity, extra);
       for (let a = 0; a < 3; a++) f[a] += c[a];
       if (b === 0) this.ball.setExtraMass(extra);
-      else this.pushBoxes[b - 1].setExtraMass(extra);
+      else this.floaters[b - 1].setExtraMass(extra);
     });
     const [ball, ...boxes] = forces;
     this.ball.applyForce([ball[0], ball[1], ball[2]]);
     this.ball.applyTorque([ball[3], ball[4], ball[5]]);
-    boxes.forEach((f, i) => this.pushBoxes[i].applyForceAndTorque([f[0], f[1], f[2]], [f[3], f[4], f[5]]));
+    boxes.forEach((f, i) => this.floaters[i].applyForceAndTorque([f[0], f[1], f[2]], [f[3], f[4], f[5]]));
     this.fluidMsPerTick = performance.now() - started;
+  }
+
+  /** Under the analytic fallback, push boxes and planks float on the water boxes (boxWaterForce). */
+  private applyAnalyticFloat(): void {
+    if (this.pools.length > 0 || this.waters.length === 0) return;
+    this.floaters.forEach((body, k) => {
+      const { size, mass } = this.floaterShapes[k];
+      const s = body.state();
+      const { force, torque } = boxWaterForce(
+        size,
+        mass,
+        s.position,
+        s.velocity,
+        s.angularVelocity,
+        this.waters,
+      );
+      if (force[1] !== 0) body.applyForceAndTorque(force, torque);
+    });
   }
 
   /** Every pool's scene with its water seeded around where the bodies are now. */
   private scenesNow(): PoolScene[] {
-    const at = [this.ball.position(), ...this.pushBoxes.map((b) => b.position())];
+    const at = [this.ball.position(), ...this.floaters.map((b) => b.position())];
     return poolScenes(this.level, this.waterQuality, at, this.waterBudget);
   }
 

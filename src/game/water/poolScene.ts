@@ -3,6 +3,7 @@ import type { Obstacle } from '../../fluid/sceneSchema';
 import { orientedBoxCorners, yawQuat } from '../../fluid/geometry';
 import type { Box, Vec3 } from '../../fluid/vec';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
+import { floatingBodies, MAX_FLOATING_BODIES } from '../levels/floatingBodies';
 import { BALL_MATERIALS, GRAVITY } from '../rules/materials';
 
 /**
@@ -30,11 +31,14 @@ export const DEFAULT_POOL_BUDGET = 32_768;
  */
 export const FINEST_DEFAULT_SPACING = 0.1;
 
-/** Ball body index in every pool scene; the level's push boxes follow it, in level order. */
+/** Ball body index in every pool scene; the level's floatingBodies (push boxes, planks) follow it, in level order. */
 export const BALL_BODY = 0;
 
-/** Bodies a pool couples (the GPU solver's limit, MAX_GPU_BODIES): the ball and up to 7 push boxes. */
-export const MAX_POOL_BODIES = 8;
+/**
+ * Bodies a pool couples (the GPU solver's limit, MAX_GPU_BODIES): the ball and up to 15 push boxes
+ * and floating planks.
+ */
+export const MAX_POOL_BODIES = MAX_FLOATING_BODIES + 1;
 
 export interface PoolScene {
   /** The water element's id, else `water-<index among water elements>`. */
@@ -238,20 +242,21 @@ export function poolScenes(
       Math.min(domain.max[1] - 1e-3, Math.max(water.max[1] + halfHeight + 2 * d, domain.max[1] - halfHeight)),
       0.5 * (domain.min[2] + domain.max[2]),
     ];
-    const pushBoxes = elementsOfType(level, 'pushBox');
-    if (pushBoxes.length + 1 > MAX_POOL_BODIES)
+    const floaters = floatingBodies(level);
+    if (floaters.length + 1 > MAX_POOL_BODIES)
       throw new Error(
-        `${level.id}: ${pushBoxes.length} push boxes; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
+        `${level.id}: ${floaters.length} push boxes and planks; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
       );
-    const parked = [parkedAbove(ball.radius), ...pushBoxes.map((b) => parkedAbove(b.size[1] / 2))];
+    const parked = [parkedAbove(ball.radius), ...floaters.map((b) => parkedAbove(b.size[1] / 2))];
     // A body that starts in the pool starts there (the water is seeded around it), else parked.
-    const starts = bodiesAt ?? [level.spawn.position, ...pushBoxes.map((b) => b.position)];
+    const starts = bodiesAt ?? [level.spawn.position, ...floaters.map((b) => b.position)];
     const start = (k: number): Vec3 => (insideBox(starts[k], domain) ? ([...starts[k]] as Vec3) : parked[k]);
-    const boxBodies = pushBoxes.map((b, i) => ({
+    const boxBodies = floaters.map((b, i) => ({
       shape: 'box' as const,
       size: [...b.size] as Vec3,
       density: b.mass / (b.size[0] * b.size[1] * b.size[2]),
       position: start(i + 1),
+      ...(b.yaw !== 0 ? { rotation: b.yaw } : {}),
     }));
     const scene = parseScene({
       name: `${level.id} pool ${index}`,
@@ -273,7 +278,7 @@ export function poolScenes(
       water,
       scene,
       geyserElements: geysers.map(([, i]) => i),
-      bodyIds: ['ball', ...pushBoxes.map((b) => b.id)],
+      bodyIds: ['ball', ...floaters.map((b) => b.id)],
       parked,
     });
   });

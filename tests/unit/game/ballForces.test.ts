@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   ballForces,
+  boxWaterForce,
   pushDirection,
   submergedFraction,
   submergedVolume,
@@ -14,6 +15,7 @@ import {
   ballVolume,
 } from '../../../src/game/rules/materials';
 
+import type { Vec3 } from '../../../src/game/rules/vec';
 describe('materials table', () => {
   it('has physical densities: paper, wood and rubber float, rock sinks', () => {
     for (const name of ['paper', 'wood', 'rubber'] as const)
@@ -88,5 +90,28 @@ describe('buoyancy', () => {
     });
     expect(full[1]).toBeCloseTo(WATER_DENSITY * ballVolume(BALL_MATERIALS.rock) * GRAVITY, 6);
     expect(full[1]).toBeLessThan(ballMass(BALL_MATERIALS.rock) * GRAVITY);
+  });
+});
+
+describe('boxWaterForce (the analytic fallback for push boxes and planks)', () => {
+  const size: Vec3 = [1.4, 0.4, 1.2];
+  const volume = 1.4 * 0.4 * 1.2;
+  const water = { center: [0, -1, 0] as Vec3, size: [4, 2, 4] as Vec3 }; // surface at y = 0
+  const still: Vec3 = [0, 0, 0];
+
+  it('holds a 250 kg/m³ plank at rest where a quarter of it is under the surface (Archimedes)', () => {
+    const mass = 250 * volume;
+    const centre = 0.4 / 2 - 0.25 * 0.4; // a quarter of the height below y = 0
+    const { force } = boxWaterForce(size, mass, [0, centre, 0], still, still, [water]);
+    expect(force[1]).toBeCloseTo(mass * GRAVITY, 6);
+  });
+
+  it('is zero out of the water, and resists motion and spin in it', () => {
+    expect(boxWaterForce(size, 100, [0, 1, 0], [1, 1, 1], [1, 1, 1], [water]).force).toEqual([-0, 0, -0]);
+    const { force, torque } = boxWaterForce(size, 100, [0, -1, 0], [1, -2, 0.5], [0, 3, 0], [water]);
+    expect(force[0]).toBeLessThan(0);
+    expect(force[2]).toBeLessThan(0);
+    expect(force[1]).toBeGreaterThan(WATER_DENSITY * volume * GRAVITY); // buoyancy plus drag against sinking
+    expect(torque[1]).toBeLessThan(0);
   });
 });

@@ -141,7 +141,7 @@ describe('parseLevel', () => {
       reason: /Too big/,
     },
     {
-      name: 'too many push boxes for the pools',
+      name: 'too many push boxes and planks for the pools',
       json: levelJson([
         { type: 'water', position: [0, -1, 0], size: [4, 1, 4] },
         ...Array.from({ length: 8 }, (_, i) => ({
@@ -151,9 +151,26 @@ describe('parseLevel', () => {
           size: [1, 1, 1],
           mass: 50,
         })),
+        { type: 'floatingBridge', id: 'deck', from: [-2, 0, 0], to: [2, 0, 0], width: 1, planks: 8 },
       ]),
       path: 'elements',
-      reason: /at most 7/,
+      reason: /16 push boxes and planks.*at most 15/,
+    },
+    {
+      name: 'floating bridge whose gaps leave no room for planks',
+      json: levelJson([
+        {
+          type: 'floatingBridge',
+          id: 'deck',
+          from: [0, 0, 0],
+          to: [0, 0, 1],
+          width: 1,
+          planks: 4,
+          gap: 0.25,
+        },
+      ]),
+      path: 'elements[0].planks',
+      reason: /do not fit in 1.00 m/,
     },
     {
       name: 'ramp of zero length',

@@ -21,7 +21,7 @@
 // reach skip the neighbourhood scan (on SwiftShader it took 31% of a step in a pool with one ball).
 @group(0) @binding(9) var<uniform> bodyBounds: array<vec4f, MAX_BODIES>;
 
-const MAX_BODIES: u32 = 8u;
+const MAX_BODIES: u32 = 16u;
 
 var<workgroup> sharedForces: array<vec4f, WORKGROUP_SIZE>;
 // Whether any thread of the workgroup is near a body: far workgroups skip the reduction's barriers.

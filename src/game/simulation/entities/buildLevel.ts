@@ -14,8 +14,10 @@ import {
   buildGate,
   buildMovingPlatform,
   buildPushBox,
+  type FloatingBodyEntity,
   type PushBoxEntity,
 } from './movingElements';
+import { buildFloatingBridge, type FloatingBridgeEntity } from './floatingBridge';
 import { buildBox, buildCylinder, buildRail, buildRamp } from './staticGeometry';
 
 type Factory<T extends LevelElementType> = (element: ElementOf<T>, ctx: BuildContext) => LevelEntity;
@@ -30,6 +32,7 @@ export const ELEMENT_FACTORIES: { [T in LevelElementType]: Factory<T> } = {
   gate: buildGate,
   movingPlatform: buildMovingPlatform,
   pushBox: buildPushBox,
+  floatingBridge: buildFloatingBridge,
   switcher: buildSwitcher,
   checkpoint: buildCheckpoint,
   extraLife: buildExtraLife,
@@ -41,16 +44,23 @@ export const ELEMENT_FACTORIES: { [T in LevelElementType]: Factory<T> } = {
 export interface BuiltLevel {
   entities: LevelEntity[];
   pushBoxes: PushBoxEntity[];
+  /** The bodies the water couples besides the ball, in the order of floatingBodies(level). */
+  floaters: FloatingBodyEntity[];
 }
 
 export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
   const entities: LevelEntity[] = [buildGoal(level.goal, ctx)];
   const pushBoxes: PushBoxEntity[] = [];
+  const floaters: FloatingBodyEntity[] = [];
   for (const element of level.elements) {
     const factory = ELEMENT_FACTORIES[element.type] as Factory<typeof element.type>;
     const entity = factory(element, ctx);
     entities.push(entity);
-    if (element.type === 'pushBox') pushBoxes.push(entity as PushBoxEntity);
+    if (element.type === 'pushBox') {
+      pushBoxes.push(entity as PushBoxEntity);
+      floaters.push(entity as PushBoxEntity);
+    }
+    if (element.type === 'floatingBridge') floaters.push(...(entity as FloatingBridgeEntity).planks);
   }
-  return { entities, pushBoxes };
+  return { entities, pushBoxes, floaters };
 }

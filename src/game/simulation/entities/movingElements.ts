@@ -130,7 +130,8 @@ export function buildBridge(el: ElementOf<'bridge'>, ctx: BuildContext): LevelEn
   };
 }
 
-export interface PushBoxEntity extends LevelEntity {
+/** A dynamic box the water couples: a push box or a floating plank. */
+export interface FloatingBodyEntity {
   readonly id: string;
   position(): [number, number, number];
   /** Pose and velocities, as the fluid solver takes them. */
@@ -139,6 +140,29 @@ export interface PushBoxEntity extends LevelEntity {
   applyForceAndTorque(force: [number, number, number], torque: [number, number, number]): void;
   /** Raises the box's inertia by `kg` (the added-mass correction; 0 out of the water). */
   setExtraMass(kg: number): void;
+}
+
+export type PushBoxEntity = LevelEntity & FloatingBodyEntity;
+
+/** The water-coupling half of a FloatingBodyEntity for a Havok box of `mass` kg. */
+export function floatingBody(id: string, mesh: Mesh, body: PhysicsBody, mass: number): FloatingBodyEntity {
+  const force = new Vector3();
+  const torque = new Vector3();
+  let extraMass = 0;
+  return {
+    id,
+    position: () => [mesh.position.x, mesh.position.y, mesh.position.z],
+    state: () => bodyPose(mesh, body),
+    applyForceAndTorque: (f, t) => {
+      body.applyForce(force.set(...f), mesh.position);
+      body.applyTorque(torque.set(...t));
+    },
+    setExtraMass: (kg) => {
+      if (Math.abs(kg - extraMass) <= 0.005 * (mass + extraMass)) return;
+      extraMass = kg;
+      body.setMassProperties({ mass: mass + kg });
+    },
+  };
 }
 
 export interface BodyPose {
@@ -175,22 +199,8 @@ export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushB
   });
   const home = new Vector3(...el.position);
   const goHome = () => teleport(ctx.world, body, home, Quaternion.Identity());
-  const force = new Vector3();
-  const torque = new Vector3();
-  let extraMass = 0;
   return {
-    setExtraMass: (kg) => {
-      if (Math.abs(kg - extraMass) <= 0.005 * (el.mass + extraMass)) return;
-      extraMass = kg;
-      body.setMassProperties({ mass: el.mass + kg });
-    },
-    id: el.id,
-    position: () => [mesh.position.x, mesh.position.y, mesh.position.z],
-    state: () => bodyPose(mesh, body),
-    applyForceAndTorque: (f, t) => {
-      body.applyForce(force.set(...f), mesh.position);
-      body.applyTorque(torque.set(...t));
-    },
+    ...floatingBody(el.id, mesh, body, el.mass),
     // A box pushed off the level or into a corner comes back when the ball respawns, unless it
     // has already opened its gate (then it has done its job and stays on the plate).
     respawned: (rules) => {

@@ -1,6 +1,7 @@
+import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../../src/fluid/cpuSolver';
-import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
+import { GpuSolver, MAX_GPU_BODIES } from '../../../../src/fluid/gpu/gpuSolver';
 import { buildScene, parseScene } from '../../../../src/fluid/scene';
 import { compareForces, testGpu } from './gpuContext';
 
@@ -48,6 +49,63 @@ describe('GPU rigid bodies match the CPU reference', () => {
     expect(Math.abs(g.contacts - c.contacts), `GPU ${g.contacts} vs CPU ${c.contacts}`).toBeLessThanOrEqual(
       Math.max(1, 0.005 * c.contacts),
     );
+  });
+
+  it(`carries MAX_GPU_BODIES (${MAX_GPU_BODIES}) held bodies, each force as the CPU's (1e-3), and refuses one more`, async () => {
+    const d = 0.01;
+    const W = 0.16;
+    const bodies = Array.from({ length: MAX_GPU_BODIES }, (_, k) => ({
+      shape: 'sphere' as const,
+      radius: 0.012,
+      density: 700,
+      position: [0.02 + 0.04 * (k % 4), 0.06 + 0.01 * (k % 3), 0.02 + 0.04 * Math.floor(k / 4)] as [
+        number,
+        number,
+        number,
+      ],
+      fixed: true,
+    }));
+    const scene = (count: number) =>
+      parseScene({
+        domain: { min: [0, 0, 0], max: [W, W + 0.04, W] },
+        spacing: d,
+        fluid: [{ min: [0, 0, 0], max: [W, W, W] }],
+        bodies: bodies.slice(0, count),
+        params: { timeStep: 2.5e-4 },
+        duration: 1,
+        recordEvery: 1,
+      });
+    const setup = buildScene(scene(MAX_GPU_BODIES));
+    // Moving, so each feels the viscous force even where the lattice's pressure is still zero.
+    setup.bodies!.forEach((b, k) => (b.velocity = [0.1, -0.05, 0.01 * k]));
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    solvers.push(gpu);
+    cpu.updateForces();
+    gpu.updateForces();
+    await gpu.finish();
+    const c = cpu.bodyForces();
+    const g = gpu.bodyForces();
+    const relative = (a: number[], b: number[]): number =>
+      Math.hypot(...a.map((v, i) => v - b[i])) / Math.hypot(...b);
+    for (let k = 0; k < MAX_GPU_BODIES; k++) {
+      expect(Math.hypot(...c[k].force), `body ${k}`).toBeGreaterThan(1e-4);
+      expect(
+        relative(g[k].force, c[k].force),
+        `body ${k}: GPU ${g[k].force} vs CPU ${c[k].force}`,
+      ).toBeLessThan(1e-3);
+    }
+    // bodyForces.wgsl sizes its per-thread sums by its own MAX_BODIES: it must be the TS limit.
+    const wgsl = readFileSync(
+      new URL('../../../../src/fluid/gpu/shaders/bodyForces.wgsl', import.meta.url),
+      'utf8',
+    );
+    expect(Number(/const MAX_BODIES: u32 = (\d+)u;/.exec(wgsl)?.[1])).toBe(MAX_GPU_BODIES);
+    const tooMany = buildScene({
+      ...scene(MAX_GPU_BODIES),
+      bodies: [...bodies, { ...bodies[0], position: [0.08, 0.08, 0.08] }],
+    });
+    await expect(GpuSolver.create(await testGpu(), tooMany)).rejects.toThrow(/exceed the GPU solver's 16/);
   });
 
   it('a free 700 kg/m³ sphere dropped in: its height follows the CPU twin within 0.1·d for 0.1 s (forces read back ≤ 2 steps late)', async () => {

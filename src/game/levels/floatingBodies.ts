@@ -1,0 +1,64 @@
+import type { ElementOf, LevelData } from './levelSchema';
+
+type Vec3 = [number, number, number];
+
+/** Push boxes and planks a level with water may have: the GPU solver's 16 bodies, less the ball. */
+export const MAX_FLOATING_BODIES = 15;
+
+/** One plank of a floating bridge, in world space. */
+export interface Plank {
+  position: Vec3;
+  /** Degrees about +y (the engine's yawQuat convention): the plank's local +z runs from `from` to `to`. */
+  yaw: number;
+  /** Across (x), thick (y), along (z), in the plank's frame. */
+  size: Vec3;
+  mass: number;
+}
+
+/** The planks of a floating bridge, evenly spaced along its span with `gap` between neighbours. */
+export function floatingBridgePlanks(el: ElementOf<'floatingBridge'>): Plank[] {
+  const dx = el.to[0] - el.from[0];
+  const dz = el.to[2] - el.from[2];
+  const span = Math.hypot(dx, dz);
+  const length = (span - (el.planks + 1) * el.gap) / el.planks;
+  if (!(length > 0)) throw new Error(`${el.id}: ${el.planks} planks and their gaps do not fit in ${span} m`);
+  const yaw = (Math.atan2(dx, dz) * 180) / Math.PI;
+  const size: Vec3 = [el.width, el.thickness, length];
+  const mass = el.density * el.width * el.thickness * length;
+  return Array.from({ length: el.planks }, (_, i) => {
+    const t = (el.gap + length / 2 + i * (length + el.gap)) / span;
+    return {
+      position: [
+        el.from[0] + t * (el.to[0] - el.from[0]),
+        el.from[1] + t * (el.to[1] - el.from[1]),
+        el.from[2] + t * (el.to[2] - el.from[2]),
+      ],
+      yaw,
+      size,
+      mass,
+    };
+  });
+}
+
+/** A rigid box a pool couples besides the ball: a push box or a floating plank. */
+export interface FloatingBody {
+  /** The push box's id, or `<bridge id>-<plank index>`. */
+  id: string;
+  position: Vec3;
+  yaw: number;
+  size: Vec3;
+  mass: number;
+}
+
+/**
+ * The bodies the water couples besides the ball, in level order: each push box, and each plank of
+ * each floating bridge. The simulation's body entities follow the same order.
+ */
+export function floatingBodies(level: LevelData): FloatingBody[] {
+  return level.elements.flatMap((e): FloatingBody[] => {
+    if (e.type === 'pushBox') return [{ id: e.id, position: e.position, yaw: 0, size: e.size, mass: e.mass }];
+    if (e.type === 'floatingBridge')
+      return floatingBridgePlanks(e).map((p, i) => ({ id: `${e.id}-${i}`, ...p }));
+    return [];
+  });
+}
