@@ -58,9 +58,16 @@ export interface PoolScene {
 
 /** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
 export function poolSpacing(water: ElementOf<'water'>, quality: WaterQuality = 'medium'): number {
-  const volume = water.size[0] * water.size[1] * water.size[2];
-  const base = water.spacing ?? Math.max(FINEST_DEFAULT_SPACING, Math.cbrt(volume / DEFAULT_POOL_BUDGET));
-  return base * QUALITY_SPACING_SCALE[quality];
+  return (water.spacing ?? budgetSpacing(water.size)) * QUALITY_SPACING_SCALE[quality];
+}
+
+/** The finest spacing (≥ FINEST_DEFAULT_SPACING) whose lattice in a box of `size` fits the budget. */
+function budgetSpacing(size: readonly number[]): number {
+  const lattice = (d: number) => size.reduce((n, s) => n * Math.round(s / d), 1);
+  let d = Math.max(FINEST_DEFAULT_SPACING, Math.cbrt((size[0] * size[1] * size[2]) / DEFAULT_POOL_BUDGET));
+  // Whole layers per side can round the count above V/d³.
+  while (lattice(d) > DEFAULT_POOL_BUDGET) d *= 1.005;
+  return d;
 }
 
 function waterBox(w: ElementOf<'water'>): Box {

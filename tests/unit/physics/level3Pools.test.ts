@@ -6,7 +6,10 @@ import type { BallMaterialName } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { FORWARD, withSim } from './harness';
 
-/** Level 3 as shipped: only a floating ball crosses the first pool (rock sinks, paper dissolves); only rock passes the second's barrier. */
+/**
+ * Level 3 as shipped: only a floating ball crosses the first pool (rock sinks, paper dissolves), and
+ * only its geyser lifts it onto the ledge beyond; only rock passes the second's barrier.
+ */
 const LEVEL_3 = parseLevel(readFileSync('levels/level-3.json', 'utf8'), 'levels/level-3.json');
 
 function startingAt(position: [number, number, number], material: BallMaterialName): LevelData {
@@ -34,6 +37,15 @@ describe('level 3: crossing the pools needs a floating ball', () => {
       expect(run.z).toBeGreaterThan(31);
     });
   }
+
+  it('the first pool ends at a ledge: without its geyser a floating ball stays in the water below it', async () => {
+    const noGeyser = {
+      ...startingAt([0, 0.5, 12], 'wood'),
+      elements: LEVEL_3.elements.filter((e) => !(e.type === 'geyser' && e.position[2] < 30)),
+    };
+    const z = await withSim(noGeyser, ({ tick }) => tick(FORWARD, 10 * TICK_RATE).ball.position[2]);
+    expect(z).toBeLessThan(30);
+  });
 
   it('paper dissolves in the first pool', async () => {
     expect((await crossFirstPool('paper')).types).toEqual(['dissolving', 'lifeLost', 'respawn']);

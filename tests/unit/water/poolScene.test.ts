@@ -38,9 +38,10 @@ describe('level → fluid scene (pure)', () => {
     expect(w.type === 'water' && w.spacing).toBe(undefined);
     expect(g).toMatchObject({ type: 'geyser', acceleration: 18 });
     const [pool] = poolScenes(level);
-    // 224 m³ at the budget: d = ∛(224 / 32768) = 0.19 m.
-    expect(pool.scene.spacing).toBeCloseTo(Math.cbrt(224 / DEFAULT_POOL_BUDGET), 9);
-    const cells = [8, 2, 14].map((s) => Math.floor(s / pool.scene.spacing));
+    // 224 m³ at the budget: d = ∛(224 / 32768) = 0.19 m, a little more where whole layers round up.
+    expect(pool.scene.spacing).toBeGreaterThanOrEqual(Math.cbrt(224 / DEFAULT_POOL_BUDGET));
+    expect(pool.scene.spacing).toBeLessThan(1.05 * Math.cbrt(224 / DEFAULT_POOL_BUDGET));
+    const cells = [8, 2, 14].map((s) => Math.round(s / pool.scene.spacing));
     expect(cells[0] * cells[1] * cells[2]).toBeLessThanOrEqual(DEFAULT_POOL_BUDGET);
     expect(pool.scene.emitters).toHaveLength(1);
   });

@@ -77,6 +77,7 @@ export function buildFloatingBridge(
     mesh.parent = ctx.root;
     mesh.position.set(...at);
     mesh.isVisible = false;
+    mesh.material = material;
     const body = createBody(ctx.world, mesh, {
       motion: 'static',
       shape: { kind: 'box', size: [0.05, 0.05, 0.05] },
