@@ -6,10 +6,11 @@ import type { GameEvent } from '../game/rules';
 import { LevelError, type LevelData } from '../game/levels';
 import type { GameSettings } from '../game/save';
 import type { TickInput } from '../input/inputFrame';
-import { FollowCamera } from '../render/followCamera';
+import { cameraOptionsFrom, FollowCamera } from '../render/followCamera';
 import { createEnvironment } from '../render/environment';
 import { BallLook } from '../render/ballLook';
 import { decorateLevel } from '../render/levelDecor';
+import { NatureLayer, natureOptionsFrom } from '../render/nature/natureLayer';
 import { WaterParticles } from '../render/waterParticles';
 import { WaterInstances } from '../render/waterInstances';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
@@ -107,7 +108,7 @@ export class LevelSession {
     const scene = new Scene(engine);
     try {
       const { sun } = createEnvironment(scene, level.timeOfDay);
-      const camera = new FollowCamera(scene);
+      const camera = new FollowCamera(scene, cameraOptionsFrom(settings));
       scene.activeCamera = camera.camera;
       const build = (choice: WaterChoice) =>
         GameSimulation.create({
@@ -133,6 +134,8 @@ export class LevelSession {
         simulation = await build('worker');
       }
       decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun, simulation.fluidWater);
+      camera.setCourse(level, simulation.ballMesh);
+      new NatureLayer(scene, level, natureOptionsFrom(settings)); // disposed with the scene
       return new LevelSession(level, scene, simulation, camera, used, ghost);
     } catch (error) {
       scene.dispose();
@@ -154,12 +157,14 @@ export class LevelSession {
       if (event.type === 'levelRestarted') this.ghostRecorder.reset();
       // A respawn moves the ball across the level: cut, do not ease.
       if (event.type === 'respawn') {
+        this.camera.respawned(this.latest.ball.position);
         this.previousBall.copyFrom(this.currentBall);
         this.previousSpin.copyFrom(this.currentSpin);
         this.camera.snapTo(this.currentBall, this.latest.viewHeading);
       }
       if (event.type === 'materialChanged') this.ballLook.setMaterial(event.to, true);
     }
+    this.camera.observe(this.latest.ball.position);
     this.ghostRecorder.record(this.levelTick(), this.latest.ball.position);
   }
 

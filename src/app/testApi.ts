@@ -5,6 +5,23 @@ import type { SoundName } from '../audio/soundEffects';
 import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
 import type { PoolInfo } from '../game/water/fluidPool';
+import { addOccluder, ballOnScreen, highlightBall } from '../render/cameraTestHooks';
+import { Vector3 } from '@babylonjs/core/Maths/math.vector';
+
+/** What `window.eoe.camera()` returns: the follow camera after its last placement. */
+export interface EoeCamera {
+  position: number[];
+  target: number[];
+  /** Held at the fall edge (the ball left the course). */
+  falling: boolean;
+  /** Pulled in toward the ball by something in the way. */
+  occluded: boolean;
+  underwater: boolean;
+  /** The full-screen veil: black while fading after a fall, blue under water. */
+  veil: { color: string; opacity: number };
+  /** The ball on screen, CSS pixels from the canvas's top left. */
+  ballScreen: { x: number; y: number; radius: number };
+}
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -58,6 +75,18 @@ export interface EoeTestApi {
    * the pools to be rebuilt on the new device; resolves with the state then.
    */
   loseGpuDevice(): Promise<EoeState>;
+  /** The follow camera after its last placement (null with no level). */
+  camera(): EoeCamera | null;
+  /**
+   * Camera test set-up: `occluder` puts an opaque box of that size (m) halfway between the ball and
+   * where the camera would be with nothing in the way; `highlightBall` draws the ball in unlit
+   * magenta; `avoidOcclusion: false` switches the camera's occlusion test off. Snaps the camera.
+   */
+  cameraSetup(options: {
+    occluder?: number;
+    highlightBall?: boolean;
+    avoidOcclusion?: boolean;
+  }): EoeCamera | null;
 }
 
 declare global {
@@ -137,6 +166,14 @@ export function installTestApi(app: GameApp): EoeTestApi {
     ctx.states.current?.afterTicks?.(ctx);
   };
 
+  const cameraState = (): EoeCamera | null => {
+    const session = ctx.session;
+    if (!session) return null;
+    const ball = session.snapshot().ball;
+    const centre = new Vector3(...ball.position);
+    return { ...session.camera.probe(), ballScreen: ballOnScreen(session.scene, centre, ball.radius) };
+  };
+
   const api: EoeTestApi = {
     levels: () =>
       ctx.levels.entries.map((e) => ({
@@ -201,6 +238,20 @@ export function installTestApi(app: GameApp): EoeTestApi {
     },
     render,
     sounds: () => [...ctx.sounds.played],
+    camera: cameraState,
+    cameraSetup(options) {
+      const session = ctx.session;
+      if (!session) return null;
+      if (options.avoidOcclusion !== undefined) session.camera.avoidOcclusion = options.avoidOcclusion;
+      if (options.highlightBall) highlightBall(session.scene, session.simulation.ballMesh);
+      session.snapCamera();
+      if (options.occluder) {
+        const camera = session.camera;
+        addOccluder(session.scene, camera.lookPoint(), camera.unobstructedPosition(), options.occluder);
+        session.snapCamera();
+      }
+      return cameraState();
+    },
     async loseGpuDevice() {
       const engine = ctx.engine;
       if (!engine.isWebGPU) throw new Error('eoe.loseGpuDevice: the engine is not WebGPU');

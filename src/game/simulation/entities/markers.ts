@@ -99,19 +99,9 @@ export function buildDecoration(el: ElementOf<'decoration'>, ctx: BuildContext):
   const s = el.scale;
   const [x, y, z] = el.position;
   const meshes: Mesh[] = [];
-  if (el.kind === 'tree') {
-    const trunk = CreateCylinder('trunk', { diameter: 0.3 * s, height: 2 * s, tessellation: 8 }, ctx.scene);
-    trunk.position.set(x, y + s, z);
-    trunk.material = ctx.looks.get([0.4, 0.27, 0.15]);
-    const crown = CreateCylinder(
-      'crown',
-      { diameterTop: 0, diameterBottom: 1.8 * s, height: 3 * s, tessellation: 10 },
-      ctx.scene,
-    );
-    crown.position.set(x, y + 3.2 * s, z);
-    crown.material = ctx.looks.get(el.color ?? [0.2, 0.45, 0.25]);
-    meshes.push(trunk, crown);
-  } else if (el.kind === 'bush') {
+  // Trees come from the procedural nature around the course (src/render/nature), kept clear of it.
+  if (el.kind === 'tree') return { dispose: () => undefined };
+  if (el.kind === 'bush') {
     const bush = CreateSphere('bush', { diameter: 1.2 * s, segments: 8 }, ctx.scene);
     bush.position.set(x, y + 0.4 * s, z);
     bush.material = ctx.looks.get(el.color ?? [0.28, 0.52, 0.26]);
