@@ -1,3 +1,4 @@
+import { readFileSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from './chromium';
@@ -5,8 +6,12 @@ import { decodePng } from './image';
 import { openTestPage, stepWith } from './gameHelpers';
 import type { EoeCamera } from '../../src/app/testApi';
 
-/** Fraction of the ball's projected disc (inner 80 % of its radius) drawn in the highlight magenta. */
-async function ballPixels(page: Page): Promise<{ fraction: number; camera: EoeCamera }> {
+/**
+ * Fraction of the ball's projected disc (inner 80 % of its radius) drawn in the highlight magenta
+ * (255, 0, 255): red and blue above `level`, green under 100. Under water the blue veil (35 %)
+ * turns it into about (173, 28, 211), hence the lower level there.
+ */
+async function ballPixels(page: Page, level = 180): Promise<{ fraction: number; camera: EoeCamera }> {
   await page.evaluate(() => window.eoe!.render());
   const camera = (await page.evaluate(() => window.eoe!.camera()))!;
   const { width, height, channels, pixels } = decodePng(await page.screenshot());
@@ -19,7 +24,7 @@ async function ballPixels(page: Page): Promise<{ fraction: number; camera: EoeCa
       if (px < 0 || py < 0 || px >= width || py >= height || (px - x) ** 2 + (py - y) ** 2 > r * r) continue;
       inside++;
       const i = (py * width + px) * channels;
-      if (pixels[i] > 180 && pixels[i + 1] < 100 && pixels[i + 2] > 180) magenta++;
+      if (pixels[i] > level && pixels[i + 1] < 100 && pixels[i + 2] > level) magenta++;
     }
   return { fraction: inside ? magenta / inside : 0, camera };
 }
@@ -108,5 +113,34 @@ describe('follow camera', () => {
     expect(after.falling).toBe(false);
     expect(justAfter.falling).toBe(false);
     expect(after.veil.opacity).toBeLessThan(0.05);
+  });
+
+  it('a ball sunk in a walled pool: the camera comes inside the pool, under water, tinted blue, not behind the wall', async () => {
+    const text = readFileSync('tests/browser/fixtures/camera-pool.json', 'utf8');
+    await page.evaluate((text) => window.eoe!.loadLevelText(text, 'camera-pool.json'), text);
+    const sunk = await stepWith(page, 240); // a rock ball sinks toward the pool's floor (y = 0)
+    await page.evaluate(() => window.eoe!.cameraSetup({ highlightBall: true, avoidOcclusion: false }));
+    const behindWall = await ballPixels(page, 140);
+    await page.evaluate(() => window.eoe!.cameraSetup({ avoidOcclusion: true }));
+    const inPool = await ballPixels(page, 140);
+    if (process.env.CAMERA_SHOTS) writeFileSync('/tmp/camera-pool.png', await page.screenshot());
+    const [x, y, z] = inPool.camera.position;
+    console.log(
+      `pool: ball y ${sunk.ball!.position[1].toFixed(2)}; camera without the occlusion test at ` +
+        `${behindWall.camera.position.map((v) => v.toFixed(2)).join(', ')} sees ${behindWall.fraction.toFixed(3)} of the ball; ` +
+        `with it at ${[x, y, z].map((v) => v.toFixed(2)).join(', ')}, underwater ${inPool.camera.underwater}, ` +
+        `veil ${inPool.camera.veil.color} ${inPool.camera.veil.opacity}, sees ${inPool.fraction.toFixed(3)}`,
+    );
+    expect(sunk.ball!.position[1]).toBeLessThan(1.5); // from 5 m, 2 s earlier
+    // Without the test the camera sits outside the pool, behind its wall, and sees none of the ball.
+    expect(behindWall.camera.position[2]).toBeLessThan(-4);
+    expect(behindWall.fraction).toBeLessThan(0.1);
+    // With it: inside the pool's walls (|x|, |z| < 3), under the surface (y < 6), tinted, ball in view.
+    expect(Math.max(Math.abs(x), Math.abs(z))).toBeLessThan(3);
+    expect(y).toBeLessThan(6);
+    expect(inPool.camera.underwater).toBe(true);
+    expect(inPool.camera.veil.color).toBe('rgb(20, 80, 130)');
+    expect(inPool.camera.veil.opacity).toBeGreaterThan(0.2);
+    expect(inPool.fraction).toBeGreaterThan(0.8);
   });
 });

@@ -174,7 +174,7 @@ function addIsland(
   fewest: number,
   most: number,
 ): void {
-  const near = courseTopNear(footprints, x, z, distance + 12) ?? 0;
+  const near = courseTopNear(footprints, x, z, distance + 2) ?? 0;
   const radius = 2.5 + random() * 2;
   const y = near - 1.5 - random() * 7;
   plan.islands.push({ x, y, z, radius, depth: radius * (1.2 + random() * 0.8), yaw: random() * Math.PI * 2 });
