@@ -176,7 +176,7 @@ function addIsland(
 ): void {
   const near = courseTopNear(footprints, x, z, distance + 2) ?? 0;
   const radius = 2.5 + random() * 2;
-  const y = near - 1.5 - random() * 7;
+  const y = near - 2.5 - random() * 8;
   plan.islands.push({ x, y, z, radius, depth: radius * (1.2 + random() * 0.8), yaw: random() * Math.PI * 2 });
   const count = fewest + Math.floor(random() * (most - fewest + 1));
   for (let i = 0; i < count; i++) {
