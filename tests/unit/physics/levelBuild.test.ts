@@ -18,7 +18,9 @@ describe('building the shipped levels', () => {
       const scene = new Scene(engine);
       const sim = await GameSimulation.create({ scene, havok: await loadHavokNode(), level });
       const levelMeshes = sim.levelRoot.getChildMeshes();
-      expect(levelMeshes.length).toBeGreaterThan(level.elements.length);
+      // Tree decorations build no mesh: the procedural nature (src/render/nature) draws the trees.
+      const built = level.elements.filter((e) => !(e.type === 'decoration' && e.kind === 'tree'));
+      expect(levelMeshes.length).toBeGreaterThan(built.length);
       for (const mesh of scene.meshes) {
         expect(mesh.material, mesh.name).toBeInstanceOf(StandardMaterial);
         expect(mesh === sim.ballMesh || levelMeshes.includes(mesh), mesh.name).toBe(true);
