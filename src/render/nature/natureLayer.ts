@@ -23,6 +23,22 @@ export function natureOptionsFrom(settings: object): NatureOptions {
   return trees === 'off' || trees === 'few' || trees === 'full' ? { trees } : {};
 }
 
+/**
+ * One colour per instance, multiplied into the vertex colours (Babylon's instance colour): each
+ * tree, island and rock a little lighter or darker, warmer or cooler, so no two look stamped.
+ */
+function tints(placed: readonly Placed[]): Float32Array {
+  const out = new Float32Array(placed.length * 4);
+  placed.forEach((p, i) => {
+    const h = Math.sin(p.x * 12.9898 + p.z * 78.233) * 43758.5453;
+    const t = h - Math.floor(h); // 0..1, from the position alone
+    const light = 0.85 + 0.3 * t;
+    const warm = (t * 7) % 1; // a second, loosely related number
+    out.set([light * (0.95 + 0.1 * warm), light, light * (1.05 - 0.1 * warm), 1], i * 4);
+  });
+  return out;
+}
+
 interface Placed {
   x: number;
   y: number;
@@ -108,6 +124,7 @@ export class NatureLayer {
       m.copyToArray(matrices, i * 16);
     });
     mesh.thinInstanceSetBuffer('matrix', matrices, 16, true);
+    mesh.thinInstanceSetBuffer('color', tints(placed), 4, true);
     // The instances' bounds, not the template's at the origin: otherwise the frustum culls them all.
     mesh.thinInstanceRefreshBoundingInfo(false);
     mesh.freezeWorldMatrix();
