@@ -36,6 +36,8 @@ export function cameraOptionsFrom(settings: object): FollowCameraOptions {
 const MIN_DISTANCE = 1.2;
 /** How far in front of a blocking surface the camera stops, m. */
 const WALL_MARGIN = 0.35;
+/** Half the width of the bundle of rays that stands in for a sphere cast, m. */
+const CAST_RADIUS = 0.25;
 const UNDERWATER_TINT = 'rgb(20, 80, 130)';
 const UNDERWATER_FOG = new Color3(0.1, 0.32, 0.48);
 
@@ -206,13 +208,26 @@ export class FollowCamera {
     this.updateVeil();
   }
 
-  /** The fraction of `offset` (from the ball's look point to the wanted camera) that is free of level geometry. */
+  /**
+   * The fraction of `offset` (from the ball's look point to the wanted camera) that is free of level
+   * geometry: five parallel rays (the centre and four 0.25 m off it, across and up) stand in for a
+   * sphere cast, so the camera does not graze a wall's edge with its near plane.
+   */
   private freeReach(offset: Vector3, length: number): number {
     if (length < 1e-6) return 1;
-    const ray = new Ray(this.look.clone(), offset.scale(1 / length), length + WALL_MARGIN);
-    const hit = this.scene.pickWithRay(ray, (mesh) => this.blocks(mesh), false);
-    if (!hit?.hit || hit.distance === undefined) return 1;
-    const allowed = Math.max(MIN_DISTANCE, hit.distance - WALL_MARGIN);
+    const direction = offset.scale(1 / length);
+    const across = Vector3.Cross(direction, Vector3.Up());
+    if (across.lengthSquared() < 1e-6) across.set(1, 0, 0);
+    across.normalize().scaleInPlace(CAST_RADIUS);
+    const up = Vector3.Cross(across, direction).normalize().scaleInPlace(CAST_RADIUS);
+    let nearest = Infinity;
+    for (const shift of [Vector3.Zero(), across, across.negate(), up, up.negate()]) {
+      const ray = new Ray(this.look.add(shift), direction, length + WALL_MARGIN);
+      const hit = this.scene.pickWithRay(ray, (mesh) => this.blocks(mesh), false);
+      if (hit?.hit && hit.distance !== undefined) nearest = Math.min(nearest, hit.distance);
+    }
+    if (nearest === Infinity) return 1;
+    const allowed = Math.max(MIN_DISTANCE, nearest - WALL_MARGIN);
     return Math.min(1, allowed / length);
   }
 
