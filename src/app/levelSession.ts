@@ -7,7 +7,7 @@ import { LevelError, type LevelData } from '../game/levels';
 import type { GameSettings } from '../game/save';
 import type { TickInput } from '../input/inputFrame';
 import { FollowCamera } from '../render/followCamera';
-import { createEnvironment } from '../render/environment';
+import { createEnvironment, type EnvironmentOptions } from '../render/environment';
 import { BallLook } from '../render/ballLook';
 import { decorateLevel } from '../render/levelDecor';
 import { WaterParticles } from '../render/waterParticles';
@@ -72,13 +72,16 @@ export class LevelSession {
     readonly camera: FollowCamera,
     readonly water: WaterOptions,
     ghost: GhostOptions,
+    look: EnvironmentOptions,
   ) {
     this.latest = simulation.snapshot();
     this.currentBall = toVector(this.latest.ball.position);
     this.previousBall.copyFrom(this.currentBall);
     this.readSpin(this.currentSpin);
     this.previousSpin.copyFrom(this.currentSpin);
-    this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material);
+    this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material, {
+      reducedMotion: look.reducedMotion,
+    });
     camera.snapTo(this.currentBall, this.latest.viewHeading);
     this.showWater();
     this.ghostLook =
@@ -103,10 +106,12 @@ export class LevelSession {
     settings: Partial<GameSettings>,
     water: WaterOptions = { choice: 'analytic', quality: 'medium' },
     ghost: GhostOptions = { show: false },
+    /** Shadows, post-process, reduced motion and quality (from the settings; defaults when left out). */
+    look: EnvironmentOptions = {},
   ): Promise<LevelSession> {
     const scene = new Scene(engine);
     try {
-      const { sun } = createEnvironment(scene, level.timeOfDay);
+      const environment = createEnvironment(scene, level.timeOfDay, look);
       const camera = new FollowCamera(scene);
       scene.activeCamera = camera.camera;
       const build = (choice: WaterChoice) =>
@@ -132,8 +137,20 @@ export class LevelSession {
         used = { ...water, choice: 'worker' };
         simulation = await build('worker');
       }
-      decorateLevel(scene, level, simulation.levelRoot, simulation.ballMesh, sun, simulation.fluidWater);
-      return new LevelSession(level, scene, simulation, camera, used, ghost);
+      decorateLevel(
+        scene,
+        level,
+        simulation.levelRoot,
+        simulation.ballMesh,
+        environment.sun,
+        simulation.fluidWater,
+      );
+      environment.dress({
+        camera: camera.camera,
+        levelRoot: simulation.levelRoot,
+        ball: simulation.ballMesh,
+      });
+      return new LevelSession(level, scene, simulation, camera, used, ghost, environment.options);
     } catch (error) {
       scene.dispose();
       throw error;

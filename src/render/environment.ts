@@ -1,54 +1,129 @@
 import type { Scene } from '@babylonjs/core/scene';
+import type { Camera } from '@babylonjs/core/Cameras/camera';
+import type { Mesh } from '@babylonjs/core/Meshes/mesh';
+import type { TransformNode } from '@babylonjs/core/Meshes/transformNode';
+import type { DefaultRenderingPipeline } from '@babylonjs/core/PostProcesses/RenderPipeline/Pipelines/defaultRenderingPipeline';
 import { HemisphericLight } from '@babylonjs/core/Lights/hemisphericLight';
 import { DirectionalLight } from '@babylonjs/core/Lights/directionalLight';
+import { ShadowGenerator } from '@babylonjs/core/Lights/Shadows/shadowGenerator';
+import '@babylonjs/core/Lights/Shadows/shadowGeneratorSceneComponent';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { Color3, Color4 } from '@babylonjs/core/Maths/math.color';
+import { daylightAt, type Daylight } from './sky/daylight';
+import { createSkyDome, type SkyDome } from './sky/skyDome';
+import { createPostProcess, type LookQuality } from './sky/postProcess';
+import { CourseMaterials } from './materials/courseMaterials';
 
-/** Sky and light colours at a few hours of the day; in between they are blended. */
-const KEYS: { hour: number; sky: Color3; sun: Color3; ambient: number }[] = [
-  { hour: 0, sky: new Color3(0.05, 0.07, 0.16), sun: new Color3(0.4, 0.45, 0.7), ambient: 0.35 },
-  { hour: 6, sky: new Color3(0.95, 0.62, 0.45), sun: new Color3(1, 0.75, 0.55), ambient: 0.5 },
-  { hour: 10, sky: new Color3(0.55, 0.74, 0.95), sun: new Color3(1, 0.96, 0.9), ambient: 0.65 },
-  { hour: 15, sky: new Color3(0.5, 0.7, 0.93), sun: new Color3(1, 0.95, 0.85), ambient: 0.65 },
-  { hour: 19, sky: new Color3(0.92, 0.5, 0.35), sun: new Color3(1, 0.6, 0.4), ambient: 0.5 },
-  { hour: 24, sky: new Color3(0.05, 0.07, 0.16), sun: new Color3(0.4, 0.45, 0.7), ambient: 0.35 },
-];
+/** What the player's settings say about the look (settings: shadows, postProcess, reducedMotion, graphicsQuality). */
+export interface EnvironmentOptions {
+  shadows?: boolean;
+  postProcess?: boolean;
+  reducedMotion?: boolean;
+  quality?: LookQuality;
+}
 
-function sample(hour: number): { sky: Color3; sun: Color3; ambient: number } {
-  const h = ((hour % 24) + 24) % 24;
-  let i = 0;
-  while (i < KEYS.length - 2 && KEYS[i + 1].hour <= h) i++;
-  const a = KEYS[i];
-  const b = KEYS[i + 1];
-  const t = (h - a.hour) / (b.hour - a.hour);
-  return {
-    sky: Color3.Lerp(a.sky, b.sky, t),
-    sun: Color3.Lerp(a.sun, b.sun, t),
-    ambient: a.ambient + (b.ambient - a.ambient) * t,
-  };
+export const DEFAULT_ENVIRONMENT_OPTIONS: Required<EnvironmentOptions> = {
+  shadows: true,
+  postProcess: true,
+  reducedMotion: false,
+  quality: 'medium',
+};
+
+const TEXTURE_SIZE: Record<LookQuality, number> = { low: 128, medium: 256, high: 512 };
+const SHADOW_MAP: Record<LookQuality, number> = { low: 1024, medium: 1024, high: 2048 };
+
+function color3([r, g, b]: readonly [number, number, number]): Color3 {
+  return new Color3(r, g, b);
 }
 
 /**
- * Sky colour, a sky light and a sun placed by the level's time of day
- * (the game spans one day, from the first level to the last).
+ * A level's light and sky at its time of day (the game spans one day, level 1 in the morning to
+ * the last at dusk): the sun, a physically based sky with clouds, fog in the horizon's colour, a
+ * hemispheric ambient light whose sky and ground colours are the sky's own at that hour (the
+ * image-based light, read from the same model the sky draws), sun shadows, procedural course
+ * materials, and tone mapping with a soft post-process.
  */
-export function createEnvironment(scene: Scene, timeOfDay: number): { sun: DirectionalLight } {
-  const look = sample(timeOfDay);
-  scene.clearColor = new Color4(look.sky.r, look.sky.g, look.sky.b, 1);
-  scene.ambientColor = new Color3(0.25, 0.25, 0.3);
-  scene.fogMode = 2; // Scene.FOGMODE_EXP2 (imported as a number to keep the scene module out)
-  scene.fogDensity = 0.006;
-  scene.fogColor = look.sky;
+export class Environment {
+  readonly daylight: Daylight;
+  readonly options: Required<EnvironmentOptions>;
+  readonly sun: DirectionalLight;
+  readonly ambient: HemisphericLight;
+  private readonly sky: SkyDome;
+  private readonly materials: CourseMaterials;
+  private pipeline: DefaultRenderingPipeline | null = null;
 
-  const sky = new HemisphericLight('skyLight', new Vector3(0.2, 1, 0.1), scene);
-  sky.intensity = look.ambient;
-  sky.groundColor = new Color3(0.25, 0.22, 0.2);
+  constructor(
+    private readonly scene: Scene,
+    timeOfDay: number,
+    options: EnvironmentOptions = {},
+  ) {
+    this.options = { ...DEFAULT_ENVIRONMENT_OPTIONS, ...options };
+    const day = daylightAt(timeOfDay);
+    this.daylight = day;
+    const horizon = color3(day.haze);
+    scene.clearColor = new Color4(horizon.r, horizon.g, horizon.b, 1);
+    scene.ambientColor = color3(day.ambientGround).scale(0.5);
+    scene.fogMode = 2; // Scene.FOGMODE_EXP2 (a number keeps the scene module out)
+    scene.fogDensity = 0.0055;
+    scene.fogColor = horizon;
 
-  // The sun moves east to west over the day; it stays a little above the horizon at night (moonlight).
-  const angle = ((timeOfDay - 6) / 12) * Math.PI;
-  const elevation = Math.max(0.25, Math.sin(angle));
-  const sun = new DirectionalLight('sun', new Vector3(-Math.cos(angle), -elevation, 0.4).normalize(), scene);
-  sun.diffuse = look.sun;
-  sun.intensity = 0.9;
-  return { sun };
+    this.ambient = new HemisphericLight('skyLight', new Vector3(0, 1, 0), scene);
+    this.ambient.diffuse = color3(day.ambientSky);
+    this.ambient.groundColor = color3(day.ambientGround);
+    this.ambient.specular = Color3.Black();
+    this.ambient.intensity = day.ambientIntensity;
+
+    const [x, y, z] = day.sunDirection;
+    // A light shines from the sun toward the scene. It never grazes lower than ~20° (a sun that
+    // low would leave every top face black at dusk) and never comes from beneath.
+    this.sun = new DirectionalLight('sun', new Vector3(-x, -Math.max(0.35, y), -z).normalize(), scene);
+    this.sun.diffuse = color3(day.sunColor);
+    this.sun.specular = color3(day.sunColor);
+    this.sun.intensity = day.sunIntensity;
+    this.sun.position = new Vector3(x, Math.max(0.35, y), z).scale(60);
+
+    this.sky = createSkyDome(scene, day, this.options.quality === 'low' ? 128 : 256);
+    this.materials = new CourseMaterials(scene, TEXTURE_SIZE[this.options.quality]);
+  }
+
+  /**
+   * Once the level's meshes and camera exist: textures the course, lets the course cast sun
+   * shadows (or switches shadows off), and puts the post-process on the camera.
+   */
+  dress(parts: { camera: Camera; levelRoot: TransformNode; ball: Mesh }): void {
+    this.materials.dress(parts.levelRoot);
+    if (this.options.shadows) {
+      const shadows =
+        (this.sun.getShadowGenerator() as ShadowGenerator | null) ??
+        new ShadowGenerator(SHADOW_MAP[this.options.quality], this.sun);
+      shadows.usePercentageCloserFiltering = true;
+      shadows.bias = 0.002;
+      shadows.normalBias = 0.02;
+      shadows.addShadowCaster(parts.ball);
+      for (const mesh of parts.levelRoot.getChildMeshes(false)) {
+        if ((mesh.material?.alpha ?? 1) < 1) continue;
+        shadows.addShadowCaster(mesh, false);
+        mesh.receiveShadows = true;
+      }
+      this.sun.autoCalcShadowZBounds = true;
+    } else {
+      this.sun.shadowEnabled = false;
+    }
+    this.pipeline?.dispose();
+    this.pipeline = createPostProcess(this.scene, parts.camera, this.options);
+  }
+
+  dispose(): void {
+    this.pipeline?.dispose();
+    this.sky.dispose();
+    this.materials.dispose();
+  }
+}
+
+export function createEnvironment(
+  scene: Scene,
+  timeOfDay: number,
+  options: EnvironmentOptions = {},
+): Environment {
+  return new Environment(scene, timeOfDay, options);
 }

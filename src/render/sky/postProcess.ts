@@ -1,0 +1,56 @@
+import type { Scene } from '@babylonjs/core/scene';
+import type { Camera } from '@babylonjs/core/Cameras/camera';
+import { DefaultRenderingPipeline } from '@babylonjs/core/PostProcesses/RenderPipeline/Pipelines/defaultRenderingPipeline';
+import '@babylonjs/core/PostProcesses/RenderPipeline/postProcessRenderPipelineManagerSceneComponent';
+import '@babylonjs/core/Rendering/depthRendererSceneComponent';
+import { ImageProcessingConfiguration } from '@babylonjs/core/Materials/imageProcessingConfiguration';
+import { Color4 } from '@babylonjs/core/Maths/math.color';
+
+export type LookQuality = 'low' | 'medium' | 'high';
+
+export interface PostProcessOptions {
+  /** Bloom, vignette and (at high quality) a soft depth of field; off leaves tone mapping only. */
+  postProcess: boolean;
+  quality: LookQuality;
+}
+
+/**
+ * Tone mapping (ACES) for the whole frame, sky included, through Babylon's DefaultRenderingPipeline
+ * (Babylon 9 ships every one of its passes in WGSL). With `postProcess` it adds the restrained dream
+ * look: a soft bloom on the sun, bright clouds and highlights, a faint vignette, and at high quality
+ * a shallow depth of field that softens the far course (the fog supplies the haze at distance).
+ */
+export function createPostProcess(
+  scene: Scene,
+  camera: Camera,
+  options: PostProcessOptions,
+): DefaultRenderingPipeline {
+  const pipeline = new DefaultRenderingPipeline('look', true, scene, [camera]);
+  pipeline.samples = 1;
+  pipeline.imageProcessingEnabled = true;
+  const image = pipeline.imageProcessing;
+  image.toneMappingEnabled = true;
+  image.toneMappingType = ImageProcessingConfiguration.TONEMAPPING_ACES;
+  image.exposure = 1.35;
+  image.contrast = 1.08;
+  pipeline.fxaaEnabled = false;
+  if (options.postProcess) {
+    pipeline.bloomEnabled = true;
+    pipeline.bloomThreshold = 0.8;
+    pipeline.bloomWeight = 0.25;
+    pipeline.bloomKernel = options.quality === 'low' ? 32 : 64;
+    pipeline.bloomScale = 0.5;
+    image.vignetteEnabled = true;
+    image.vignetteWeight = 1.2;
+    image.vignetteColor = new Color4(0.1, 0.08, 0.12, 0);
+    image.vignetteStretch = 0.3;
+    if (options.quality === 'high') {
+      pipeline.depthOfFieldEnabled = true;
+      pipeline.depthOfField.focalLength = 20;
+      pipeline.depthOfField.fStop = 5.6;
+      pipeline.depthOfField.focusDistance = 9000; // millimetres: the ball is ~9 m away
+      pipeline.depthOfFieldBlurLevel = 0; // low: a soft blur, cheap
+    }
+  }
+  return pipeline;
+}

@@ -1,0 +1,102 @@
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { collectErrors, launchChromium, saveScreenshot } from './chromium';
+import { shippedLevelIds } from './gameHelpers';
+import { decodePng, imageVariety } from './image';
+
+/** Mean RGB (0..255) of the top `fraction` of the frame's rows: where the sky is. */
+function meanTop(png: Buffer, fraction: number): [number, number, number] {
+  const { width, height, channels, pixels } = decodePng(png);
+  const rows = Math.max(1, Math.round(height * fraction));
+  const sum = [0, 0, 0];
+  for (let y = 0; y < rows; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = (y * width + x) * channels;
+      for (let c = 0; c < 3; c++) sum[c] += pixels[i + c];
+    }
+  }
+  return sum.map((s) => s / (rows * width)) as [number, number, number];
+}
+
+/** Mean Rec. 709 luminance (0..255) of the whole frame. */
+function meanLuma(png: Buffer): number {
+  const { channels, pixels } = decodePng(png);
+  let sum = 0;
+  for (let i = 0; i < pixels.length; i += channels)
+    sum += 0.2126 * pixels[i] + 0.7152 * pixels[i + 1] + 0.0722 * pixels[i + 2];
+  return sum / (pixels.length / channels);
+}
+
+function distance(a: readonly number[], b: readonly number[]): number {
+  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+/** Floors and margins (8-bit units). */
+const MIN_LUMA_STDDEV = 12;
+const MIN_SKY_DISTANCE = 20;
+const MIN_LUMA_GAP_1_4 = 10;
+
+describe('light and sky: one day across the levels (headless Chromium, WebGPU)', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    browser = await launchChromium();
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  it('each level at its time of day: a lit, varied frame, a sky of its own, no request off the origin', async () => {
+    const baseUrl = inject('baseUrl');
+    const context = await browser.newContext({ viewport: { width: 400, height: 250 } });
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    const offOrigin: string[] = [];
+    page.on('request', (r) => {
+      const url = r.url();
+      if (!url.startsWith(baseUrl) && !url.startsWith('data:') && !url.startsWith('blob:'))
+        offOrigin.push(url);
+    });
+    await page.goto(`${baseUrl}?test&water=analytic`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
+    expect(await page.evaluate(() => window.eoeBoot?.engine)).toBe('webgpu');
+
+    const ids = shippedLevelIds();
+    const shots: { id: string; sky: [number, number, number]; luma: number; stdDev: number }[] = [];
+    for (const id of ids) {
+      await page.evaluate((id) => window.eoe!.loadLevel(id), id);
+      await page.evaluate(() => window.eoe!.step(1));
+      await page.evaluate(() => window.eoe!.render());
+      const png = await saveScreenshot(page, `test-results/screenshots/look-${id}.png`);
+      shots.push({ id, sky: meanTop(png, 0.15), luma: meanLuma(png), stdDev: imageVariety(png).lumaStdDev });
+    }
+    console.log(
+      shots
+        .map(
+          (s) =>
+            `${s.id}: sky RGB ${s.sky.map((c) => c.toFixed(0)).join(',')}, luma ${s.luma.toFixed(1)}, σ ${s.stdDev.toFixed(1)}`,
+        )
+        .join('\n'),
+    );
+    const gaps: string[] = [];
+    for (let i = 0; i < shots.length; i++)
+      for (let j = i + 1; j < shots.length; j++)
+        gaps.push(`${shots[i].id}–${shots[j].id} ${distance(shots[i].sky, shots[j].sky).toFixed(1)}`);
+    console.log(`sky distances: ${gaps.join(', ')}`);
+
+    expect(shots.length).toBeGreaterThanOrEqual(4);
+    for (const shot of shots) expect(shot.stdDev, `${shot.id} luminance σ`).toBeGreaterThan(MIN_LUMA_STDDEV);
+    for (let i = 0; i < shots.length; i++)
+      for (let j = i + 1; j < shots.length; j++)
+        expect(distance(shots[i].sky, shots[j].sky), `${shots[i].id} vs ${shots[j].id}`).toBeGreaterThan(
+          MIN_SKY_DISTANCE,
+        );
+    const first = shots.find((s) => s.id === 'level-1')!;
+    const fourth = shots.find((s) => s.id === 'level-4')!;
+    expect(Math.abs(first.luma - fourth.luma)).toBeGreaterThan(MIN_LUMA_GAP_1_4);
+    expect(offOrigin).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
