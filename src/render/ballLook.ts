@@ -91,6 +91,7 @@ export class BallLook {
     look.specularPower = kind === 'rubber' ? 32 : 64;
     if (kind === 'paper') {
       albedo.hasAlpha = true;
+      look.useAlphaFromDiffuseTexture = true;
       look.transparencyMode = Material.MATERIAL_ALPHATEST;
       look.alphaCutOff = 0;
       look.backFaceCulling = false; // through the holes, the inside of the sheet shows
@@ -156,8 +157,9 @@ export class BallLook {
     }
     const t = (performance.now() - this.burstStart) / 1000 / BURST_SECONDS; // 0 → 1 over the burst
     const bursting = t >= 0 && t < 1;
-    if (look)
-      look.emissiveColor = bursting ? this.shellMaterial.emissiveColor.scale(0.8 * (1 - t)) : Color3.Black();
+    // The ball itself glows for the burst (the only cue left with reduced motion).
+    if (look && bursting) this.shellMaterial.emissiveColor.scaleToRef(0.8 * (1 - t), look.emissiveColor);
+    else if (look) look.emissiveColor.set(0, 0, 0);
     this.shell.isVisible = bursting && !this.reducedMotion;
     if (!this.shell.isVisible) return;
     const radius = this.ball.getBoundingInfo().boundingSphere.radius || 0.5;

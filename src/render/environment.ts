@@ -64,7 +64,7 @@ export class Environment {
     scene.clearColor = new Color4(horizon.r, horizon.g, horizon.b, 1);
     scene.ambientColor = color3(day.ambientGround).scale(0.5);
     scene.fogMode = 2; // Scene.FOGMODE_EXP2 (a number keeps the scene module out)
-    scene.fogDensity = 0.0055;
+    scene.fogDensity = 0.0065;
     scene.fogColor = horizon;
 
     this.ambient = new HemisphericLight('skyLight', new Vector3(0, 1, 0), scene);

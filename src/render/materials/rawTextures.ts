@@ -16,7 +16,9 @@ export function cachedPixels(
   let entry = pixelCache.get(key);
   if (!entry) {
     const pixels = make();
-    entry = { pixels, normals: normalMap(pixels.height, pixels.size, bumpStrength) };
+    const normals = normalMap(pixels.height, pixels.size, bumpStrength);
+    // Heights are only needed for the normals: do not keep them for the page's lifetime.
+    entry = { pixels: { ...pixels, height: new Float32Array(0) }, normals };
     pixelCache.set(key, entry);
   }
   return entry;
