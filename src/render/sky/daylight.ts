@@ -41,8 +41,8 @@ export const HORIZON_LIFT = 0.15;
 /** The dream-like haze's tint through the day (blended in between). */
 const HAZE_KEYS: { hour: number; tint: Rgb; weight: number }[] = [
   { hour: 0, tint: [0.1, 0.12, 0.25], weight: 0.6 },
-  { hour: 6, tint: [1, 0.62, 0.6], weight: 0.7 },
-  { hour: 8, tint: [1, 0.74, 0.66], weight: 0.65 },
+  { hour: 6, tint: [1, 0.66, 0.55], weight: 0.75 },
+  { hour: 8, tint: [1, 0.82, 0.62], weight: 0.72 },
   { hour: 11, tint: [0.78, 0.88, 1], weight: 0.35 },
   { hour: 14, tint: [0.9, 0.92, 0.95], weight: 0.3 },
   { hour: 16.5, tint: [1, 0.86, 0.6], weight: 0.5 },
@@ -154,7 +154,7 @@ export function daylightAt(hour: number): Daylight {
   const zenith = ring(60);
   const tint = hazeAt(hour);
   // The haze glows: never darker than half white by day (it hides the void below the course).
-  const light = Math.max(...horizon, 0.08 + 0.42 * smoothstep(-4, 4, elevation));
+  const light = Math.max(...horizon, 0.08 + 0.52 * smoothstep(-4, 4, elevation));
   const haze = mix(horizon, [tint.tint[0] * light, tint.tint[1] * light, tint.tint[2] * light], tint.weight);
   // Ambient light keeps the sky's hue (normalised) at a strength that keeps the course readable
   // at dusk; the ground bounces the sunlight back, tinted by grass and stone.

@@ -31,7 +31,7 @@ export function createPostProcess(
   const image = pipeline.imageProcessing;
   image.toneMappingEnabled = true;
   image.toneMappingType = ImageProcessingConfiguration.TONEMAPPING_ACES;
-  image.exposure = 1.35;
+  image.exposure = 1.6;
   image.contrast = 1.08;
   pipeline.fxaaEnabled = false;
   if (options.postProcess) {
