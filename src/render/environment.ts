@@ -82,7 +82,7 @@ export class Environment {
     this.sun.intensity = day.sunIntensity;
     this.sun.position = new Vector3(x, Math.max(0.35, y), z).scale(60);
 
-    this.sky = createSkyDome(scene, day, this.options.quality === 'low' ? 128 : 256);
+    this.sky = createSkyDome(scene, day, this.options.quality === 'low' ? 0 : 256);
     this.materials = new CourseMaterials(scene, TEXTURE_SIZE[this.options.quality]);
   }
 

@@ -72,7 +72,12 @@ export interface SkyDome {
  * compiles nothing from GLSL) on a box that follows the camera, and one layer of procedural
  * clouds lit in the sun's colour. Neither is fogged: the fog takes the horizon's colour instead.
  */
-export function createSkyDome(scene: Scene, daylight: Daylight, cloudTextureSize = 256): SkyDome {
+export function createSkyDome(
+  scene: Scene,
+  daylight: Daylight,
+  /** 0: no cloud layer (low quality: a big translucent mesh is a large share of a CPU rasterizer's frame). */
+  cloudTextureSize = 256,
+): SkyDome {
   const material = new SkyMaterial('sky', scene);
   material.backFaceCulling = false;
   material.useSunPosition = true;
@@ -95,11 +100,11 @@ export function createSkyDome(scene: Scene, daylight: Daylight, cloudTextureSize
   box.renderingGroupId = 0;
 
   const cloudMaterial = new StandardMaterial('clouds', scene);
-  const pixels = cloudPixels(cloudTextureSize, 7);
+  const pixels = cloudPixels(Math.max(8, cloudTextureSize), 7);
   const texture = RawTexture.CreateRGBATexture(
     pixels,
-    cloudTextureSize,
-    cloudTextureSize,
+    Math.max(8, cloudTextureSize),
+    Math.max(8, cloudTextureSize),
     scene,
     true,
     false,
@@ -127,6 +132,7 @@ export function createSkyDome(scene: Scene, daylight: Daylight, cloudTextureSize
   clouds.infiniteDistance = true;
 
   clouds.alphaIndex = 1;
+  clouds.isVisible = cloudTextureSize > 0;
 
   const hazeMaterial = new StandardMaterial('haze', scene);
   const rows = 128;
