@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser } from 'playwright-core';
 import { collectErrors, launchChromium, saveScreenshot } from './chromium';
-import { shippedLevelIds } from './gameHelpers';
+import { openWebGl2Page, shippedLevelIds, waitFrames } from './gameHelpers';
 import { decodePng, imageVariety } from './image';
 
 /** Mean RGB (0..255) of the top `fraction` of the frame's rows: where the sky is. */
@@ -98,5 +98,30 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
     expect(offOrigin).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();
+  });
+
+  it('the same look under the WebGL2 fallback: level 4 draws a lit frame with no error', async () => {
+    const { page, errors } = await openWebGl2Page(browser);
+    const offOrigin: string[] = [];
+    const baseUrl = inject('baseUrl');
+    page.on('request', (r) => {
+      if (!r.url().startsWith(baseUrl) && !r.url().startsWith('data:') && !r.url().startsWith('blob:'))
+        offOrigin.push(r.url());
+    });
+    expect(await page.evaluate(() => window.eoeBoot?.engine)).toBe('webgl2');
+    const loaded = await page.evaluate(() => window.eoe!.loadLevel('level-4'));
+    expect(loaded.screen).toBe('playing');
+    await page.evaluate(() => window.eoe!.step(1));
+    // Two frames: the first after a level load can still be on its way to the canvas.
+    await page.evaluate(() => window.eoe!.render());
+    await waitFrames(page, 2);
+    await page.evaluate(() => window.eoe!.render());
+    const png = await saveScreenshot(page, 'test-results/screenshots/look-level-4-webgl2.png');
+    const stdDev = imageVariety(png).lumaStdDev;
+    console.log(`WebGL2 level-4: luma ${meanLuma(png).toFixed(1)}, σ ${stdDev.toFixed(1)}`);
+    expect(stdDev).toBeGreaterThan(MIN_LUMA_STDDEV);
+    expect(offOrigin).toEqual([]);
+    expect(errors).toEqual([]);
+    await page.context().close();
   });
 });
