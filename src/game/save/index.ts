@@ -1,1 +1,2 @@
 export * from './saveData';
+export * from './settingsPresets';
