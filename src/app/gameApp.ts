@@ -11,6 +11,7 @@ import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
 import { chooseWater } from './waterSetup';
 import { ProgressStore } from './progressStore';
+import { applySettings } from './settingsWiring';
 import { StateSwitcher } from './states/gameState';
 import { ErrorState, LevelSelectState, LoadingState, TitleState } from './states/menuStates';
 import { PlayingState } from './states/playStates';
@@ -50,7 +51,6 @@ export class GameApp {
     const levels = new LevelCatalog();
     const sounds = new SoundEffects();
     const progress = new ProgressStore(levels.entries[0]?.id ?? 'level-1');
-    sounds.volume = progress.settings.sfxVolume;
     const states = new StateSwitcher(() => this.ctx);
     this.ctx = {
       engine,
@@ -70,6 +70,7 @@ export class GameApp {
       showMenu: (name) => states.switchTo(name === 'title' ? new TitleState() : new LevelSelectState()),
       endSession: () => this.endSession(),
     };
+    applySettings(this.ctx);
     states.switchTo(new TitleState());
   }
 
@@ -115,6 +116,7 @@ export class GameApp {
         return;
       }
       this.ctx.session = session;
+      applySettings(this.ctx);
       this.ctx.hud.clearMessage();
       this.ctx.hud.flash(entry.name, 0, 2); // game time 0: the level's first two seconds
       this.ctx.states.switchTo(new PlayingState());

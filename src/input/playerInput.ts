@@ -1,7 +1,17 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { GamepadInput, type PadFrame } from './gamepadInput';
 import { KeyboardInput } from './keyboardInput';
+import type { KeyBindings } from './keyBindings';
 import { clampToUnitDisc, type TickInput } from './inputFrame';
+
+/** The settings input reads (plain values, so input does not depend on the save format). */
+export interface InputOptions {
+  keyBindings: Readonly<KeyBindings>;
+  /** Swap the view turn directions (keys, shoulders and right stick). */
+  invertX: boolean;
+  /** Swap the right stick's up and down. */
+  invertY: boolean;
+}
 
 /**
  * Merges keyboard and gamepad into one TickInput per tick. Edge-triggered
@@ -14,6 +24,7 @@ export class PlayerInput {
     x: 0,
     y: 0,
     turn: 0,
+    raise: false,
     pause: false,
     menuMove: 0,
     confirm: false,
@@ -21,10 +32,17 @@ export class PlayerInput {
   };
   private padTurn: -1 | 0 | 1 = 0;
   restartEnabled = true;
+  private invertX = false;
 
   constructor(engine: AbstractEngine) {
     this.keyboard = new KeyboardInput();
     this.gamepad = new GamepadInput(engine);
+  }
+
+  configure(options: InputOptions): void {
+    this.keyboard.setBindings(options.keyBindings);
+    this.gamepad.invertY = options.invertY;
+    this.invertX = options.invertX;
   }
 
   /**
@@ -48,10 +66,12 @@ export class PlayerInput {
     const key = this.keyboard.move();
     const move = clampToUnitDisc(key.x + this.padState.x, key.y + this.padState.y);
     const keyTurn = this.keyboard.takeTurn();
-    const rotateView = keyTurn !== 0 ? keyTurn : this.padTurn;
+    const turn = keyTurn !== 0 ? keyTurn : this.padTurn;
+    const rotateView = this.invertX && turn !== 0 ? (-turn as -1 | 1) : turn;
     this.padTurn = 0;
     const restart = this.keyboard.takeRestart() && this.restartEnabled;
-    return { moveX: move.x, moveY: move.y, rotateView, raiseView: this.keyboard.raiseView, restart };
+    const raiseView = this.keyboard.raiseView || this.padState.raise;
+    return { moveX: move.x, moveY: move.y, rotateView, raiseView, restart };
   }
 
   clearPending(): void {

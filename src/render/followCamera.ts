@@ -38,6 +38,8 @@ export class FollowCamera {
   private readonly target = new Vector3();
   private yaw = 0;
   private raise = 0;
+  /** Settings (camera sensitivity, 0.25..4): multiplies how fast the view turns and rises. */
+  sensitivity = 1;
 
   constructor(
     scene: Scene,
@@ -68,8 +70,8 @@ export class FollowCamera {
     const wanted = (heading * Math.PI) / 2;
     let delta = wanted - this.yaw;
     delta = Math.atan2(Math.sin(delta), Math.cos(delta));
-    this.yaw += delta * damp(10, step);
-    this.raise += ((raised ? 1 : 0) - this.raise) * damp(6, step);
+    this.yaw += delta * damp(10 * this.sensitivity, step);
+    this.raise += ((raised ? 1 : 0) - this.raise) * damp(6 * this.sensitivity, step);
     this.place();
   }
 

@@ -4,7 +4,7 @@ import { Overlay } from './overlay';
 /** Each function builds one screen's DOM; the states decide when to show it. */
 
 export function titleScreen(
-  actions: { play: () => void; levels: () => void },
+  actions: { play: () => void; levels: () => void; settings: () => void },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel(
@@ -16,6 +16,7 @@ export function titleScreen(
         [
           { id: 'play', label: 'Play', action: actions.play },
           { id: 'levels', label: 'Level select', action: actions.levels },
+          { id: 'settings', label: 'Settings', action: actions.settings },
         ],
         click,
       ),

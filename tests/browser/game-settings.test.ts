@@ -1,7 +1,8 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser } from 'playwright-core';
 import { collectErrors, launchChromium } from './chromium';
-import { openTestPage, stepWith } from './gameHelpers';
+import { gameState, openTestPage, stepWith } from './gameHelpers';
+import type { Page } from 'playwright-core';
 
 describe('settings and saved data', () => {
   let browser: Browser;
@@ -49,6 +50,115 @@ describe('settings and saved data', () => {
     await page.context().close();
   });
 
+  it('every setting is in the menu; several changed there survive a reload and apply to play', async () => {
+    const { page, errors } = await openTestPage(browser);
+    const label = (id: string) => page.locator(`[data-id="${id}"]`).textContent();
+    const press = async (id: string, ...keys: string[]) => {
+      await page.focus(`[data-id="${id}"]`);
+      for (const key of keys) await page.keyboard.press(key);
+    };
+    await openSettingsFromTitle(page);
+    // Every row: 14 values, 9 key bindings, reset keys, back.
+    const ids = await page
+      .locator('#settings [data-id]')
+      .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.id));
+    for (const id of [
+      'cycle-preset',
+      'cycle-water-quality',
+      'cycle-water-render',
+      'toggle-shadows',
+      'cycle-trees',
+      'toggle-post',
+      'cycle-music-volume',
+      'cycle-volume',
+      'cycle-sensitivity',
+      'toggle-invert-x',
+      'toggle-invert-y',
+      'toggle-reduced-motion',
+      'bind-forward',
+      'bind-pause',
+    ])
+      expect(ids).toContain(id);
+    expect(ids).toHaveLength(25);
+
+    await press('cycle-preset', 'Enter', 'Enter'); // medium → high → low
+    expect(await label('cycle-preset')).toBe('Quality preset: low');
+    expect(await label('cycle-water-render')).toContain('particles');
+    expect(await label('toggle-shadows')).toContain('off');
+    await press('toggle-shadows', 'Enter'); // one field on its own: the preset reads "changed"
+    expect(await label('cycle-preset')).toContain('changed');
+    await press('cycle-music-volume', 'ArrowLeft'); // 70 % → 60 %
+    await press('cycle-sensitivity', 'ArrowRight'); // 1× → 1.5×
+    await press('toggle-invert-x', 'Enter');
+    await press('toggle-reduced-motion', 'Enter');
+    await press('bind-restart', 'Enter');
+    expect(await label('bind-restart')).toContain('press a key');
+    await page.keyboard.press('KeyT');
+    await press('bind-forward', 'Enter');
+    await page.keyboard.press('KeyS'); // "back" has S: the two swap
+    expect(await page.locator('#settings-note').textContent()).toContain('Roll back takes W');
+    await press('bind-turnLeft', 'Enter');
+    await page.keyboard.press('Escape'); // cancels the capture, stays on the screen
+    expect(await page.locator('#settings').count()).toBe(1);
+    expect(await label('bind-turnLeft')).toBe('Turn the view left: Q');
+
+    const expected = {
+      graphicsQuality: 'low',
+      waterQuality: 'low',
+      waterRender: 'particles',
+      shadows: true,
+      trees: 'few',
+      postProcess: false,
+      musicVolume: 0.6,
+      cameraSensitivity: 1.5,
+      invertCameraX: true,
+      reducedMotion: true,
+      keyBindings: { restart: 'KeyT', forward: 'KeyS', back: 'KeyW', turnLeft: 'KeyQ' },
+    };
+    const saved = () => page.evaluate(() => JSON.parse(localStorage.getItem('eoe.settings') ?? 'null'));
+    expect(await saved()).toMatchObject({ version: 1, data: expected });
+
+    await page.reload();
+    await page.waitForFunction(() => document.body.dataset.state === 'title');
+    expect(await saved()).toMatchObject({ version: 1, data: expected });
+    await openSettingsFromTitle(page);
+    const after = {
+      'cycle-preset': 'Quality preset: low (changed below)',
+      'cycle-water-quality': 'Water particles: low',
+      'cycle-water-render': 'Water drawn as: particles',
+      'toggle-shadows': 'Shadows: on',
+      'cycle-trees': 'Trees: few',
+      'toggle-post': 'Post-processing (bloom, haze): off',
+      'cycle-music-volume': 'Music volume: 60%',
+      'cycle-volume': 'Effects volume: 80%',
+      'cycle-sensitivity': 'Camera sensitivity: 1.5×',
+      'toggle-invert-x': 'Invert camera turn (X): on',
+      'toggle-reduced-motion': 'Reduced motion: on',
+      'bind-restart': 'Back to the checkpoint: T',
+      'bind-forward': 'Roll forward: S',
+      'bind-back': 'Roll back: W',
+    };
+    for (const [id, text] of Object.entries(after)) expect(await label(id)).toContain(text);
+    await page.keyboard.press('Escape');
+    await page.waitForSelector('#title-screen');
+
+    // Applied to play: S now rolls forward (+z), and E (inverted X) turns the view left.
+    const start = await page.evaluate(() => window.eoe!.loadLevel('level-1'));
+    await page.keyboard.down('KeyS');
+    let s = await page.evaluate(() => window.eoe!.step(120, { keyboard: true }));
+    await page.keyboard.up('KeyS');
+    console.log(
+      `S held 1 s: ball z ${start.ball!.position[2].toFixed(2)} → ${s.ball!.position[2].toFixed(2)}`,
+    );
+    expect(s.ball!.position[2]).toBeGreaterThan(start.ball!.position[2] + 0.5);
+    await page.keyboard.press('KeyE');
+    s = await page.evaluate(() => window.eoe!.step(2, { keyboard: true }));
+    expect(s.viewHeading).toBe(3);
+    expect((await gameState(page)).screen).toBe('playing');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('a corrupt saved part is reported on the title screen and reset; the other parts survive', async () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     await context.addInitScript(() => {
@@ -77,3 +187,8 @@ describe('settings and saved data', () => {
     await context.close();
   });
 });
+
+async function openSettingsFromTitle(page: Page): Promise<void> {
+  await page.click('#title-screen [data-id="settings"]');
+  await page.waitForSelector('#settings');
+}

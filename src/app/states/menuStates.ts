@@ -3,6 +3,7 @@ import { h } from '../../ui/dom';
 import { Overlay } from '../../ui/overlay';
 import { errorScreen, levelSelectScreen, titleScreen, type LevelListEntry } from '../../ui/screens';
 import type { GameContext } from '../gameContext';
+import { showSettings } from '../settingsWiring';
 import type { GameState, StateName } from './gameState';
 
 /** Screens shown over the backdrop scene, with no level loaded. */
@@ -30,16 +31,30 @@ abstract class MenuState implements GameState {
 
 export class TitleState extends MenuState {
   readonly name = 'title';
+  private inSettings = false;
 
   enter(ctx: GameContext): void {
     ctx.endSession();
     ctx.hud.setVisible(false);
+    this.showTitle(ctx);
+  }
+
+  protected override back(ctx: GameContext): void {
+    if (this.inSettings) this.showTitle(ctx);
+  }
+
+  private showTitle(ctx: GameContext): void {
+    this.inSettings = false;
     const click = () => ctx.sounds.play('menu');
     const screen = titleScreen(
       {
         // Play continues with the furthest level unlocked.
         play: () => void ctx.startLevel(furthestUnlocked(ctx)),
         levels: () => ctx.showMenu('levelSelect'),
+        settings: () => {
+          this.inSettings = true;
+          showSettings(ctx, () => this.showTitle(ctx));
+        },
       },
       click,
     );

@@ -1,8 +1,8 @@
 import { medalFor, TICK_RATE } from '../../game/rules';
 import { FixedStepLoop } from '../fixedStepLoop';
 import { gameOverScreen, levelCompleteScreen, pauseScreen } from '../../ui/screens';
-import { settingsScreen } from '../../ui/settingsScreen';
 import type { GameContext } from '../gameContext';
+import { showSettings } from '../settingsWiring';
 import type { LevelSession } from '../levelSession';
 import type { GameState } from './gameState';
 import { reactToEvents, refreshHud, type SessionTransition } from './sessionEvents';
@@ -108,24 +108,7 @@ export class PausedState extends SessionState {
 
   private showSettings(ctx: GameContext): void {
     this.inSettings = true;
-    const settings = ctx.progress.settings;
-    ctx.overlay.show(
-      settingsScreen(
-        {
-          restartFromCheckpoint: settings.restartFromCheckpoint,
-          sfxVolume: settings.sfxVolume,
-          waterQuality: settings.waterQuality,
-          showGhost: settings.showGhost,
-        },
-        {
-          change: (next) => {
-            ctx.progress.updateSettings(next);
-            ctx.sounds.volume = ctx.progress.settings.sfxVolume;
-          },
-          back: () => this.showMenu(ctx),
-        },
-      ),
-    );
+    showSettings(ctx, () => this.showMenu(ctx));
   }
 
   override frame(ctx: GameContext): void {

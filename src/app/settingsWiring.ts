@@ -1,0 +1,34 @@
+import { cameraOptions } from '../game/save/settingsPresets';
+import { settingsScreen } from '../ui/settingsScreen';
+import type { GameContext } from './gameContext';
+
+/**
+ * Applies the saved settings to what runs now: the effects volume, the key bindings and camera
+ * inversion (input), and the camera sensitivity of the level being played. What only a new
+ * level reads (water, shadows, trees, post-process, ghost) is passed at the next level start.
+ */
+export function applySettings(ctx: GameContext): void {
+  const settings = ctx.progress.settings;
+  ctx.sounds.volume = settings.sfxVolume;
+  const camera = cameraOptions(settings);
+  ctx.input.configure({
+    keyBindings: settings.keyBindings,
+    invertX: camera.invertX,
+    invertY: camera.invertY,
+  });
+  ctx.input.restartEnabled = settings.restartFromCheckpoint;
+  if (ctx.session) ctx.session.camera.sensitivity = camera.sensitivity;
+}
+
+/** Shows the settings screen: each change is saved and applied at once; `back` leaves it. */
+export function showSettings(ctx: GameContext, back: () => void): void {
+  ctx.overlay.show(
+    settingsScreen(ctx.progress.settings, {
+      change: (next) => {
+        ctx.progress.updateSettings(next);
+        applySettings(ctx);
+      },
+      back,
+    }),
+  );
+}
