@@ -2,6 +2,7 @@ import './ui/ui.css';
 import { createEngine } from './app/createEngine';
 import { GameApp } from './app/gameApp';
 import { installTestApi } from './app/testApi';
+import { registerServiceWorker, wantsServiceWorker } from './app/serviceWorker';
 
 /** What the page reports about itself, for players (the label) and tests (`window.eoeBoot`). */
 export interface BootReport {
@@ -52,3 +53,7 @@ async function main(): Promise<void> {
 }
 
 main().catch(showFatal);
+// Offline play: the service worker precaches the build. Builds only: MODE, not PROD, since a
+// build made under Vitest (NODE_ENV=test, tests/browser/global-setup.ts) has PROD false.
+if (wantsServiceWorker(import.meta.env.MODE === 'production', window.location.search))
+  registerServiceWorker();
