@@ -1,0 +1,123 @@
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { build, preview } from 'vite';
+import type { Browser, Page } from 'playwright-core';
+import { launchChromium } from '../../tests/browser/chromium';
+import type { EoeState } from '../../src/app/testApi';
+
+/**
+ * `npm run screenshots`: the README's pictures, made from the game itself. Builds the game,
+ * serves the build on a free loopback port, opens headless Chromium (WebGPU on SwiftShader, the
+ * browser tests' flags) and, through the `?test` API, loads each level, lets it run a moment and
+ * saves docs/screenshots/level-N.png; then a pool with a wooden ball in it, water.png.
+ */
+const OUT = 'docs/screenshots';
+const VIEWPORT = { width: 960, height: 540 };
+/**
+ * Ticks run before each picture (120 per second): the ball settles. A level with pools gets only
+ * a couple (its water starts at rest anyway): SwiftShader runs their tens of thousands of
+ * particles at seconds per tick.
+ */
+const SETTLE_TICKS = 90;
+const SETTLE_TICKS_WITH_WATER = 2;
+/** The pool picture: the ball has dropped in and the water has moved for about a second. */
+const POOL_TICKS = 120;
+const SIZE_WARNING_BYTES = 300 * 1024;
+
+/** Levels in unlock order (file-name order, as the game sorts them). */
+function levelIds(): string[] {
+  return readdirSync('levels')
+    .filter((f) => f.endsWith('.json'))
+    .sort((a, b) => a.localeCompare(b, 'en', { numeric: true }))
+    .map((f) => (JSON.parse(readFileSync(join('levels', f), 'utf8')) as { id: string }).id);
+}
+
+/** A 4 × 0.75 × 4 m pool (6,144 particles) in late-morning light; the wooden ball drops in and floats. */
+const POOL_LEVEL = JSON.stringify({
+  schemaVersion: 2,
+  id: 'screenshot-pool',
+  name: 'Pool',
+  timeOfDay: 10,
+  spawn: { position: [0.3, 1.2, 0.6], material: 'wood' },
+  goal: { position: [0, 1, 60], size: [2, 2, 2] },
+  killHeight: -10,
+  medals: { gold: 10, silver: 20, bronze: 30 },
+  elements: [
+    { type: 'box', position: [0, -1, 0], size: [5, 0.5, 5] },
+    { type: 'box', position: [0, -0.25, 2.25], size: [5, 1, 0.5] },
+    { type: 'box', position: [0, -0.25, -2.25], size: [5, 1, 0.5] },
+    { type: 'box', position: [2.25, -0.25, 0], size: [0.5, 1, 4] },
+    { type: 'box', position: [-2.25, -0.25, 0], size: [0.5, 1, 4] },
+    { type: 'water', position: [0, -0.375, 0], size: [4, 0.75, 4], spacing: 0.125 },
+  ],
+});
+
+async function openGame(browser: Browser, url: string): Promise<Page> {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  page.on('pageerror', (e) => console.error(`  page error: ${e.message}`));
+  await page.goto(`${url}?test`);
+  await page.waitForFunction(
+    () => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= 1,
+    undefined,
+    { timeout: 180_000 },
+  );
+  return page;
+}
+
+/** Steps in chunks (one evaluate never runs for long), draws, and saves the canvas. */
+async function capture(page: Page, ticks: number, path: string): Promise<void> {
+  let state: EoeState | undefined;
+  for (let done = 0; done < ticks; done += 10)
+    state = await page.evaluate((n) => window.eoe!.step(n), Math.min(10, ticks - done));
+  if (state?.screen !== 'playing') throw new Error(`${path}: the level is on screen "${state?.screen}"`);
+  // The level's name flashes over the middle for its first seconds: keep it out of the picture.
+  await page.addStyleTag({ content: '#hud-message { visibility: hidden; }' });
+  await page.evaluate(() => window.eoe!.render());
+  await page.screenshot({ path });
+  const bytes = statSync(path).size;
+  const note = bytes > SIZE_WARNING_BYTES ? ` (over ${SIZE_WARNING_BYTES / 1024} KB)` : '';
+  console.log(`${path}: ${(bytes / 1024).toFixed(0)} KB${note}`);
+}
+
+async function main(): Promise<void> {
+  const dist = mkdtempSync(join(tmpdir(), 'eoe-screenshots-'));
+  console.log('building…');
+  await build({ logLevel: 'error', build: { outDir: dist, emptyOutDir: true } });
+  const server = await preview({
+    logLevel: 'error',
+    build: { outDir: dist },
+    preview: { host: '127.0.0.1', port: 0, strictPort: false },
+  });
+  const address = server.httpServer.address();
+  if (!address || typeof address === 'string') throw new Error('Vite preview did not report a port');
+  const url = `http://127.0.0.1:${address.port}/`;
+  const browser = await launchChromium();
+  try {
+    mkdirSync(OUT, { recursive: true });
+    for (const [index, id] of levelIds().entries()) {
+      const page = await openGame(browser, url);
+      const loaded = await page.evaluate((level) => window.eoe!.loadLevel(level), id);
+      const ticks = loaded.water.length > 0 ? SETTLE_TICKS_WITH_WATER : SETTLE_TICKS;
+      await capture(page, ticks, `${OUT}/level-${index + 1}.png`);
+      await page.context().close();
+    }
+    const page = await openGame(browser, url);
+    await page.evaluate((text) => window.eoe!.loadLevelText(text, 'levels/screenshot-pool.json'), POOL_LEVEL);
+    await capture(page, POOL_TICKS, `${OUT}/water.png`);
+    await page.context().close();
+  } finally {
+    await browser.close();
+    await server.close();
+    rmSync(dist, { recursive: true, force: true });
+  }
+}
+
+main().then(
+  () => process.exit(0),
+  (error: unknown) => {
+    console.error(error);
+    process.exit(1);
+  },
+);
