@@ -123,6 +123,14 @@ const ROWS: SettingRow[] = [
   },
 ];
 
+/** Headings, each put before the row it names. */
+const SECTIONS: [string, string][] = [
+  ['cycle-preset', 'Graphics'],
+  ['cycle-music-volume', 'Sound'],
+  ['cycle-sensitivity', 'Camera and motion'],
+  ['bind-forward', 'Keys'],
+];
+
 const bindLabel = (action: KeyAction, s: GameSettings) =>
   `${ACTION_LABELS[action]}: ${keyLabel(s.keyBindings[action])}`;
 
@@ -166,6 +174,9 @@ export function settingsScreen(
     { id: 'back', label: 'Back', action: actions.back },
   ]);
   const button = (id: string) => list.querySelector<HTMLButtonElement>(`[data-id="${id}"]`);
+  // Group headings between the rows (focus moves over buttons only, so they are skipped).
+  for (const [before, title] of SECTIONS)
+    list.insertBefore(h('h2', { class: 'settings-section', text: title }), button(before));
   function relabel(): void {
     for (const row of ROWS) button(row.id)!.textContent = row.label(state);
     for (const action of KEY_ACTIONS) button(`bind-${action}`)!.textContent = bindLabel(action, state);
