@@ -12,6 +12,7 @@ import {
   defaultSaveData,
 } from '../../../src/game/save';
 import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, actionFor, rebind } from '../../../src/input/keyBindings';
+import { KeyboardInput } from '../../../src/input/keyboardInput';
 
 /** The settings of a save written before issue 9 (the six fields version 1 had then). */
 const V1_SETTINGS = {
@@ -132,5 +133,49 @@ describe('key bindings', () => {
   it('reserved keys are refused', () => {
     expect(rebind({ ...DEFAULT_KEY_BINDINGS }, 'restart', 'Escape')).toMatchObject({ ok: false });
     expect(rebind({ ...DEFAULT_KEY_BINDINGS }, 'restart', 'ArrowUp')).toMatchObject({ ok: false });
+  });
+});
+
+describe('keyboard input with rebound keys', () => {
+  /** A window stand-in: KeyboardInput only adds and removes listeners and reads `code`, `repeat`, `shiftKey`. */
+  function keyboard(): { input: KeyboardInput; press: (code: string, down?: boolean) => void } {
+    const target = new EventTarget();
+    const input = new KeyboardInput(target as unknown as Window);
+    const press = (code: string, down = true) =>
+      target.dispatchEvent(
+        Object.assign(new Event(down ? 'keydown' : 'keyup'), { code, repeat: false, shiftKey: false }),
+      );
+    return { input, press };
+  }
+
+  it('rolls, turns, restarts and pauses on the bound keys; the arrows and Esc keep working', () => {
+    const { input, press } = keyboard();
+    input.setBindings({
+      ...DEFAULT_KEY_BINDINGS,
+      forward: 'KeyI',
+      turnLeft: 'KeyU',
+      restart: 'KeyT',
+      pause: 'KeyO',
+    });
+    press('KeyW');
+    expect(input.move()).toEqual({ x: 0, y: 0 }); // W is no longer bound
+    press('KeyI');
+    expect(input.move()).toEqual({ x: 0, y: 1 });
+    press('KeyI', false);
+    press('ArrowLeft');
+    expect(input.move()).toEqual({ x: -1, y: 0 });
+    press('KeyQ');
+    expect(input.takeTurn()).toBe(0);
+    press('KeyU');
+    expect(input.takeTurn()).toBe(-1);
+    press('KeyR');
+    expect(input.takeRestart()).toBe(false);
+    press('KeyT');
+    expect(input.takeRestart()).toBe(true);
+    press('KeyO');
+    expect(input.takePause()).toBe(true);
+    press('Escape');
+    expect(input.takePause()).toBe(true);
+    input.dispose();
   });
 });
