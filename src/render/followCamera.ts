@@ -96,6 +96,8 @@ export class FollowCamera {
   /** Whether the last placement was pulled in by an occluder, and whether it is under water. */
   occluded = false;
   underwater = false;
+  /** Settings (camera sensitivity, 0.25..4): multiplies how fast the view turns and rises. */
+  sensitivity = 1;
 
   constructor(
     private readonly scene: Scene,
@@ -176,8 +178,8 @@ export class FollowCamera {
     const wanted = (heading * Math.PI) / 2;
     let delta = wanted - this.yaw;
     delta = Math.atan2(Math.sin(delta), Math.cos(delta));
-    this.yaw += delta * damp(10, step);
-    this.raise += ((raised ? 1 : 0) - this.raise) * damp(6, step);
+    this.yaw += delta * damp(10 * this.sensitivity, step);
+    this.raise += ((raised ? 1 : 0) - this.raise) * damp(6 * this.sensitivity, step);
     this.place(false, step);
   }
 
