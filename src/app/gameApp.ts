@@ -1,6 +1,7 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { loadHavokBrowser } from '../physics/havokBrowser';
 import { SoundEffects } from '../audio/soundEffects';
+import { MusicDirector } from '../audio/music/musicDirector';
 import { PlayerInput } from '../input/playerInput';
 import { createTitleBackdrop } from '../render/titleBackdrop';
 import { Hud } from '../ui/hud';
@@ -51,6 +52,11 @@ export class GameApp {
     const sounds = new SoundEffects();
     const progress = new ProgressStore(levels.entries[0]?.id ?? 'level-1');
     sounds.volume = progress.settings.sfxVolume;
+    // Under ?test the music stays off (it would take CPU from the tests) unless ?music asks for it.
+    const music = new MusicDirector({
+      volume: progress.settings.musicVolume,
+      enabled: !testMode || new URLSearchParams(window.location.search).has('music'),
+    });
     const states = new StateSwitcher(() => this.ctx);
     this.ctx = {
       engine,
@@ -59,6 +65,7 @@ export class GameApp {
       hud: new Hud(overlay.root),
       input: new PlayerInput(engine),
       sounds,
+      music,
       progress,
       levels,
       states,
@@ -115,6 +122,7 @@ export class GameApp {
         return;
       }
       this.ctx.session = session;
+      this.ctx.music.setMood(entry.level.timeOfDay);
       this.ctx.hud.clearMessage();
       this.ctx.hud.flash(entry.name, 0, 2); // game time 0: the level's first two seconds
       this.ctx.states.switchTo(new PlayingState());

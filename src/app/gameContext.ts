@@ -1,6 +1,7 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import type { Scene } from '@babylonjs/core/scene';
 import type { SoundEffects } from '../audio/soundEffects';
+import type { MusicDirector } from '../audio/music/musicDirector';
 import type { PlayerInput } from '../input/playerInput';
 import type { Hud } from '../ui/hud';
 import type { Overlay } from '../ui/overlay';
@@ -22,6 +23,8 @@ export interface GameContext {
   readonly hud: Hud;
   readonly input: PlayerInput;
   readonly sounds: SoundEffects;
+  /** The soundtrack: starts on the first gesture; volume from settings, mood from the level's hour. */
+  readonly music: MusicDirector;
   readonly progress: ProgressStore;
   readonly levels: LevelCatalog;
   readonly states: StateSwitcher;

@@ -2,6 +2,8 @@ import { parseReplay, ReplayPlayer } from '../game/replay';
 import { DriftMeter } from '../game/replay/replayFormat';
 import { NEUTRAL_INPUT, type TickInput } from '../input/inputFrame';
 import type { SoundName } from '../audio/soundEffects';
+import type { MusicState } from '../audio/music/musicDirector';
+import type { MusicRenderOptions } from '../audio/music/offlineRender';
 import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
 import type { PoolInfo } from '../game/water/fluidPool';
@@ -53,6 +55,10 @@ export interface EoeTestApi {
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
   sounds(): SoundName[];
+  /** The soundtrack's state: started (after a gesture, with `?music`), volume, mood hour. */
+  music(): MusicState;
+  /** Renders seconds of the soundtrack in an OfflineAudioContext; samples as base64 float32 (mono). */
+  renderMusic(options: MusicRenderOptions): Promise<{ sampleRate: number; base64: string; renderMs: number }>;
   /**
    * Destroys the WebGPU device as a driver reset would, waits for Babylon to restore it and for
    * the pools to be rebuilt on the new device; resolves with the state then.
@@ -201,6 +207,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
     },
     render,
     sounds: () => [...ctx.sounds.played],
+    music: () => ctx.music.state(),
+    renderMusic: async (options) => (await import('../audio/music/offlineRender')).renderMusicBase64(options),
     async loseGpuDevice() {
       const engine = ctx.engine;
       if (!engine.isWebGPU) throw new Error('eoe.loseGpuDevice: the engine is not WebGPU');

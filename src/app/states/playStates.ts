@@ -121,6 +121,7 @@ export class PausedState extends SessionState {
           change: (next) => {
             ctx.progress.updateSettings(next);
             ctx.sounds.volume = ctx.progress.settings.sfxVolume;
+            ctx.music.setVolume(ctx.progress.settings.musicVolume);
           },
           back: () => this.showMenu(ctx),
         },

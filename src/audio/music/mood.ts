@@ -39,9 +39,9 @@ export function moodFor(timeOfDay: number): Mood {
   return {
     daylight: d,
     chordSeconds: lerp(9, 5, d),
-    padCentre: Math.round(lerp(52, 64, d)),
-    bassLow: Math.round(lerp(36, 41, d)),
-    melodyCentre: Math.round(lerp(67, 79, d)),
+    padCentre: Math.round(lerp(50, 65, d)),
+    bassLow: Math.round(lerp(33, 40, d)),
+    melodyCentre: Math.round(lerp(65, 81, d)),
     melodySpan: 5,
     melodyNotesPerChord: lerp(1.2, 3.5, d),
     padCutoffHz: lerp(900, 3200, d),

@@ -13,8 +13,8 @@ import { noteName, type MusicEvent } from './composer';
 import type { Mood } from './mood';
 import { SeededRandom } from './random';
 
-/** Overall level before the volume setting: the loudest chords peak near −6 dBFS (see tests/browser/audio.test.ts). */
-const MASTER_GAIN = 0.5;
+/** Overall level before the volume setting: 30 s peak near −6 dBFS, RMS near −18 dBFS (see tests/browser/audio.test.ts). */
+const MASTER_GAIN = 3;
 
 /**
  * The instruments and effects the score plays on, built with Tone.js on its current context
@@ -63,7 +63,7 @@ export class MusicGraph {
     this.bass = new Synth({
       oscillator: { type: 'sine' },
       envelope: { attack: 1.6, decay: 1, sustain: 0.8, release: 3 },
-      volume: -12,
+      volume: -17,
     }).connect(bus);
     this.delay = new FeedbackDelay({ delayTime: 0.45, feedback: 0.35, wet: 0.35 }).connect(bus);
     this.melody = new PolySynth({
@@ -115,7 +115,7 @@ export class MusicGraph {
   }
 }
 
-/** A stereo reverb impulse: noise under an exponential decay (−60 dB at `seconds`), darker as it fades. */
+/** A stereo reverb impulse: noise under an exponential decay (−60 dB at `seconds`), darker as it fades (the same at any sample rate). */
 function reverbImpulse(seconds: number, sampleRate: number): ToneAudioBuffer {
   const random = new SeededRandom(0x5eed);
   const n = Math.floor(seconds * sampleRate);
@@ -125,8 +125,9 @@ function reverbImpulse(seconds: number, sampleRate: number): ToneAudioBuffer {
     let low = 0;
     for (let i = 0; i < n; i++) {
       const t = i / sampleRate;
-      // A one-pole low-pass whose smoothing grows with time: high frequencies die first.
-      const smooth = Math.min(0.97, 0.2 + t * 0.25);
+      // A one-pole low-pass closing from 7 kHz to 1.2 kHz over the tail: high frequencies die first.
+      const cutoff = 7000 * (1200 / 7000) ** (t / seconds);
+      const smooth = Math.exp((-2 * Math.PI * cutoff) / sampleRate);
       low = smooth * low + (1 - smooth) * (random.next() * 2 - 1);
       data[i] = low * Math.exp(-decay * t) * (t < 0.01 ? t / 0.01 : 1);
     }

@@ -1,0 +1,151 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launchChromium } from './chromium';
+import { openTestPage } from './gameHelpers';
+import {
+  activePitchClasses,
+  chromaDistance,
+  chromagram,
+  decodeFloat32,
+  lydian,
+  lydianFits,
+  peak,
+  rms,
+  type ChromaFrame,
+} from './audioAnalysis';
+import { compose } from '../../src/audio/music/composer';
+
+const SECONDS = 30;
+const RATE = 22050;
+/** A pitch class is "sounding" in a window when it has at least this fraction of the strongest one's power. */
+const ACTIVE = 0.05; // −13 dB
+
+interface Render {
+  samples: Float32Array;
+  frames: ChromaFrame[];
+  renderMs: number;
+}
+
+async function render(page: Page, seed: number, timeOfDay: number): Promise<Render> {
+  const out = await page.evaluate((o) => window.eoe!.renderMusic(o), {
+    seed,
+    timeOfDay,
+    seconds: SECONDS,
+    sampleRate: RATE,
+  });
+  const samples = decodeFloat32(out.base64);
+  return { samples, frames: chromagram(samples, RATE), renderMs: out.renderMs };
+}
+
+describe('music: 30 s rendered in an OfflineAudioContext (headless Chromium)', () => {
+  let browser: Browser;
+  let page: Page;
+  let errors: string[];
+  let a: Render;
+  let b: Render;
+  let dusk: Render;
+
+  beforeAll(async () => {
+    browser = await launchChromium();
+    ({ page, errors } = await openTestPage(browser));
+    a = await render(page, 1, 8);
+    b = await render(page, 2, 8);
+    dusk = await render(page, 1, 18.5);
+    const ms = [a, b, dusk].map((r) => r.renderMs.toFixed(0)).join(', ');
+    console.log(`rendered 3 × ${SECONDS} s at ${RATE} Hz in ${ms} ms`);
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  it('is not silent and does not clip', () => {
+    for (const r of [a, b]) {
+      expect(r.samples.length).toBe(SECONDS * RATE);
+      const total = rms(r.samples);
+      const loudest = peak(r.samples);
+      // Quietest 5-s stretch (after the first pad's 2.4 s attack): the music never drops out.
+      const blocks = Array.from({ length: SECONDS / 5 }, (_, k) =>
+        rms(r.samples, k * 5 * RATE, (k + 1) * 5 * RATE),
+      );
+      console.log(
+        `rms ${total.toFixed(4)}, peak ${loudest.toFixed(3)}, quietest 5 s block rms ${Math.min(...blocks).toFixed(4)}`,
+      );
+      expect(total).toBeGreaterThan(0.02); // −34 dBFS
+      expect(Math.min(...blocks)).toBeGreaterThan(0.005); // −46 dBFS
+      expect(loudest).toBeLessThan(0.9); // < 1.0 with a 1 dB margin
+    }
+  });
+
+  it('its spectrum holds the pitch classes of at least two different lydian scales', () => {
+    for (const r of [a, b]) {
+      const sets = r.frames.filter((f) => f.power > 0).map((f) => activePitchClasses(f, ACTIVE));
+      const rich = sets.filter((s) => s.length >= 4);
+      const fitting = rich.filter((s) => lydianFits(s).length > 0);
+      // Two windows that no single lydian scale covers together: the music is not in one key.
+      let pair: [number[], number[]] | null = null;
+      for (const s of fitting)
+        for (const t of fitting)
+          if (!pair && lydianFits([...new Set([...s, ...t])]).length === 0) pair = [s, t];
+      // Windows whose pitch classes fit exactly one lydian scale name it; at least two are named.
+      const named = new Set(fitting.flatMap((s) => (lydianFits(s).length === 1 ? lydianFits(s) : [])));
+      const union = [...new Set(sets.flat())].sort((x, y) => x - y);
+      console.log(
+        `${rich.length}/${sets.length} windows with ≥ 4 pitch classes, ${fitting.length} fit a lydian scale; ` +
+          `lydian scales named by a window: ${[...named].join(',')}; ` +
+          `pair ${JSON.stringify(pair)}; all pitch classes ${union.join(',')}`,
+      );
+      expect(rich.length).toBeGreaterThan(20);
+      expect(fitting.length / rich.length).toBeGreaterThan(0.7);
+      expect(pair).not.toBeNull();
+      expect(named.size).toBeGreaterThanOrEqual(2);
+    }
+  });
+
+  it('the audio follows the score: windows inside a chord sound only that chord’s lydian scale', () => {
+    const { chords } = compose(1, 8, SECONDS);
+    let inside = 0;
+    let inScale = 0;
+    for (const f of a.frames) {
+      const chord = chords.find((c) => f.time - 0.19 >= c.time + 2 && f.time + 0.19 <= c.time + c.duration);
+      if (!chord) continue;
+      inside++;
+      if (activePitchClasses(f, ACTIVE).every((pc) => lydian(chord.root).includes(pc))) inScale++;
+    }
+    console.log(`${inScale}/${inside} windows inside a chord sound only its lydian scale`);
+    expect(inside).toBeGreaterThan(20);
+    expect(inScale / inside).toBeGreaterThan(0.8);
+  });
+
+  it('dusk (18.5 h) sounds darker than morning (8 h): a lower spectral centroid', () => {
+    // Above the bass (200 Hz – 5 kHz): the pads' and the melody's register and the filter.
+    const centroid = (r: Render) => {
+      let log = 0;
+      let w = 0;
+      for (const f of chromagram(r.samples, RATE, 8192, 200, 5000)) {
+        log += f.power * Math.log2(Math.max(1, f.centroidHz));
+        w += f.power;
+      }
+      return 2 ** (log / w);
+    };
+    const morning = centroid(a);
+    const evening = centroid(dusk);
+    console.log(`spectral centroid: morning ${morning.toFixed(0)} Hz, dusk ${evening.toFixed(0)} Hz`);
+    expect(morning / evening).toBeGreaterThan(1.3);
+  });
+
+  it('two seeds give different music', () => {
+    const n = Math.min(a.frames.length, b.frames.length);
+    let sum = 0;
+    for (let i = 0; i < n; i++) sum += chromaDistance(a.frames[i].chroma, b.frames[i].chroma);
+    const mean = sum / n;
+    let diff = 0;
+    for (let i = 0; i < a.samples.length; i++) diff += (a.samples[i] - b.samples[i]) ** 2;
+    const relative = Math.sqrt(diff / a.samples.length) / rms(a.samples);
+    console.log(
+      `mean chroma cosine distance ${mean.toFixed(3)}, rms of the difference / rms ${relative.toFixed(2)}`,
+    );
+    expect(mean).toBeGreaterThan(0.25);
+    expect(relative).toBeGreaterThan(0.5);
+    expect(errors).toEqual([]);
+  });
+});
