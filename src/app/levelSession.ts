@@ -4,6 +4,7 @@ import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { GameSimulation, type GameSnapshot } from '../game/simulation';
 import type { GameEvent } from '../game/rules';
 import { LevelError, type LevelData } from '../game/levels';
+import { BallSoundTracker } from '../audio/ballSounds';
 import type { GameSettings } from '../game/save';
 import type { TickInput } from '../input/inputFrame';
 import { FollowCamera } from '../render/followCamera';
@@ -64,6 +65,8 @@ export class LevelSession {
   private disposed = false;
   /** The rebuild after the last device loss (resolved when there was none). */
   private waterRestoring: Promise<void> = Promise.resolve();
+  /** The ball's rolling, impacts and splashes, followed tick by tick (src/audio/ballSounds.ts). */
+  readonly ballSounds: BallSoundTracker;
 
   private constructor(
     readonly level: LevelData,
@@ -74,6 +77,7 @@ export class LevelSession {
     ghost: GhostOptions,
   ) {
     this.latest = simulation.snapshot();
+    this.ballSounds = new BallSoundTracker(1 / TICK_RATE, level);
     this.currentBall = toVector(this.latest.ball.position);
     this.previousBall.copyFrom(this.currentBall);
     this.readSpin(this.currentSpin);
@@ -145,6 +149,7 @@ export class LevelSession {
     this.simulation.tick(input);
     this.raised = input.raiseView;
     this.latest = this.simulation.snapshot();
+    this.observeBallSound();
     this.previousBall.copyFrom(this.currentBall);
     this.currentBall = toVector(this.latest.ball.position);
     this.previousSpin.copyFrom(this.currentSpin);
@@ -161,6 +166,14 @@ export class LevelSession {
       if (event.type === 'materialChanged') this.ballLook.setMaterial(event.to, true);
     }
     this.ghostRecorder.record(this.levelTick(), this.latest.ball.position);
+  }
+
+  private observeBallSound(): void {
+    const { position, velocity, material, radius } = this.latest.ball;
+    const pools = this.simulation.fluidPools;
+    // SPH pools: particles touch the ball; the analytic water: the tracker checks the level's boxes.
+    const inWater = pools.length > 0 ? pools.some((p) => p.ballContacts > 0) : undefined;
+    this.ballSounds.observe({ position, velocity, material, radius, inWater });
   }
 
   /** The level timer in ticks (it restarts with the level and stops at the goal). */

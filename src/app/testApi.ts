@@ -1,7 +1,7 @@
 import { parseReplay, ReplayPlayer } from '../game/replay';
 import { DriftMeter } from '../game/replay/replayFormat';
 import { NEUTRAL_INPUT, type TickInput } from '../input/inputFrame';
-import type { SoundName } from '../audio/soundEffects';
+import type { BallSoundStats, SoundName } from '../audio/soundEffects';
 import type { MusicState } from '../audio/music/musicDirector';
 import type { MusicRenderOptions } from '../audio/music/offlineRender';
 import type { GameApp } from './gameApp';
@@ -55,6 +55,8 @@ export interface EoeTestApi {
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
   sounds(): SoundName[];
+  /** What reached the ball's sounds since the page opened: impacts, splashes, the loudest rolling. */
+  ballSounds(): BallSoundStats;
   /** The soundtrack's state: started (after a gesture, with `?music`), volume, mood hour. */
   music(): MusicState;
   /** Renders seconds of the soundtrack in an OfflineAudioContext; samples as base64 float32 (mono). */
@@ -207,6 +209,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
     },
     render,
     sounds: () => [...ctx.sounds.played],
+    ballSounds: () => ({ ...ctx.sounds.ballStats }),
     music: () => ctx.music.state(),
     renderMusic: async (options) => (await import('../audio/music/offlineRender')).renderMusicBase64(options),
     async loseGpuDevice() {

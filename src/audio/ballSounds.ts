@@ -1,5 +1,7 @@
 import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../game/rules/materials';
 import { sphereOverlapsBox, type Aabb, type Vec3 } from '../game/rules/vec';
+import { elementsOfType, type LevelData } from '../game/levels';
+import { surfaceUnder, type GroundSurface } from './surfaces';
 
 /**
  * What the ball sounds like, as plain numbers (no Web Audio, tested in Node): the rolling noise's
@@ -8,7 +10,15 @@ import { sphereOverlapsBox, type Aabb, type Vec3 } from '../game/rules/vec';
  * enters the water. `SoundEffects` turns these cues into sound.
  */
 
-export type Surface = 'ground' | 'water';
+export type Surface = GroundSurface | 'water';
+
+/** How a surface colours the rolling: stone as the material says, wood hollow, grass muffled, metal ringing. */
+export const SURFACE_TONES: Record<GroundSurface, { gain: number; pitch: number; q: number }> = {
+  stone: { gain: 1, pitch: 1, q: 1 },
+  wood: { gain: 1.1, pitch: 1.3, q: 1.6 },
+  grass: { gain: 0.55, pitch: 0.6, q: 0.5 },
+  metal: { gain: 0.9, pitch: 2.2, q: 3 },
+};
 
 interface MaterialVoice {
   /** Band-pass centre of the rolling noise at 1 m/s, Hz; it rises with speed. */
@@ -53,7 +63,12 @@ export function rollingParams(speed: number, material: BallMaterialName, surface
   if (surface === 'water')
     // In the water: a lower, softer wash whatever the material.
     return { gain: 0.6 * level * Math.max(voice.rollGain, 0.25), frequency: 0.45 * frequency + 120, q: 0.8 };
-  return { gain: voice.rollGain * level, frequency, q: voice.rollQ };
+  const tone = SURFACE_TONES[surface];
+  return {
+    gain: Math.min(1, voice.rollGain * level * tone.gain),
+    frequency: frequency * tone.pitch,
+    q: voice.rollQ * tone.q,
+  };
 }
 
 /** Impulses (N·s) below this make no sound; at IMPACT_FULL an impact is at full level. */
@@ -75,8 +90,10 @@ export interface BallObservation {
   position: Vec3;
   velocity: Vec3;
   material: BallMaterialName;
-  /** Fluid particles touch it (GPU/CPU pools), or it overlaps a water box (the analytic water). */
-  inWater: boolean;
+  /** Fluid particles touch it (GPU/CPU pools); when left out, whether it overlaps one of the level's water boxes. */
+  inWater?: boolean;
+  /** Default 0.5 m. */
+  radius?: number;
 }
 
 export type BallCue =
@@ -97,7 +114,7 @@ const TELEPORT_M = 1.5;
  * velocity that gravity does not explain, heard in proportion to the impulse m·Δv.
  */
 export class BallSoundTracker {
-  private previous: BallObservation | undefined;
+  private previous: (BallObservation & { inWater: boolean }) | undefined;
   private airborneTicks = 0;
   private wasInWater = false;
   private splashCooldown = 0;
@@ -105,17 +122,29 @@ export class BallSoundTracker {
   private readonly cues: BallCue[] = [];
   rolling: RollingParams = { gain: 0, frequency: 200, q: 1 };
 
+  private readonly waterBoxes: Aabb[];
+
+  /** `level`: its water boxes and the surfaces of its geometry (without one: no water, all stone). */
   constructor(
     private readonly dt: number,
-    private readonly waterBoxes: readonly Aabb[] = [],
-  ) {}
+    private readonly level?: LevelData,
+  ) {
+    this.waterBoxes = level
+      ? elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }))
+      : [];
+  }
 
   /** True when the ball overlaps one of the level's water boxes (for the analytic water, which has no particles). */
   overlapsWater(position: Vec3, radius: number): boolean {
     return this.waterBoxes.some((box) => sphereOverlapsBox(position, radius, box));
   }
 
-  observe(ball: BallObservation): void {
+  observe(observation: BallObservation): void {
+    const radius = observation.radius ?? 0.5;
+    const ball = {
+      ...observation,
+      inWater: observation.inWater ?? this.overlapsWater(observation.position, radius),
+    };
     const prev = this.previous;
     this.previous = ball;
     this.splashCooldown = Math.max(0, this.splashCooldown - this.dt);
@@ -157,7 +186,12 @@ export class BallSoundTracker {
     this.rolling =
       this.airborneTicks >= 2
         ? { ...this.rolling, gain: 0 }
-        : rollingParams(speed, ball.material, ball.inWater ? 'water' : 'ground');
+        : rollingParams(speed, ball.material, ball.inWater ? 'water' : this.surface(ball.position, radius));
+  }
+
+  /** The surface under the ball; stone where the level has none (moving platforms) or none is known. */
+  private surface(position: Vec3, radius: number): GroundSurface {
+    return (this.level && surfaceUnder(this.level, position, radius)) ?? 'stone';
   }
 
   /** The one-shot cues since the last call, oldest first. */

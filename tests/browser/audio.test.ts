@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from './chromium';
-import { openTestPage } from './gameHelpers';
+import { openTestPage, stepWith } from './gameHelpers';
 import {
   activePitchClasses,
   chromaDistance,
@@ -146,6 +146,69 @@ describe('music: 30 s rendered in an OfflineAudioContext (headless Chromium)', (
     );
     expect(mean).toBeGreaterThan(0.25);
     expect(relative).toBeGreaterThan(0.5);
+    expect(errors).toEqual([]);
+  });
+});
+
+/** A flat stone floor with the ball 2.5 m above it and an (analytic) water box across the way, at dusk. */
+const SOUND_LEVEL = {
+  schemaVersion: 2,
+  id: 'sound-check',
+  name: 'Sound check',
+  timeOfDay: 18.5,
+  spawn: { position: [0, 3, 0], material: 'wood' },
+  goal: { position: [0, 1, 40], size: [2, 2, 2] },
+  killHeight: -10,
+  medals: { gold: 10, silver: 20, bronze: 30 },
+  elements: [
+    { type: 'box', position: [0, -0.5, 8], size: [10, 1, 30], surface: 'stone' },
+    { type: 'water', position: [0, 0.4, 12], size: [10, 0.8, 4] },
+  ],
+};
+
+describe('sound effects and the music in play (headless Chromium, analytic water)', () => {
+  let browser: Browser;
+  let page: Page;
+  let errors: string[];
+
+  beforeAll(async () => {
+    browser = await launchChromium();
+    ({ page, errors } = await openTestPage(browser, 'test&water=analytic&music'));
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  it('the music starts on the first key press and takes the level’s hour as its mood', async () => {
+    expect(await page.evaluate(() => window.eoe!.music())).toMatchObject({ enabled: true, started: false });
+    await page.keyboard.press('ArrowDown');
+    await page.waitForFunction(() => window.eoe!.music().started, undefined, { timeout: 10_000 });
+    await page.evaluate(
+      (text) => window.eoe!.loadLevelText(text, 'sound-check.json'),
+      JSON.stringify(SOUND_LEVEL),
+    );
+    expect(await page.evaluate(() => window.eoe!.music())).toMatchObject({ started: true, timeOfDay: 18.5 });
+  });
+
+  it('a 2.5 m drop is an impact; rolling is heard; rolling into the water splashes', async () => {
+    const before = await page.evaluate(() => window.eoe!.ballSounds());
+    const landed = await stepWith(page, 150, {});
+    const afterDrop = await page.evaluate(() => window.eoe!.ballSounds());
+    console.log(
+      `after the drop: ${JSON.stringify(afterDrop)}, ball y ${landed.ball!.position[1].toFixed(2)}`,
+    );
+    // A wood ball (366 kg) landing at 7 m/s: m·Δv ≈ 2.6 kN·s, a gain of 0.85 on the log scale.
+    expect(afterDrop.impacts - before.impacts).toBeGreaterThanOrEqual(1);
+    expect(afterDrop.maxImpactGain).toBeGreaterThan(0.6);
+    expect(afterDrop.splashes).toBe(0);
+    let state = landed;
+    for (let i = 0; i < 20 && state.ball!.position[2] < 12; i++)
+      state = await stepWith(page, 30, { moveY: 1 });
+    const end = await page.evaluate(() => window.eoe!.ballSounds());
+    console.log(`after rolling to z = ${state.ball!.position[2].toFixed(1)}: ${JSON.stringify(end)}`);
+    expect(state.ball!.position[2]).toBeGreaterThan(10);
+    expect(end.maxRollingGain).toBeGreaterThan(0.05);
+    expect(end.splashes).toBeGreaterThanOrEqual(1);
     expect(errors).toEqual([]);
   });
 });

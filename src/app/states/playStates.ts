@@ -36,6 +36,8 @@ abstract class SessionState implements GameState {
 
   afterTicks(ctx: GameContext): void {
     if (!ctx.session) return;
+    const ballSounds = ctx.session.ballSounds;
+    ctx.sounds.ballCues(ballSounds.rolling, ballSounds.drain());
     const transition = reactToEvents(ctx, ctx.session.takeEvents());
     refreshHud(ctx);
     if (transition) this.onTransition(ctx, transition);

@@ -8,6 +8,26 @@ import {
   type BallObservation,
 } from '../../../src/audio/ballSounds';
 import type { Vec3 } from '../../../src/game/rules/vec';
+import { surfaceUnder } from '../../../src/audio/surfaces';
+import { parseLevel } from '../../../src/game/levels';
+
+/** A minimal valid level holding `elements`. */
+function levelWith(elements: unknown[]) {
+  return parseLevel(
+    {
+      schemaVersion: 2,
+      id: 'sound-test',
+      name: 'Sound test',
+      timeOfDay: 12,
+      spawn: { position: [0, 1, 0] },
+      goal: { position: [50, 0, 50], size: [1, 1, 1] },
+      killHeight: -10,
+      medals: { gold: 1, silver: 2, bronze: 3 },
+      elements,
+    },
+    'sound-test.json',
+  );
+}
 
 const DT = 1 / 120;
 const MATERIALS = ['wood', 'rock', 'paper', 'rubber'] as const;
@@ -15,11 +35,11 @@ const MATERIALS = ['wood', 'rock', 'paper', 'rubber'] as const;
 describe('rolling, impact and splash mappings', () => {
   it('rolling is silent at rest and grows louder and higher with speed, for every material', () => {
     for (const m of MATERIALS) {
-      expect(rollingParams(0, m, 'ground').gain).toBe(0);
-      expect(rollingParams(0.1, m, 'ground').gain).toBe(0);
-      let last = rollingParams(0.3, m, 'ground');
+      expect(rollingParams(0, m, 'stone').gain).toBe(0);
+      expect(rollingParams(0.1, m, 'stone').gain).toBe(0);
+      let last = rollingParams(0.3, m, 'stone');
       for (const speed of [0.6, 1, 2, 4, 8]) {
-        const p = rollingParams(speed, m, 'ground');
+        const p = rollingParams(speed, m, 'stone');
         expect(p.gain).toBeGreaterThan(last.gain);
         expect(p.frequency).toBeGreaterThan(last.frequency);
         expect(p.gain).toBeLessThanOrEqual(1);
@@ -29,7 +49,7 @@ describe('rolling, impact and splash mappings', () => {
   });
 
   it('materials sound apart: rock rolls lowest and loudest, paper highest and softest', () => {
-    const at = (m: (typeof MATERIALS)[number]) => rollingParams(4, m, 'ground');
+    const at = (m: (typeof MATERIALS)[number]) => rollingParams(4, m, 'stone');
     for (const m of ['wood', 'rubber', 'paper'] as const) {
       expect(at('rock').frequency).toBeLessThan(at(m).frequency);
       expect(at('rock').gain).toBeGreaterThan(at(m).gain);
@@ -40,9 +60,39 @@ describe('rolling, impact and splash mappings', () => {
     }
   });
 
+  it('surfaces colour the rolling: grass muffles, metal rings higher, wood rings hollow', () => {
+    for (const m of MATERIALS) {
+      const stone = rollingParams(4, m, 'stone');
+      expect(rollingParams(4, m, 'grass').gain).toBeLessThan(stone.gain * 0.7);
+      expect(rollingParams(4, m, 'metal').frequency).toBeGreaterThan(stone.frequency * 1.5);
+      expect(rollingParams(4, m, 'metal').q).toBeGreaterThan(stone.q * 2);
+      expect(rollingParams(4, m, 'wood').q).toBeGreaterThan(stone.q);
+    }
+  });
+
+  it('finds the surface under the ball from the level: boxes (rotated too), ramps, bridges; null in the air', () => {
+    const level = levelWith([
+      { type: 'box', position: [0, -0.5, 0], size: [8, 1, 12], surface: 'grass' },
+      // 4 m long along its own x, turned 30° about y: its x axis points along world (cos 30°, 0, −sin 30°).
+      { type: 'box', position: [20, -0.5, 0], size: [4, 1, 1], rotationY: 30, surface: 'metal' },
+      { type: 'ramp', from: [0, 0, 6], to: [0, -2, 14], width: 3, surface: 'stone' },
+      { type: 'bridge', id: 'b', from: [10, 0, 0], to: [10, 0, 8], width: 2, planks: 8, maxLoad: 500 },
+    ]);
+    expect(surfaceUnder(level, [1, 0.5, 2], 0.5)).toBe('grass');
+    expect(surfaceUnder(level, [1, 2.5, 2], 0.5)).toBeNull();
+    const c = Math.cos(Math.PI / 6);
+    const s = Math.sin(Math.PI / 6);
+    expect(surfaceUnder(level, [20 + 1.5 * c, 0.5, -1.5 * s], 0.5)).toBe('metal');
+    // Mirrored about x (the opposite turn) it is off the box.
+    expect(surfaceUnder(level, [20 + 1.5 * c, 0.5, 1.5 * s], 0.5)).toBeNull();
+    // Half-way down the ramp the surface is at y = −1; the centre sits r/cos θ above it.
+    expect(surfaceUnder(level, [0, -1 + 0.5 / Math.cos(Math.atan(2 / 8)), 10], 0.5)).toBe('stone');
+    expect(surfaceUnder(level, [10, 0.5, 4], 0.5)).toBe('wood');
+  });
+
   it('the water surface washes lower than the ground', () => {
     for (const m of MATERIALS)
-      expect(rollingParams(3, m, 'water').frequency).toBeLessThan(rollingParams(3, m, 'ground').frequency);
+      expect(rollingParams(3, m, 'water').frequency).toBeLessThan(rollingParams(3, m, 'stone').frequency);
   });
 
   it('impacts: silent below 20 N·s, logarithmic, full at 6000 N·s', () => {
@@ -137,8 +187,28 @@ describe('BallSoundTracker', () => {
     expect(tracker.drain()).toEqual([]);
   });
 
+  it('rolls with the surface it is on: on the level’s grass softer than on its metal', () => {
+    const level = levelWith([
+      { type: 'box', position: [0, -0.5, 0], size: [20, 1, 4], surface: 'grass' },
+      { type: 'box', position: [0, -0.5, 10], size: [20, 1, 4], surface: 'metal' },
+    ]);
+    const roll = (z: number) => {
+      const t = new BallSoundTracker(DT, level);
+      return run(
+        t,
+        Array.from({ length: 30 }, () => [4, 0, 0] as Vec3),
+        {},
+        [-5, 0.5, z],
+      );
+    };
+    const grass = roll(0).gains.at(-1)!;
+    const metal = roll(10).gains.at(-1)!;
+    expect(grass).toBeGreaterThan(0);
+    expect(metal).toBeGreaterThan(grass * 1.4);
+  });
+
   it('knows the analytic water boxes', () => {
-    const t = new BallSoundTracker(DT, [{ center: [0, 0, 0], size: [2, 2, 2] }]);
+    const t = new BallSoundTracker(DT, levelWith([{ type: 'water', position: [0, 0, 0], size: [2, 2, 2] }]));
     expect(t.overlapsWater([0, 1.4, 0], 0.5)).toBe(true);
     expect(t.overlapsWater([0, 1.6, 0], 0.5)).toBe(false);
   });
