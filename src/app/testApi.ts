@@ -59,6 +59,8 @@ export interface EoeTestApi {
   ballSounds(): BallSoundStats;
   /** The soundtrack's state: started (after a gesture, with `?music`), volume, mood hour. */
   music(): MusicState;
+  /** Sets the music volume as the settings screen does (0..1, applied live; not saved). */
+  setMusicVolume(volume: number): void;
   /** Renders seconds of the soundtrack in an OfflineAudioContext; samples as base64 float32 (mono). */
   renderMusic(options: MusicRenderOptions): Promise<{ sampleRate: number; base64: string; renderMs: number }>;
   /**
@@ -211,6 +213,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
     sounds: () => [...ctx.sounds.played],
     ballSounds: () => ({ ...ctx.sounds.ballStats }),
     music: () => ctx.music.state(),
+    setMusicVolume: (volume) => ctx.music.setVolume(volume),
     renderMusic: async (options) => (await import('../audio/music/offlineRender')).renderMusicBase64(options),
     async loseGpuDevice() {
       const engine = ctx.engine;

@@ -209,6 +209,18 @@ describe('sound effects and the music in play (headless Chromium, analytic water
     expect(state.ball!.position[2]).toBeGreaterThan(10);
     expect(end.maxRollingGain).toBeGreaterThan(0.05);
     expect(end.splashes).toBeGreaterThanOrEqual(1);
+  });
+
+  it('the live music keeps composing (a second chord is queued) and is heard; volume 0 silences it', async () => {
+    await page.waitForFunction(() => window.eoe!.music().chords >= 2, undefined, { timeout: 20_000 });
+    const playing = await page.evaluate(() => window.eoe!.music());
+    console.log(`live music: ${JSON.stringify(playing)}`);
+    expect(playing.level).toBeGreaterThan(0.005);
+    await page.evaluate(() => window.eoe!.setMusicVolume(0));
+    await page.waitForTimeout(1500);
+    const muted = await page.evaluate(() => window.eoe!.music());
+    console.log(`after volume 0: level ${muted.level}`);
+    expect(muted.level).toBeLessThan(playing.level / 10);
     expect(errors).toEqual([]);
   });
 });

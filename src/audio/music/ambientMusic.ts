@@ -1,4 +1,4 @@
-import { getContext, getTransport, start } from 'tone';
+import { Meter, getContext, getTransport, start } from 'tone';
 import { Composer } from './composer';
 import { MusicGraph } from './musicGraph';
 import { moodFor } from './mood';
@@ -23,6 +23,9 @@ export class AmbientMusic {
   private timeOfDay: number;
   private volume: number;
   private scheduled = -1;
+  private meter: Meter | undefined;
+  /** Chords composed and queued so far. */
+  chords = 0;
 
   constructor(options: AmbientMusicOptions = {}) {
     this.timeOfDay = options.timeOfDay ?? 10;
@@ -38,6 +41,8 @@ export class AmbientMusic {
     if (this.graph) return;
     await start();
     this.graph = new MusicGraph(moodFor(this.timeOfDay), this.volume);
+    this.meter = new Meter({ normalRange: true, smoothing: 0.9 });
+    this.graph.volume.connect(this.meter);
     const transport = getTransport();
     transport.start();
     this.queueChord(transport.seconds + 0.1);
@@ -50,6 +55,7 @@ export class AmbientMusic {
       const graph = this.graph;
       if (!graph) return;
       const { chord, events } = this.composer.next();
+      this.chords++;
       for (const event of events) graph.play(event, time + (event.time - chord.time));
       this.queueChord(transportSeconds + chord.duration);
     }, transportSeconds);
@@ -72,10 +78,17 @@ export class AmbientMusic {
     return getContext().currentTime;
   }
 
+  /** The output's smoothed level after the volume, 0..1 (tests, a debug meter). */
+  level(): number {
+    const value: number | number[] = this.meter?.getValue() ?? 0;
+    return Array.isArray(value) ? Math.max(...value) : value;
+  }
+
   dispose(): void {
     const transport = getTransport();
     if (this.scheduled >= 0) transport.clear(this.scheduled);
     transport.stop();
+    this.meter?.dispose();
     this.graph?.dispose();
     this.graph = undefined;
   }

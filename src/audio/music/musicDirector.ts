@@ -15,6 +15,10 @@ export interface MusicState {
   started: boolean;
   volume: number;
   timeOfDay: number;
+  /** Chords composed and queued since the start. */
+  chords: number;
+  /** The output level after the volume (a smoothed meter), 0..1. */
+  level: number;
 }
 
 /**
@@ -69,6 +73,8 @@ export class MusicDirector {
       started: this.music?.started ?? false,
       volume: this.volume,
       timeOfDay: this.timeOfDay,
+      chords: this.music?.chords ?? 0,
+      level: this.music?.level() ?? 0,
     };
   }
 
