@@ -56,6 +56,7 @@ export class AmbientMusic {
       if (!graph) return;
       const { chord, events } = this.composer.next();
       this.chords++;
+      graph.beginChord(chord, this.composer.currentMood, time);
       for (const event of events) graph.play(event, time + (event.time - chord.time));
       this.queueChord(transportSeconds + chord.duration);
     }, transportSeconds);

@@ -37,6 +37,8 @@ export interface ChordInfo {
   scale: number[];
   /** The pitch classes of the pad voicing and the bass. */
   pitchClasses: number[];
+  /** The pad filter's opening for this chord, as a factor on the mood's cutoff (0.7..1.4): the colour drifts. */
+  colour: number;
 }
 
 export interface Segment {
@@ -80,6 +82,7 @@ export class Composer {
   private padMean: number;
   private melodyNote: number;
   private index = 0;
+  private colour = 1;
   /** Where the next chord starts, s. */
   time = 0;
 
@@ -148,10 +151,17 @@ export class Composer {
       name: `${NAMES[this.root]}maj7#11`,
       scale,
       pitchClasses,
+      colour: this.driftColour(),
     };
     this.index++;
     this.time = start + duration;
     return { chord, events };
+  }
+
+  /** A slow random walk of the pads' brightness, within 0.7..1.4. */
+  private driftColour(): number {
+    this.colour = Math.min(1.4, Math.max(0.7, this.colour * this.random.range(0.85, 1.18)));
+    return this.colour;
   }
 
   /** A new root, never the last one nor the one before (so the walk keeps travelling). */

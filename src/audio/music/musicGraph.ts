@@ -9,7 +9,7 @@ import {
   ToneAudioBuffer,
   getContext,
 } from 'tone';
-import { noteName, type MusicEvent } from './composer';
+import { noteName, type ChordInfo, type MusicEvent } from './composer';
 import type { Mood } from './mood';
 import { SeededRandom } from './random';
 
@@ -84,6 +84,11 @@ export class MusicGraph {
     else if (event.voice === 'melody')
       this.melody.triggerAttackRelease(note, event.duration, time, event.velocity);
     else this.bass.triggerAttackRelease(note, event.duration, time, event.velocity);
+  }
+
+  /** A chord begins at `time`: the pad filter glides to its colour over the chord (the texture evolves). */
+  beginChord(chord: ChordInfo, mood: Mood, time: number): void {
+    this.padFilter.frequency.linearRampTo(mood.padCutoffHz * chord.colour, chord.duration, time);
   }
 
   /** Eases the filter and the reverb toward a new mood over `seconds`. */

@@ -30,8 +30,10 @@ export async function renderMusic(options: MusicRenderOptions): Promise<MusicRen
   const started = performance.now();
   const buffer = await Offline(
     () => {
-      const graph = new MusicGraph(moodFor(options.timeOfDay));
-      const { events } = compose(options.seed, options.timeOfDay, options.seconds);
+      const mood = moodFor(options.timeOfDay);
+      const graph = new MusicGraph(mood);
+      const { chords, events } = compose(options.seed, options.timeOfDay, options.seconds);
+      for (const chord of chords) graph.beginChord(chord, mood, chord.time);
       for (const event of events) graph.play(event, event.time);
     },
     options.seconds,

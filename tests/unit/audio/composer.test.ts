@@ -77,6 +77,15 @@ describe('composer: lydian chords across keys', () => {
     }
   });
 
+  it('the pads’ colour drifts within 0.7..1.4 and is not constant', () => {
+    const { chords } = compose(3, 11, 120);
+    for (const c of chords) {
+      expect(c.colour).toBeGreaterThanOrEqual(0.7);
+      expect(c.colour).toBeLessThanOrEqual(1.4);
+    }
+    expect(new Set(chords.map((c) => c.colour.toFixed(3))).size).toBeGreaterThan(chords.length / 2);
+  });
+
   it('setTimeOfDay changes the chords still to come', () => {
     const c = new Composer(5, 8);
     const first = c.next().chord.duration;
