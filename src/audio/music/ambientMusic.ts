@@ -1,3 +1,4 @@
+import './toneSetup';
 import { Meter, getContext, getTransport, start } from 'tone';
 import { Composer } from './composer';
 import { MusicGraph } from './musicGraph';

@@ -1,3 +1,4 @@
+import './toneSetup';
 import {
   Convolver,
   FeedbackDelay,

@@ -1,3 +1,4 @@
+import './toneSetup';
 import { Offline } from 'tone';
 import { compose } from './composer';
 import { MusicGraph } from './musicGraph';
