@@ -56,6 +56,7 @@ export class GameApp {
     const music = new MusicDirector({
       volume: progress.settings.musicVolume,
       enabled: !testMode || new URLSearchParams(window.location.search).has('music'),
+      audioContext: () => sounds.unlockedContext(),
     });
     const states = new StateSwitcher(() => this.ctx);
     this.ctx = {

@@ -112,6 +112,16 @@ export class SoundEffects {
   muted = false;
   private readonly unlock = () => void this.audio()?.resume();
 
+  /**
+   * The page's one AudioContext, created and resumed now (call it inside a key or pointer
+   * handler: the autoplay policy lets audio start only there). The music plays on it too.
+   */
+  unlockedContext(): AudioContext | undefined {
+    const ctx = this.audio();
+    void ctx?.resume();
+    return ctx;
+  }
+
   /** settings.sfxVolume, 0..1; applied at once to every sound, the rolling one included. */
   get volume(): number {
     return this.level;

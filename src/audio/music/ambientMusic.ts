@@ -1,5 +1,5 @@
 import './toneSetup';
-import { Meter, getContext, getTransport, start } from 'tone';
+import { Meter, getContext, getTransport, setContext, start } from 'tone';
 import { Composer } from './composer';
 import { MusicGraph } from './musicGraph';
 import { moodFor } from './mood';
@@ -11,6 +11,8 @@ export interface AmbientMusicOptions {
   timeOfDay?: number;
   /** settings.musicVolume, 0..1 (default 0.5). */
   volume?: number;
+  /** The page's AudioContext to play on (shared with the effects); default: Tone's own. */
+  context?: AudioContext;
 }
 
 /**
@@ -32,6 +34,8 @@ export class AmbientMusic {
     this.timeOfDay = options.timeOfDay ?? 10;
     this.volume = options.volume ?? 0.5;
     this.composer = new Composer(options.seed ?? freshSeed(), this.timeOfDay);
+    // Tone's index makes a default context on import: it is closed here, and the shared one used.
+    if (options.context) setContext(options.context, true);
   }
 
   get started(): boolean {
