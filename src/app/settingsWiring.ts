@@ -3,13 +3,14 @@ import { settingsScreen } from '../ui/settingsScreen';
 import type { GameContext } from './gameContext';
 
 /**
- * Applies the saved settings to what runs now: the effects volume, the key bindings and camera
+ * Applies the saved settings to what runs now: the effects and music volumes, the key bindings and camera
  * inversion (input), and the camera sensitivity of the level being played. What only a new
  * level reads (water, shadows, trees, post-process, ghost) is passed at the next level start.
  */
 export function applySettings(ctx: GameContext): void {
   const settings = ctx.progress.settings;
   ctx.sounds.volume = settings.sfxVolume;
+  ctx.music.setVolume(settings.musicVolume);
   const camera = cameraOptions(settings);
   ctx.input.configure({
     keyBindings: settings.keyBindings,
