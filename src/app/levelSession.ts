@@ -10,7 +10,7 @@ import { FollowCamera } from '../render/followCamera';
 import { createEnvironment } from '../render/environment';
 import { BallLook } from '../render/ballLook';
 import { decorateLevel } from '../render/levelDecor';
-import { WaterParticles } from '../render/waterParticles';
+import { WaterView, type WaterRenderMode } from '../render/waterSurface/waterView';
 import { WaterInstances } from '../render/waterInstances';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
@@ -29,6 +29,8 @@ export interface GhostOptions {
 export interface WaterOptions {
   choice: WaterChoice;
   quality: WaterQuality;
+  /** How the GPU pools are drawn (default 'surface'); worker pools always draw instances. */
+  render?: WaterRenderMode;
 }
 
 function toVector(v: readonly [number, number, number]): Vector3 {
@@ -53,7 +55,8 @@ export class LevelSession {
   private readonly savedSpin = Quaternion.Identity();
   private readonly events: GameEvent[] = [];
   private readonly ballLook: BallLook;
-  private waterLooks: WaterParticles[] = [];
+  private waterView: WaterView | null = null;
+  private waterRenderMode: WaterRenderMode;
   private workerLooks: { pool: WorkerFluidPool; look: WaterInstances }[] = [];
   private readonly restoreObserver: { remove(): void } | null;
   /** This run, for the ghost if it becomes the best. */
@@ -80,6 +83,7 @@ export class LevelSession {
     this.previousSpin.copyFrom(this.currentSpin);
     this.ballLook = new BallLook(scene, simulation.ballMesh, this.latest.ball.material);
     camera.snapTo(this.currentBall, this.latest.viewHeading);
+    this.waterRenderMode = water.render ?? 'surface';
     this.showWater();
     this.ghostLook =
       ghost.show && ghost.track ? new GhostLook(scene, ghost.track, this.latest.ball.radius) : null;
@@ -217,34 +221,53 @@ export class LevelSession {
     }
   }
 
-  /** Draws every GPU pool's particles from its own buffers, and the worker pools' as instances. */
+  /** Draws every GPU pool from its own buffers (surface or particles), and the worker pools' as instances. */
   private showWater(): void {
-    for (const look of this.waterLooks) look.dispose();
+    this.waterView?.dispose();
     for (const { look } of this.workerLooks) look.dispose();
     this.workerLooks = this.simulation.fluidPools
       .filter((pool): pool is WorkerFluidPool => pool instanceof WorkerFluidPool)
       .map((pool) => ({ pool, look: new WaterInstances(this.scene, pool.particles, pool.spacing, pool.id) }));
-    this.waterLooks = this.simulation.fluidPools
-      .filter((pool): pool is GpuFluidPool => pool instanceof GpuFluidPool)
-      .map(
-        (pool) =>
-          new WaterParticles(
-            this.scene,
-            {
-              positions: pool.positions,
-              velocities: pool.velocities,
-              count: pool.solver.count,
-              spacing: pool.spacing,
-            },
-            pool.id,
-          ),
-      );
+    const sources = this.gpuPools().map((pool) => ({
+      id: pool.id,
+      positions: pool.positions,
+      velocities: pool.velocities,
+      count: pool.solver.count,
+      spacing: pool.spacing,
+    }));
+    this.waterView = new WaterView(this.scene, sources, { mode: this.waterRender });
+  }
+
+  private gpuPools(): GpuFluidPool[] {
+    return this.simulation.fluidPools.filter((pool): pool is GpuFluidPool => pool instanceof GpuFluidPool);
+  }
+
+  /** The GPU pools' drawing mode; changing it rebuilds their view. */
+  get waterRender(): WaterRenderMode {
+    return this.waterRenderMode;
+  }
+
+  setWaterRender(mode: WaterRenderMode): void {
+    if (mode === this.waterRender && this.waterView) return;
+    this.waterRenderMode = mode;
+    if (this.waterView) this.showWater();
+  }
+
+  /** What draws the GPU pools, and whether it binds exactly the solvers' own buffers (tests). */
+  waterViewInfo(): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null {
+    if (!this.waterView) return null;
+    const own = new Set(this.gpuPools().flatMap((pool) => [pool.positions, pool.velocities]));
+    const bound = this.waterView.boundBuffers();
+    return {
+      mode: this.waterView.mode,
+      bindsSolverBuffers: bound.length > 0 && bound.length >= own.size && bound.every((b) => own.has(b)),
+    };
   }
 
   /** After a device loss: every pool re-seeded at rest on the new device; the ball keeps its state. */
   async restoreWater(): Promise<void> {
-    for (const look of this.waterLooks) look.dispose();
-    this.waterLooks = [];
+    this.waterView?.dispose();
+    this.waterView = null;
     const mode = waterMode(this.scene.getEngine(), this.water.choice);
     if (typeof mode === 'function') await this.simulation.rebuildWater(mode);
     if (this.disposed) return;
@@ -260,7 +283,7 @@ export class LevelSession {
   dispose(): void {
     this.disposed = true;
     this.restoreObserver?.remove();
-    for (const look of this.waterLooks) look.dispose();
+    this.waterView?.dispose();
     for (const { look } of this.workerLooks) look.dispose();
     this.ghostLook?.dispose();
     this.simulation.dispose();

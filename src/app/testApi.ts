@@ -5,6 +5,7 @@ import type { SoundName } from '../audio/soundEffects';
 import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
 import type { PoolInfo } from '../game/water/fluidPool';
+import type { WaterRenderMode } from '../render/waterSurface/waterView';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -58,6 +59,11 @@ export interface EoeTestApi {
    * the pools to be rebuilt on the new device; resolves with the state then.
    */
   loseGpuDevice(): Promise<EoeState>;
+  /**
+   * Draws the GPU pools as a surface or as particles from now on; returns what draws them and
+   * whether it binds exactly the solvers' own buffers (null without a level or GPU pools).
+   */
+  setWaterRender(mode: WaterRenderMode): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null;
 }
 
 declare global {
@@ -211,6 +217,10 @@ export function installTestApi(app: GameApp): EoeTestApi {
       await restored;
       await ctx.session?.whenWaterRestored();
       return state();
+    },
+    setWaterRender(mode) {
+      ctx.session?.setWaterRender(mode);
+      return ctx.session?.waterViewInfo() ?? null;
     },
   };
   window.eoe = api;

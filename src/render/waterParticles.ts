@@ -12,7 +12,7 @@ import type { Scene } from '@babylonjs/core/scene';
  * particle, its centre pulled from `positions` (vec4 per particle) by the vertex shader, its
  * colour from the speed in `velocities` (deep blue at rest, towards white foam where it moves
  * fast). Nothing is read back or copied through JavaScript per frame. Vertex pulling was 5–10×
- * faster than instancing on SwiftShader. A later issue replaces this with a water surface.
+ * faster than instancing on SwiftShader. The fallback of the water surface (waterSurface/).
  */
 const VERTEX = /* wgsl */ `
 #include<sceneUboDeclaration>
@@ -55,7 +55,7 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
 `;
 
 /** Quad corners of two triangles, (x, y) in [−1, 1]², repeated for every particle. */
-function cornerPositions(count: number): Float32Array {
+export function cornerPositions(count: number): Float32Array {
   const quad = [-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1];
   const out = new Float32Array(count * 18);
   for (let i = 0; i < count; i++)
@@ -67,7 +67,7 @@ function cornerPositions(count: number): Float32Array {
 }
 
 /** A buffer of ours, in the shape ShaderMaterial.setStorageBuffer reads (it calls getBuffer()). */
-function externalStorage(buffer: GPUBuffer): StorageBuffer {
+export function externalStorage(buffer: GPUBuffer): StorageBuffer {
   const wrapped = new WebGPUDataBuffer(buffer, buffer.size);
   return { getBuffer: () => wrapped } as unknown as StorageBuffer;
 }
@@ -114,6 +114,15 @@ export class WaterParticles {
     this.material.setStorageBuffer('particles', externalStorage(source.positions));
     this.material.setStorageBuffer('particleVelocities', externalStorage(source.velocities));
     this.mesh.material = this.material;
+  }
+
+  /** The GPU buffers the material binds (tests check they are the solver's own). */
+  boundBuffers(): GPUBuffer[] {
+    const bound = (this.material as unknown as { _storageBuffers: Record<string, { getBuffer(): unknown }> })
+      ._storageBuffers;
+    return ['particles', 'particleVelocities'].map(
+      (name) => (bound[name].getBuffer() as { underlyingResource: GPUBuffer }).underlyingResource,
+    );
   }
 
   dispose(): void {

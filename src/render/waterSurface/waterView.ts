@@ -1,0 +1,46 @@
+import type { Scene } from '@babylonjs/core/scene';
+import { WaterParticles, type WaterParticlesSource } from '../waterParticles';
+import { WaterSurface, type WaterSurfaceOptions } from './waterSurface';
+
+/** How the GPU pools are drawn: a screen-space surface, or one disc per particle (the fallback). */
+export type WaterRenderMode = 'surface' | 'particles';
+
+export interface WaterViewSource extends WaterParticlesSource {
+  /** The pool's id (names its meshes). */
+  id: string;
+}
+
+export interface WaterViewOptions {
+  /** Default 'surface'. */
+  mode?: WaterRenderMode;
+  surface?: WaterSurfaceOptions;
+}
+
+/**
+ * Every GPU pool of a scene drawn straight from its solver's buffers, in the chosen mode: one
+ * WaterSurface for all of them, or a WaterParticles per pool. Rebuilt whole when the mode changes
+ * or the device is lost (the pools' buffers are new then).
+ */
+export class WaterView {
+  readonly mode: WaterRenderMode;
+  private readonly particles: WaterParticles[] = [];
+  private readonly surface: WaterSurface | null = null;
+
+  constructor(scene: Scene, sources: readonly WaterViewSource[], options: WaterViewOptions = {}) {
+    this.mode = options.mode ?? 'surface';
+    if (sources.length === 0) return;
+    if (this.mode === 'surface') this.surface = new WaterSurface(scene, sources, options.surface);
+    else for (const source of sources) this.particles.push(new WaterParticles(scene, source, source.id));
+  }
+
+  /** The GPU buffers the view's materials bind (each must be a solver's own `positions` or `velocities`). */
+  boundBuffers(): GPUBuffer[] {
+    if (this.surface) return this.surface.boundBuffers();
+    return this.particles.flatMap((p) => p.boundBuffers());
+  }
+
+  dispose(): void {
+    this.surface?.dispose();
+    for (const look of this.particles) look.dispose();
+  }
+}
