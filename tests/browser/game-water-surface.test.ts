@@ -175,6 +175,14 @@ function countTransfers(bytes: number): void {
   } as GPUQueue['writeBuffer'];
 }
 
+/** Wall ms per drawn frame over `n` frames (reported, never asserted: SwiftShader is a CPU). */
+async function msPerFrame(page: Page, n: number): Promise<number> {
+  await page.evaluate(() => window.eoe!.render());
+  const start = Date.now();
+  for (let i = 0; i < n; i++) await page.evaluate(() => window.eoe!.render());
+  return (Date.now() - start) / n;
+}
+
 async function shot(page: Page, name: string): Promise<Frame> {
   await page.evaluate(() => window.eoe!.render());
   return frame(await saveScreenshot(page, `test-results/screenshots/${name}.png`));
@@ -203,11 +211,16 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
     const particlesView = await page.evaluate(() => window.eoe!.setWaterRender('particles'));
     expect(particlesView).toEqual({ mode: 'particles', bindsSolverBuffers: true });
     const particles = await shot(page, 'surface-test-particles');
+    const particleMs = await msPerFrame(page, 3);
 
     const surfaceView = await page.evaluate(() => window.eoe!.setWaterRender('surface'));
     // Its sprite passes bind the solver's own positions and velocities GPUBuffers: no copy.
     expect(surfaceView).toEqual({ mode: 'surface', bindsSolverBuffers: true });
     const surface = await shot(page, 'surface-test-surface');
+    const surfaceMs = await msPerFrame(page, 3);
+    console.log(
+      `frame on SwiftShader: particles ${particleMs.toFixed(0)} ms, surface ${surfaceMs.toFixed(0)} ms`,
+    );
 
     // Frames and ticks drawn in surface mode read nothing back and upload nothing of the
     // positions' size (3,072 × 16 B): the passes read the solver's buffer where it lies.

@@ -16,6 +16,7 @@ import { VertexData } from '@babylonjs/core/Meshes/mesh.vertexData';
 import { PostProcess } from '@babylonjs/core/PostProcesses/postProcess';
 import { DepthRenderer } from '@babylonjs/core/Rendering/depthRenderer';
 import type { Scene } from '@babylonjs/core/scene';
+import type { BaseTexture } from '@babylonjs/core/Materials/Textures/baseTexture';
 import type { Observer } from '@babylonjs/core/Misc/observable';
 import '@babylonjs/core/ShadersWGSL/postprocess.vertex';
 import { cornerPositions, externalStorage, type WaterParticlesSource } from '../waterParticles';
@@ -84,6 +85,9 @@ export class WaterSurface {
   private readonly composite: PostProcess;
   private readonly resizeObserver: Observer<AbstractEngine>;
   private readonly smoothObserver: Observer<RenderTargetTexture>;
+  private readonly environmentObserver: Observer<Scene>;
+  /** Whether the composite reflects the scene's environment cube (else the sky gradient). */
+  private environment: BaseTexture | null = null;
   private readonly options: Required<Omit<WaterSurfaceOptions, 'sun' | 'skyZenith' | 'skyHorizon'>> &
     WaterSurfaceOptions;
   private readonly radius: number;
@@ -107,8 +111,8 @@ export class WaterSurface {
       resolution: 1,
       smoothIterations: 2,
       maxSmoothRadius: 16,
-      waterColour: new Color3(0.05, 0.3, 0.45),
-      absorption: new Color3(1.6, 0.45, 0.25),
+      waterColour: new Color3(0.03, 0.18, 0.42),
+      absorption: new Color3(2, 0.9, 0.35),
       ...options,
     };
     const spacing = Math.max(...sources.map((s) => s.spacing));
@@ -163,7 +167,10 @@ export class WaterSurface {
     );
     scene.customRenderTargets.push(this.sceneDepth.getDepthMap(), this.depth.target, this.thickness.target);
 
+    const environment = scene.environmentTexture;
+    this.environment = environment?.isCube ? environment : null;
     this.composite = new PostProcess(name + '-surface', COMPOSITE_SHADER, {
+      defines: this.environment ? '#define ENVIRONMENT' : null,
       uniforms: [
         'projectionScale',
         'texelSize',
@@ -179,7 +186,7 @@ export class WaterSurface {
         'refractionStrength',
         'minThickness',
       ],
-      samplers: ['fluidDepthSampler', 'thicknessSampler', 'sceneDepthSampler'],
+      samplers: ['fluidDepthSampler', 'thicknessSampler', 'sceneDepthSampler', 'environmentSampler'],
       size: 1,
       camera: null,
       engine: this.engine,
@@ -190,6 +197,7 @@ export class WaterSurface {
     camera.attachPostProcess(this.composite, 0);
     this.composite.onApplyObservable.add((effect) => this.bindComposite(effect));
     this.resizeObserver = this.engine.onResizeObservable.add(() => this.resize());
+    this.environmentObserver = scene.onBeforeRenderObservable.add(() => this.followEnvironment());
   }
 
   /** The solvers' GPU buffers the sprite passes bind (tests check they are the solvers' own). */
@@ -316,6 +324,7 @@ export class WaterSurface {
     effect.setTexture('fluidDepthSampler', this.smoothedResult);
     effect.setTexture('thicknessSampler', this.thickness.target);
     effect.setTexture('sceneDepthSampler', this.sceneDepth.getDepthMap());
+    if (this.environment) effect.setTexture('environmentSampler', this.environment);
     effect.setFloat2('projectionScale', projection[0], projection[5]);
     effect.setFloat2('texelSize', 1 / width, 1 / height);
     effect.setMatrix('inverseView', this.inverseView);
@@ -340,13 +349,29 @@ export class WaterSurface {
     effect.setFloat('minThickness', 0.002);
   }
 
+  /** Reflect the scene's environment cube (image-based light from the sky) once it has one. */
+  private followEnvironment(): void {
+    const texture = this.scene.environmentTexture;
+    const wanted = texture?.isCube ? texture : null;
+    if ((wanted === null) === (this.environment === null)) {
+      this.environment = wanted;
+      return;
+    }
+    this.environment = wanted;
+    this.composite.updateEffect(wanted ? '#define ENVIRONMENT' : null);
+  }
+
   private resize(): void {
     const size = this.targetSize();
     for (const target of [this.depth.target, this.thickness.target, ...this.smoothed]) target.resize(size);
+    this.sceneDepth
+      .getDepthMap()
+      .resize({ width: this.engine.getRenderWidth(), height: this.engine.getRenderHeight() });
   }
 
   dispose(): void {
     this.engine.onResizeObservable.remove(this.resizeObserver);
+    this.scene.onBeforeRenderObservable.remove(this.environmentObserver);
     this.depth.target.onAfterUnbindObservable.remove(this.smoothObserver);
     for (const target of [this.sceneDepth.getDepthMap(), this.depth.target, this.thickness.target]) {
       const at = this.scene.customRenderTargets.indexOf(target);

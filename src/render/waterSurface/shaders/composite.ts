@@ -5,8 +5,9 @@
  *   surface at silhouettes;
  * - refraction: the frame behind, sampled with an offset of normal × thickness, absorbed per
  *   channel along the thickness (Beer–Lambert) and replaced by the water's own scattered colour;
- * - Fresnel (Schlick, F0 = 0.02) reflection of the sky (a gradient from the horizon to the zenith,
- *   the ground below the horizon) and the sun's specular highlight;
+ * - Fresnel (Schlick, F0 = 0.02) reflection of the sky (the scene's environment cube when it has
+ *   one, else a gradient from the horizon to the zenith, the ground below the horizon) and the
+ *   sun's specular highlight;
  * - foam: the share of fast water along the ray whitens the surface.
  * Thickness is capped by the distance to the opaque scene behind (the ball, the floor).
  */
@@ -19,6 +20,10 @@ var thicknessSamplerSampler : sampler;
 var thicknessSampler : texture_2d<f32>;
 var sceneDepthSamplerSampler : sampler;
 var sceneDepthSampler : texture_2d<f32>;
+#ifdef ENVIRONMENT
+var environmentSamplerSampler : sampler;
+var environmentSampler : texture_cube<f32>;
+#endif
 uniform projectionScale : vec2f;
 uniform texelSize : vec2f;
 uniform inverseView : mat4x4f;
@@ -63,6 +68,9 @@ fn surfaceDelta(uv : vec2f, centre : vec3f, step : vec2f) -> vec3f {
 }
 
 fn skyColour(direction : vec3f) -> vec3f {
+#ifdef ENVIRONMENT
+  return textureSampleLevel(environmentSampler, environmentSamplerSampler, direction, 0.0).rgb;
+#endif
   if (direction.y < 0.0) {
     return mix(uniforms.skyHorizon, uniforms.groundColour, clamp(-direction.y * 4.0, 0.0, 1.0));
   }
