@@ -29,6 +29,8 @@ import { COMPOSITE_FRAGMENT } from './shaders/composite';
 /** The meshes of the sprite passes live on this layer only: the camera's own pass never draws them. */
 export const WATER_SURFACE_LAYER = 0x10000000;
 
+/** The thickness sprites' radius, in particle radii (their Gaussian's σ is 0.6 d). */
+const THICKNESS_SPREAD = 1.8;
 const SMOOTH_SHADER = 'waterSurfaceDepthSmooth';
 const COMPOSITE_SHADER = 'waterSurfaceComposite';
 ShaderStore.ShadersStoreWGSL[`${SMOOTH_SHADER}PixelShader`] = DEPTH_SMOOTH_FRAGMENT;
@@ -263,10 +265,15 @@ export class WaterSurface {
         },
       );
       material.backFaceCulling = false;
-      material.setFloat('radius', this.radius);
+      // The thickness splats reach farther (a wide Gaussian sums flat over the lattice).
+      const radius = kind.additive ? THICKNESS_SPREAD * this.radius : this.radius;
+      material.setFloat('radius', radius);
       material.setFloat('foamSpeed', this.options.foamSpeed);
-      // Overlapping spheres count each metre several times: scale by the lattice cell's share of a sphere.
-      material.setFloat('thicknessScale', spacing ** 3 / ((4 / 3) * Math.PI * this.radius ** 3));
+      // e^(−4.5 r²) over the disc integrates to π R² (1 − e^−4.5) / 4.5: scaled to hold d³ of water.
+      material.setFloat(
+        'thicknessScale',
+        spacing ** 3 / ((Math.PI * radius ** 2 * (1 - Math.exp(-4.5))) / 4.5),
+      );
       material.setStorageBuffer('particles', externalStorage(source.positions));
       material.setStorageBuffer('particleVelocities', externalStorage(source.velocities));
       if (kind.additive) {

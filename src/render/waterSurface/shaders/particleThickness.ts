@@ -1,9 +1,10 @@
 /**
  * Pass 2, particleThickness: additive sprites (no depth test) into RGBA16F. Each adds its share of
  * water along the view ray (r, metres) and that share times its foam factor (g), so g / r is the
- * share of fast water along the ray. The share is a Gaussian across the disc holding the sphere's
- * volume (4.21 R e^(−3 r²) integrates to 4/3 π R³ over the disc): a lattice of them sums smoothly,
- * where spheres' chords would leave the lattice's stripes.
+ * share of fast water along the ray. The share is a Gaussian across the disc, e^(−4.5 r²) (σ a
+ * third of the sprite's radius, which is 1.8 particle radii: σ = 0.6 d), scaled so that it holds
+ * one lattice cell's volume d³: a lattice of them sums flat to 0.2 %, where spheres' chords would
+ * leave the lattice's stripes in the absorption.
  */
 export const PARTICLE_THICKNESS_FRAGMENT = /* wgsl */ `
 uniform radius : f32;
@@ -18,7 +19,7 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
   if (r2 > 1.0) {
     discard;
   }
-  let chord = 4.21 * uniforms.radius * exp(-3.0 * r2) * uniforms.thicknessScale;
+  let chord = exp(-4.5 * r2) * uniforms.thicknessScale;
   fragmentOutputs.color = vec4f(chord, chord * fragmentInputs.vFoam, 0.0, 1.0);
 }
 `;
