@@ -10,7 +10,7 @@ import { FollowCamera } from '../render/followCamera';
 import { createEnvironment } from '../render/environment';
 import { BallLook } from '../render/ballLook';
 import { decorateLevel } from '../render/levelDecor';
-import { WaterView, type WaterRenderMode } from '../render/waterSurface/waterView';
+import { surfaceQuality, WaterView, type WaterRenderMode } from '../render/waterSurface/waterView';
 import { WaterInstances } from '../render/waterInstances';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
@@ -31,6 +31,8 @@ export interface WaterOptions {
   quality: WaterQuality;
   /** How the GPU pools are drawn (default 'surface'); worker pools always draw instances. */
   render?: WaterRenderMode;
+  /** The graphics preset, for the surface's cost (default 'medium'). */
+  graphicsQuality?: 'low' | 'medium' | 'high';
 }
 
 function toVector(v: readonly [number, number, number]): Vector3 {
@@ -235,7 +237,10 @@ export class LevelSession {
       count: pool.solver.count,
       spacing: pool.spacing,
     }));
-    this.waterView = new WaterView(this.scene, sources, { mode: this.waterRender });
+    this.waterView = new WaterView(this.scene, sources, {
+      mode: this.waterRender,
+      surface: surfaceQuality(this.water.graphicsQuality ?? 'medium'),
+    });
   }
 
   private gpuPools(): GpuFluidPool[] {

@@ -10,6 +10,16 @@ export interface WaterViewSource extends WaterParticlesSource {
   id: string;
 }
 
+/**
+ * The surface's cost by the graphics preset: low draws its targets at half the render size with
+ * one smoothing iteration, medium at full size with two (the default), high with a wider kernel.
+ */
+export function surfaceQuality(quality: 'low' | 'medium' | 'high'): WaterSurfaceOptions {
+  if (quality === 'low') return { resolution: 0.5, smoothIterations: 1, maxSmoothRadius: 8 };
+  if (quality === 'high') return { resolution: 1, smoothIterations: 2, maxSmoothRadius: 24 };
+  return { resolution: 1, smoothIterations: 2, maxSmoothRadius: 16 };
+}
+
 export interface WaterViewOptions {
   /** Default 'surface'. */
   mode?: WaterRenderMode;
