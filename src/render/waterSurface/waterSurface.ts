@@ -74,6 +74,8 @@ interface SpritePass {
  *    absorption, Fresnel sky reflection, sun specular, foam, over the frame where the water lies in
  *    front of the opaque scene (its camera-space depth from a DepthRenderer of our own).
  * One instance serves every pool of the scene (one set of passes, one mesh per pool per pass).
+ * Its sprite meshes hold only quad corners (the positions come from the solver): shadow generators
+ * and other depth passes must leave out meshes on WATER_SURFACE_LAYER.
  */
 export class WaterSurface {
   private readonly engine: WebGPUEngine;
