@@ -8,7 +8,8 @@
  * - Fresnel (Schlick, F0 = 0.02) reflection of the sky (the scene's environment cube when it has
  *   one, else a gradient from the horizon to the zenith, the ground below the horizon) and the
  *   sun's specular highlight;
- * - foam: the share of fast water along the ray whitens the surface.
+ * - foam: fast water at the front (the smoothed depth's second channel) or along the ray
+ *   whitens the surface.
  * Thickness is capped by the distance to the opaque scene behind (the ball, the floor).
  */
 export const COMPOSITE_FRAGMENT = /* wgsl */ `
@@ -81,7 +82,8 @@ fn skyColour(direction : vec3f) -> vec3f {
 fn main(input : FragmentInputs) -> FragmentOutputs {
   let uv = fragmentInputs.vUV;
   let behind = textureSampleLevel(textureSampler, textureSamplerSampler, uv, 0.0);
-  let depth = fluidDepthAt(uv);
+  let front = textureSampleLevel(fluidDepthSampler, fluidDepthSamplerSampler, uv, 0.0).rg;
+  let depth = front.r;
   let opaque = opaqueDepthAt(uv);
   let layers = textureSampleLevel(thicknessSampler, thicknessSamplerSampler, uv, 0.0).rg;
   if (depth <= 0.0 || opaque < depth || layers.r < uniforms.minThickness) {
@@ -89,7 +91,8 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
     return fragmentOutputs;
   }
   let thickness = min(layers.r, opaque - depth);
-  let foam = clamp(layers.g / max(layers.r, 1.0e-4), 0.0, 1.0);
+  // Foam: the smoothed foam of the front layer, or the share of fast water along the ray.
+  let foam = clamp(max(front.g, layers.g / max(layers.r, 1.0e-4)), 0.0, 1.0);
 
   let position = viewPosition(uv, depth);
   let dx = surfaceDelta(uv, position, vec2f(uniforms.texelSize.x, 0.0));

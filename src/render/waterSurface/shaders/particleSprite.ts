@@ -23,7 +23,7 @@ fn main(input : VertexInputs) -> FragmentInputs {
   vertexOutputs.position = scene.projection * vec4f(centre + vec3f(corner * uniforms.radius, 0.0), 1.0);
   vertexOutputs.vCorner = corner;
   vertexOutputs.vCentre = centre;
-  // 0 at rest, 1 from foamSpeed up: fast water turns to foam.
-  vertexOutputs.vFoam = smoothstep(0.35, 1.0, length(particleVelocities[index].xyz) / uniforms.foamSpeed);
+  // 0 below a fifth of foamSpeed, 1 from 0.8 foamSpeed up: fast water turns to foam.
+  vertexOutputs.vFoam = smoothstep(0.2, 0.8, length(particleVelocities[index].xyz) / uniforms.foamSpeed);
 }
 `;
