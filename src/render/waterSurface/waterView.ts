@@ -37,10 +37,19 @@ export class WaterView {
   private readonly surface: WaterSurface | null = null;
 
   constructor(scene: Scene, sources: readonly WaterViewSource[], options: WaterViewOptions = {}) {
-    this.mode = options.mode ?? 'surface';
-    if (sources.length === 0) return;
-    if (this.mode === 'surface') this.surface = new WaterSurface(scene, sources, options.surface);
-    else for (const source of sources) this.particles.push(new WaterParticles(scene, source, source.id));
+    let mode = options.mode ?? 'surface';
+    if (sources.length > 0 && mode === 'surface') {
+      try {
+        this.surface = new WaterSurface(scene, sources, options.surface);
+      } catch (error) {
+        // The surface's targets could not be made here: the particles still show the water.
+        console.warn(`water surface unavailable, drawing particles: ${(error as Error).message}`);
+        mode = 'particles';
+      }
+    }
+    this.mode = mode;
+    if (mode === 'particles')
+      for (const source of sources) this.particles.push(new WaterParticles(scene, source, source.id));
   }
 
   /** The GPU buffers the view's materials bind (each must be a solver's own `positions` or `velocities`). */
