@@ -24,6 +24,7 @@ export interface EoeCamera {
   /** The ball on screen, CSS pixels from the canvas's top left. */
   ballScreen: { x: number; y: number; radius: number };
 }
+import type { WaterRenderMode } from '../render/waterSurface/waterView';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -97,6 +98,11 @@ export interface EoeTestApi {
     highlightBall?: boolean;
     avoidOcclusion?: boolean;
   }): EoeCamera | null;
+  /**
+   * Draws the GPU pools as a surface or as particles from now on; returns what draws them and
+   * whether it binds exactly the solvers' own buffers (null without a level or GPU pools).
+   */
+  setWaterRender(mode: WaterRenderMode): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null;
 }
 
 declare global {
@@ -276,6 +282,10 @@ export function installTestApi(app: GameApp): EoeTestApi {
       await restored;
       await ctx.session?.whenWaterRestored();
       return state();
+    },
+    setWaterRender(mode) {
+      ctx.session?.setWaterRender(mode);
+      return ctx.session?.waterViewInfo() ?? null;
     },
   };
   window.eoe = api;
