@@ -13,6 +13,7 @@ import { LevelSession } from './levelSession';
 import { chooseWater } from './waterSetup';
 import { ProgressStore } from './progressStore';
 import { applySettings } from './settingsWiring';
+import { lookOptions } from '../game/save/settingsPresets';
 import { StateSwitcher } from './states/gameState';
 import { ErrorState, LevelSelectState, LoadingState, TitleState } from './states/menuStates';
 import { PlayingState } from './states/playStates';
@@ -112,13 +113,26 @@ export class GameApp {
     this.endSession();
     try {
       const havok = await loadHavokBrowser();
+      const settings = this.ctx.progress.settings;
+      const look = lookOptions(settings);
       const session = await LevelSession.create(
         this.ctx.engine,
         havok,
         entry.level,
-        { restartFromCheckpoint: this.ctx.progress.settings.restartFromCheckpoint },
-        { choice: this.ctx.water, quality: this.ctx.progress.settings.waterQuality },
-        { track: this.ctx.progress.ghost(entry.level.id), show: this.ctx.progress.settings.showGhost },
+        settings,
+        {
+          choice: this.ctx.water,
+          quality: look.waterQuality,
+          render: look.waterRender,
+          graphicsQuality: look.graphicsQuality,
+        },
+        { track: this.ctx.progress.ghost(entry.level.id), show: settings.showGhost },
+        {
+          shadows: look.shadows,
+          postProcess: look.postProcess,
+          reducedMotion: look.reducedMotion,
+          quality: look.graphicsQuality,
+        },
       );
       if (token !== this.loadToken) {
         session.dispose(); // a newer load started meanwhile

@@ -148,14 +148,7 @@ export class LevelSession {
         used = { ...water, choice: 'worker' };
         simulation = await build('worker');
       }
-      decorateLevel(
-        scene,
-        level,
-        simulation.levelRoot,
-        simulation.ballMesh,
-        environment.sun,
-        simulation.fluidWater,
-      );
+      decorateLevel(scene, level, simulation.fluidWater);
       environment.dress({
         camera: camera.camera,
         levelRoot: simulation.levelRoot,

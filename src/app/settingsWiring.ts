@@ -4,8 +4,9 @@ import type { GameContext } from './gameContext';
 
 /**
  * Applies the saved settings to what runs now: the effects and music volumes, the key bindings and camera
- * inversion (input), and the camera sensitivity of the level being played. What only a new
- * level reads (water, shadows, trees, post-process, ghost) is passed at the next level start.
+ * inversion (input), and the camera sensitivity of the level being played. The water's drawing
+ * mode switches at once; what only a new level reads (water quality, shadows, trees, post-process,
+ * ghost) is passed at the next level start.
  */
 export function applySettings(ctx: GameContext): void {
   const settings = ctx.progress.settings;
@@ -18,7 +19,10 @@ export function applySettings(ctx: GameContext): void {
     invertY: camera.invertY,
   });
   ctx.input.restartEnabled = settings.restartFromCheckpoint;
-  if (ctx.session) ctx.session.camera.sensitivity = camera.sensitivity;
+  if (ctx.session) {
+    ctx.session.camera.sensitivity = camera.sensitivity;
+    ctx.session.setWaterRender(settings.waterRender); // a no-op unless it changed
+  }
 }
 
 /** Shows the settings screen: each change is saved and applied at once; `back` leaves it. */

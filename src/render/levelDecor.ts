@@ -1,9 +1,4 @@
 import type { Scene } from '@babylonjs/core/scene';
-import type { Mesh } from '@babylonjs/core/Meshes/mesh';
-import type { TransformNode } from '@babylonjs/core/Meshes/transformNode';
-import type { DirectionalLight } from '@babylonjs/core/Lights/directionalLight';
-import { ShadowGenerator } from '@babylonjs/core/Lights/Shadows/shadowGenerator';
-import '@babylonjs/core/Lights/Shadows/shadowGeneratorSceneComponent';
 import { CreateGround } from '@babylonjs/core/Meshes/Builders/groundBuilder';
 import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
 import { Color3 } from '@babylonjs/core/Maths/math.color';
@@ -31,27 +26,14 @@ function addWaterSurfaces(scene: Scene, level: LevelData): void {
 }
 
 /**
- * Visual help around the simulation's meshes: water surfaces, and the ball
- * casting a shadow on the level (the one cue that tells a player where a falling ball will land).
- * A small map and one caster keep it cheap, even on a CPU rasterizer.
+ * Placeholder water surfaces where no fluid runs (the analytic fallback). Sun shadows are the
+ * environment's (Environment.dress), switched by the shadows setting.
  */
 export function decorateLevel(
   scene: Scene,
   level: LevelData,
-  levelRoot: TransformNode,
-  ball: Mesh,
-  sun: DirectionalLight,
   /** The pools run SPH and draw their own water: no placeholder surfaces. */
   fluidWater = false,
-): { shadows: ShadowGenerator } {
-  const shadows = new ShadowGenerator(1024, sun);
-  shadows.usePercentageCloserFiltering = true;
-  shadows.addShadowCaster(ball);
-  for (const mesh of levelRoot.getChildMeshes(false)) {
-    // Translucent meshes (water) would only darken oddly; solid ground receives.
-    if ((mesh.material?.alpha ?? 1) >= 1) mesh.receiveShadows = true;
-  }
-  sun.autoCalcShadowZBounds = true;
+): void {
   if (!fluidWater) addWaterSurfaces(scene, level);
-  return { shadows };
 }
