@@ -10,6 +10,7 @@ import type { TickInput } from '../input/inputFrame';
 import { cameraOptionsFrom, FollowCamera } from '../render/followCamera';
 import { createEnvironment, type EnvironmentOptions } from '../render/environment';
 import { BallLook } from '../render/ballLook';
+import { highlightMaterial } from '../render/cameraTestHooks';
 import { decorateLevel } from '../render/levelDecor';
 import { NatureLayer, natureOptionsFrom } from '../render/nature/natureLayer';
 import { surfaceQuality, WaterView, type WaterRenderMode } from '../render/waterSurface/waterView';
@@ -278,6 +279,11 @@ export class LevelSession {
   /** The GPU pools' drawing mode; changing it rebuilds their view. */
   get waterRender(): WaterRenderMode {
     return this.waterRenderMode;
+  }
+
+  /** Tests: the ball in flat unlit magenta until the level ends, whatever its material's look. */
+  highlightBall(): void {
+    this.ballLook.override = highlightMaterial(this.scene);
   }
 
   setWaterRender(mode: WaterRenderMode): void {

@@ -7,7 +7,7 @@ import type { MusicRenderOptions } from '../audio/music/offlineRender';
 import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
 import type { PoolInfo } from '../game/water/fluidPool';
-import { addOccluder, ballOnScreen, highlightBall } from '../render/cameraTestHooks';
+import { addOccluder, ballOnScreen } from '../render/cameraTestHooks';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 
 /** What `window.eoe.camera()` returns: the follow camera after its last placement. */
@@ -259,7 +259,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
       const session = ctx.session;
       if (!session) return null;
       if (options.avoidOcclusion !== undefined) session.camera.avoidOcclusion = options.avoidOcclusion;
-      if (options.highlightBall) highlightBall(session.scene, session.simulation.ballMesh);
+      if (options.highlightBall) session.highlightBall();
       session.snapCamera();
       if (options.occluder) {
         const camera = session.camera;

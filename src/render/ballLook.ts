@@ -143,8 +143,16 @@ export class BallLook {
     }
   }
 
+  /** A material worn instead of every look (the camera tests' flat magenta); null: the looks. */
+  override: StandardMaterial | null = null;
+
   /** `opacity` is the simulation's (1, or falling to 0 while paper dissolves). */
   update(opacity: number): void {
+    if (this.override) {
+      this.ball.material = this.override;
+      this.ball.visibility = opacity;
+      return;
+    }
     const look = this.looks.get(this.current);
     // The simulation sets its own flat material on a switch or respawn: wear ours again.
     if (look && this.ball.material !== look) this.ball.material = look;

@@ -28,15 +28,15 @@ export function addOccluder(
   return box;
 }
 
-/** Draws the ball in unlit magenta (1, 0, 1) until the level ends. */
-export function highlightBall(scene: Scene, ball: AbstractMesh): void {
+/** An unlit magenta (1, 0, 1) for the ball, so a test can find its pixels (LevelSession.highlightBall). */
+export function highlightMaterial(scene: Scene): StandardMaterial {
   const material = new StandardMaterial('testBallHighlight', scene);
   material.disableLighting = true;
   material.emissiveColor = new Color3(1, 0, 1);
   material.diffuseColor = new Color3(0, 0, 0);
   material.specularColor = new Color3(0, 0, 0);
   material.fogEnabled = false;
-  ball.material = material;
+  return material;
 }
 
 /** The ball's centre and radius on screen, in CSS pixels of the canvas (top left origin). */

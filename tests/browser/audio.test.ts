@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from './chromium';
-import { openTestPage, stepWith } from './gameHelpers';
+import { LIGHT_LOOK, openTestPage, stepWith } from './gameHelpers';
 import {
   activePitchClasses,
   chromaDistance,
@@ -46,7 +46,7 @@ let errors: string[];
 
 beforeAll(async () => {
   browser = await launchChromium();
-  ({ page, errors } = await openTestPage(browser, 'test&water=analytic&music'));
+  ({ page, errors } = await openTestPage(browser, 'test&water=analytic&music', LIGHT_LOOK));
 });
 afterAll(async () => {
   await browser?.close();

@@ -48,6 +48,10 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
   it('each level at its time of day: a lit, varied frame, a sky of its own, no request off the origin', async () => {
     const baseUrl = inject('baseUrl');
     const context = await browser.newContext({ viewport: { width: 400, height: 250 } });
+    // The sky is measured in the frame's top band: the trees (their own test) would cover it.
+    await context.addInitScript(() =>
+      localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data: { trees: 'off' } })),
+    );
     const page = await context.newPage();
     const errors = collectErrors(page);
     const offOrigin: string[] = [];

@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium, saveScreenshot } from './chromium';
 import { imageVariety } from './image';
-import { openTestPage, readReplay, shippedLevelIds } from './gameHelpers';
+import { openTestPage, readReplay, shippedLevelIds, LIGHT_LOOK } from './gameHelpers';
 
 /**
  * Every shipped level is completed by its shipped input replay, stepped
@@ -17,7 +17,7 @@ describe('shipped replays reach the goal in the browser', () => {
     browser = await launchChromium();
     // The shipped replays were recorded on the analytic water; the pools' SPH water (the default
     // under WebGPU) is tested in game-water.test.ts until the levels are re-designed around it.
-    ({ page, errors } = await openTestPage(browser, 'test&water=analytic'));
+    ({ page, errors } = await openTestPage(browser, 'test&water=analytic', LIGHT_LOOK));
   });
   afterAll(async () => {
     await browser?.close();

@@ -3,7 +3,7 @@ import type { Browser, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { launchChromium } from './chromium';
 import { decodePng } from './image';
-import { gameState, openTestPage, stepWith } from './gameHelpers';
+import { gameState, openTestPage, stepWith, LIGHT_LOOK } from './gameHelpers';
 import type { EoeState } from '../../src/app/testApi';
 
 /** Steps in chunks with a held input until `done` holds, or fails after `maxTicks`. */
@@ -44,7 +44,7 @@ describe('rules seen from the page', () => {
     browser = await launchChromium();
     // The paper-water fixture's 72 m³ pool is 30k particles: too slow for SPH on SwiftShader in CI.
     // Paper meeting SPH water is tested in Node (tests/unit/water/ballInPool.test.ts).
-    ({ page } = await openTestPage(browser, 'test&water=analytic'));
+    ({ page } = await openTestPage(browser, 'test&water=analytic', LIGHT_LOOK));
   });
   afterAll(async () => {
     await browser?.close();

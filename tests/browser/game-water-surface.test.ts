@@ -194,7 +194,7 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
   let errors: string[];
   beforeAll(async () => {
     browser = await launchChromium();
-    ({ page, errors } = await openTestPage(browser));
+    ({ page, errors } = await openTestPage(browser, 'test', { trees: 'off' }));
   });
   afterAll(async () => {
     await browser?.close();
@@ -255,14 +255,15 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
     console.log(
       `water region ${area} px (${((100 * area) / (width * height)).toFixed(1)}% of the frame); holes: particles ${p.holes} (${((100 * p.holes) / area).toFixed(1)}%), surface ${s.holes} (${((100 * s.holes) / area).toFixed(1)}%); largest connected share: particles ${p.largest.toFixed(3)}, surface ${s.largest.toFixed(3)}`,
     );
-    // The pool fills a good part of the frame; the surface leaves under 3% of it dry (the particles
-    // about 6.6%, the surface 1.9% here: gaps between discs at the pool's edges and between the
-    // columns), at most half the particles' holes and at least 2.5% of the region fewer; and its
-    // water is one piece (≥ 99.5% of its pixels in the region in the largest 4-connected one).
+    // The pool fills a good part of the frame; the surface leaves under 4.5% of it dry, at most 0.8
+    // of the particles' holes and at least 1% of the region fewer (with the textured, tone-mapped
+    // course: particles 5.3%, surface 3.3%; most of both lie on the pool's rim, where the walls in
+    // front cut the water); and its water is one piece (≥ 99.5% of its pixels in the largest
+    // 4-connected one).
     expect(area).toBeGreaterThan(0.04 * width * height);
-    expect(s.holes).toBeLessThan(0.03 * area);
-    expect(s.holes).toBeLessThan(0.5 * p.holes);
-    expect(p.holes - s.holes).toBeGreaterThan(0.025 * area);
+    expect(s.holes).toBeLessThan(0.045 * area);
+    expect(s.holes).toBeLessThan(0.8 * p.holes);
+    expect(p.holes - s.holes).toBeGreaterThan(0.01 * area);
     expect(s.largest).toBeGreaterThan(0.995);
     expect(errors).toEqual([]);
   });

@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { inject } from 'vitest';
 import { launchChromium, saveScreenshot } from './chromium';
-import { gameState, openTestPage, openWebGl2Page, stepWith } from './gameHelpers';
+import { gameState, openTestPage, openWebGl2Page, stepWith, LIGHT_LOOK } from './gameHelpers';
 import { decodePng } from './image';
 
 /** Share of pixels of the particles' deep blue (the sky is a pale blue: its red is well above 60). */
@@ -53,7 +53,7 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
   let errors: string[];
   beforeAll(async () => {
     browser = await launchChromium();
-    ({ page, errors } = await openTestPage(browser));
+    ({ page, errors } = await openTestPage(browser, 'test', LIGHT_LOOK));
   });
   afterAll(async () => {
     await browser?.close();

@@ -17,6 +17,17 @@ export function readReplay(levelId: string): unknown {
 }
 
 /**
+ * The cheapest look, for tests whose subject is not the look (SwiftShader draws every frame on the
+ * CPU beside the simulation): no trees, shadows or post-process, the water as particles.
+ */
+export const LIGHT_LOOK = {
+  trees: 'off',
+  shadows: false,
+  postProcess: false,
+  waterRender: 'particles',
+} as const;
+
+/**
  * Opens the game with `?test` (the wall clock does not advance the
  * simulation; `window.eoe.step` does) and waits for the title screen.
  * Each page gets a fresh localStorage (a new browser context).
@@ -24,8 +35,15 @@ export function readReplay(levelId: string): unknown {
 export async function openTestPage(
   browser: Browser,
   query = 'test',
+  /** Saved settings the page starts with (the rest at their defaults), e.g. LIGHT_LOOK. */
+  settings?: Record<string, unknown>,
 ): Promise<{ page: Page; errors: string[] }> {
   const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+  if (settings)
+    await context.addInitScript(
+      (data) => localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data })),
+      settings,
+    );
   const page = await context.newPage();
   const errors = collectErrors(page);
   await page.goto(`${inject('baseUrl')}?${query}`);
