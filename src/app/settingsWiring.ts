@@ -1,5 +1,6 @@
 import { cameraOptions } from '../game/save/settingsPresets';
 import { settingsScreen } from '../ui/settingsScreen';
+import { controlsLine } from '../input/keyBindings';
 import type { GameContext } from './gameContext';
 
 /**
@@ -19,6 +20,7 @@ export function applySettings(ctx: GameContext): void {
     invertY: camera.invertY,
   });
   ctx.input.restartEnabled = settings.restartFromCheckpoint;
+  ctx.hud.setHelp(controlsLine(settings.keyBindings));
   if (ctx.session) {
     ctx.session.camera.sensitivity = camera.sensitivity;
     ctx.session.setWaterRender(settings.waterRender); // a no-op unless it changed

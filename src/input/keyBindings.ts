@@ -87,3 +87,10 @@ export function rebind(bindings: KeyBindings, action: KeyAction, code: string): 
 export function actionFor(bindings: KeyBindings, code: string): KeyAction | undefined {
   return KEY_ACTIONS.find((a) => bindings[a] === code);
 }
+
+/** The HUD's one-line reminder of the controls, with the player's own keys. */
+export function controlsLine(bindings: KeyBindings): string {
+  const k = (action: KeyAction) => keyLabel(bindings[action]);
+  const move = ['forward', 'left', 'back', 'right'] as const;
+  return `${move.map(k).join('')} roll · ${k('turnLeft')}/${k('turnRight')} turn · ${k('raiseView')} look · ${k('restart')} checkpoint · Esc pause`;
+}

@@ -22,6 +22,10 @@ export class Hud {
     id: 'hud-message',
     attrs: { 'aria-live': 'polite' },
   });
+  private readonly help = h('div', {
+    class: 'hud-help',
+    text: 'WASD roll · Q/E turn · Space look · R checkpoint · Esc pause',
+  });
   private messageUntil = 0;
   private last = { lives: -1, material: '', time: '', level: '' };
 
@@ -29,9 +33,14 @@ export class Hud {
     this.element = h('div', { id: 'hud', class: 'hud hidden' }, [
       h('div', { class: 'hud-bar' }, [this.level, this.lives, this.material, this.timer]),
       this.message,
-      h('div', { class: 'hud-help', text: 'WASD roll · Q/E turn · Space look · R checkpoint · Esc pause' }),
+      this.help,
     ]);
     parent.append(this.element);
+  }
+
+  /** The controls reminder (keyBindings' controlsLine: it follows rebound keys). */
+  setHelp(text: string): void {
+    if (this.help.textContent !== text) this.help.textContent = text;
   }
 
   setVisible(visible: boolean): void {

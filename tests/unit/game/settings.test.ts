@@ -11,7 +11,13 @@ import {
   saveAll,
   defaultSaveData,
 } from '../../../src/game/save';
-import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, actionFor, rebind } from '../../../src/input/keyBindings';
+import {
+  DEFAULT_KEY_BINDINGS,
+  KEY_ACTIONS,
+  actionFor,
+  controlsLine,
+  rebind,
+} from '../../../src/input/keyBindings';
 import { KeyboardInput } from '../../../src/input/keyboardInput';
 
 /** The settings of a save written before issue 9 (the six fields version 1 had then). */
@@ -177,5 +183,19 @@ describe('keyboard input with rebound keys', () => {
     press('Escape');
     expect(input.takePause()).toBe(true);
     input.dispose();
+  });
+});
+
+describe("the HUD's controls line", () => {
+  it('names the default keys, and a rebound key in place of the old one', () => {
+    expect(controlsLine(DEFAULT_KEY_BINDINGS)).toBe(
+      'WASD roll · Q/E turn · Space look · R checkpoint · Esc pause',
+    );
+    const rebound = rebind({ ...DEFAULT_KEY_BINDINGS }, 'forward', 'KeyI');
+    expect(rebound.ok).toBe(true);
+    if (rebound.ok)
+      expect(controlsLine(rebound.bindings)).toBe(
+        'IASD roll · Q/E turn · Space look · R checkpoint · Esc pause',
+      );
   });
 });
