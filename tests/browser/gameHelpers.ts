@@ -1,16 +1,10 @@
-import { readdirSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { inject } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { collectErrors } from './chromium';
 import type { EoeState } from '../../src/app/testApi';
 
-/** Level ids shipped in levels/, in unlock order (file-name order, as the game sorts them). */
-export function shippedLevelIds(): string[] {
-  return readdirSync('levels')
-    .filter((f) => f.endsWith('.json'))
-    .sort((a, b) => a.localeCompare(b, 'en', { numeric: true }))
-    .map((f) => (JSON.parse(readFileSync(`levels/${f}`, 'utf8')) as { id: string }).id);
-}
+export { shippedLevelIds } from './shippedLevels';
 
 export function readReplay(levelId: string): unknown {
   return JSON.parse(readFileSync(`replays/${levelId}.json`, 'utf8'));

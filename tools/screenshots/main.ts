@@ -1,9 +1,10 @@
-import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { build, preview } from 'vite';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../../tests/browser/chromium';
+import { shippedLevelIds } from '../../tests/browser/shippedLevels';
 import type { EoeState } from '../../src/app/testApi';
 
 /**
@@ -24,14 +25,6 @@ const SETTLE_TICKS_WITH_WATER = 2;
 /** The pool picture: the ball has dropped in and the water has moved for about a second. */
 const POOL_TICKS = 120;
 const SIZE_WARNING_BYTES = 300 * 1024;
-
-/** Levels in unlock order (file-name order, as the game sorts them). */
-function levelIds(): string[] {
-  return readdirSync('levels')
-    .filter((f) => f.endsWith('.json'))
-    .sort((a, b) => a.localeCompare(b, 'en', { numeric: true }))
-    .map((f) => (JSON.parse(readFileSync(join('levels', f), 'utf8')) as { id: string }).id);
-}
 
 /** A 4 × 0.75 × 4 m pool (6,144 particles) in late-morning light; the wooden ball drops in and floats. */
 const POOL_LEVEL = JSON.stringify({
@@ -96,7 +89,7 @@ async function main(): Promise<void> {
   const browser = await launchChromium();
   try {
     mkdirSync(OUT, { recursive: true });
-    for (const [index, id] of levelIds().entries()) {
+    for (const [index, id] of shippedLevelIds().entries()) {
       const page = await openGame(browser, url);
       const loaded = await page.evaluate((level) => window.eoe!.loadLevel(level), id);
       const ticks = loaded.water.length > 0 ? SETTLE_TICKS_WITH_WATER : SETTLE_TICKS;

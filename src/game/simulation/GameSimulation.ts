@@ -189,7 +189,7 @@ export class GameSimulation {
     this.waterBudget = opts.waterBudget;
     this.addedMass = [
       new AddedMassCorrection({ shape: 'sphere', radius: BALL_MATERIALS.wood.radius }, lag),
-      ...floatingBodies(level).map(
+      ...this.floaterShapes.map(
         (b) => new AddedMassCorrection({ shape: 'box', halfSize: b.size.map((v) => v / 2) as Vec3 }, lag),
       ),
     ];

@@ -212,6 +212,12 @@ export function poolScenes(
   maxParticles = Infinity,
 ): PoolScene[] {
   const pools: PoolScene[] = [];
+  // The same bodies in every pool (parked where they are away): the ball, then these.
+  const floaters = floatingBodies(level);
+  if (floaters.length + 1 > MAX_POOL_BODIES)
+    throw new Error(
+      `${level.id}: ${floaters.length} push boxes and planks; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
+    );
   let waterIndex = 0;
   level.elements.forEach((element, elementIndex) => {
     if (element.type !== 'water') return;
@@ -249,11 +255,6 @@ export function poolScenes(
       Math.min(domain.max[1] - 1e-3, Math.max(water.max[1] + halfHeight + 2 * d, domain.max[1] - halfHeight)),
       0.5 * (domain.min[2] + domain.max[2]),
     ];
-    const floaters = floatingBodies(level);
-    if (floaters.length + 1 > MAX_POOL_BODIES)
-      throw new Error(
-        `${level.id}: ${floaters.length} push boxes and planks; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
-      );
     const parked = [parkedAbove(ball.radius), ...floaters.map((b) => parkedAbove(b.size[1] / 2))];
     // A body that starts in the pool starts there (the water is seeded around it), else parked.
     const starts = bodiesAt ?? [level.spawn.position, ...floaters.map((b) => b.position)];
