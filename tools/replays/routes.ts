@@ -52,7 +52,10 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
     { to: [0, 30], speed: 3 },
-    { to: [0, 40], speed: 4 },
+    // Over the moat on the floating bridge along its right side, dry, rather than afloat in it.
+    { to: [2.1, 37], speed: 3 },
+    { to: [2.1, 54.5], speed: 3 },
+    { to: [0, 60], speed: 3 },
     { to: [0, 70], speed: 3 },
     { to: [0, 73], speed: 2, stop: true, radius: 0.3 },
     { waitPhase: 0.95, period: 6 },

@@ -5,12 +5,13 @@ import { BALL_MATERIALS } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { FORWARD, withSim } from './harness';
 
-/** Level 4 as shipped: a moat that a wood ball floats across and leaves up a ramp. */
+/** Level 4 as shipped: a moat that a wood ball floats across and leaves up a ramp, or crosses dry on a floating bridge. */
 const LEVEL_4 = parseLevel(readFileSync('levels/level-4.json', 'utf8'), 'levels/level-4.json');
 const moat = LEVEL_4.elements.find((e) => e.type === 'water')!;
 const surface = moat.position[1] + moat.size[1] / 2;
 const floor = moat.position[1] - moat.size[1] / 2;
 const [zIn, zOut] = [moat.position[2] - moat.size[2] / 2, moat.position[2] + moat.size[2] / 2];
+const bridge = LEVEL_4.elements.find((e) => e.type === 'floatingBridge')!;
 
 describe('level 4: the moat (analytic fallback water)', () => {
   it('a wood ball rolled in floats across, its bottom below the surface and far above the floor, and climbs out', async () => {
@@ -34,5 +35,35 @@ describe('level 4: the moat (analytic fallback water)', () => {
     // but well clear of the floor, 1.6 m down.
     expect(run.lowest).toBeLessThan(surface);
     expect(run.lowest).toBeGreaterThan(floor + 0.4);
+  });
+
+  /** A ball started on the shore in line with the bridge, rolled along it; its lowest bottom over the moat's middle. */
+  const overTheBridge = (material: 'wood' | 'rock') =>
+    withSim(
+      { ...LEVEL_4, spawn: { ...LEVEL_4.spawn, material, position: [bridge.from[0], 5.5, zIn - 3] } },
+      ({ tick, events }) => {
+        let lowest = Infinity;
+        let s = tick(FORWARD);
+        for (let i = 0; i < 12 * TICK_RATE && s.ball.position[2] < zOut + 2; i++) {
+          s = tick(FORWARD);
+          const [, y, z] = s.ball.position;
+          if (z > zIn + 2 && z < zOut - 2) lowest = Math.min(lowest, y - BALL_MATERIALS[material].radius);
+        }
+        return { z: s.ball.position[2], lowest, lost: events.some((e) => e.type === 'lifeLost') };
+      },
+    );
+
+  it('the floating bridge carries wood across dry, and a rock ball pushes its planks under', async () => {
+    const wood = await overTheBridge('wood');
+    expect(wood.lost).toBe(false);
+    expect(wood.z).toBeGreaterThan(zOut + 2);
+    // 600 kg/m³ planks 0.6 m thick ride 0.24 m proud; wood (366 kg) presses one plank down by less than that.
+    expect(wood.lowest).toBeGreaterThan(surface);
+    // Rock (1,361 kg) is more than a plank's 0.24 m of reserve holds, even shared with its neighbours: the deck goes under.
+    const rock = await overTheBridge('rock');
+    console.log(
+      `over the bridge, lowest ball bottom from the surface: wood ${(wood.lowest - surface).toFixed(2)} m, rock ${(rock.lowest - surface).toFixed(2)} m`,
+    );
+    expect(rock.lowest).toBeLessThan(surface - 0.1);
   });
 });

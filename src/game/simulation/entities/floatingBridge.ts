@@ -1,7 +1,10 @@
 import { CreateBox } from '@babylonjs/core/Meshes/Builders/boxBuilder';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
-import { PhysicsConstraint } from '@babylonjs/core/Physics/v2/physicsConstraint';
-import { PhysicsConstraintType } from '@babylonjs/core/Physics/v2/IPhysicsEnginePlugin';
+import { Physics6DoFConstraint, PhysicsConstraint } from '@babylonjs/core/Physics/v2/physicsConstraint';
+import {
+  PhysicsConstraintAxis,
+  PhysicsConstraintType,
+} from '@babylonjs/core/Physics/v2/IPhysicsEnginePlugin';
 import type { ElementOf } from '../../levels/levelSchema';
 import { floatingBridgePlanks } from '../../levels/floatingBodies';
 import { createBody, teleport } from '../../../physics/bodies';
@@ -82,9 +85,12 @@ export function buildFloatingBridge(
       motion: 'static',
       shape: { kind: 'box', size: [0.05, 0.05, 0.05] },
     });
-    const line = new PhysicsConstraint(
-      PhysicsConstraintType.DISTANCE,
-      { pivotA: Vector3.Zero(), pivotB: pivot, maxDistance: MOORING_SLACK + el.gap, collision: false },
+    // A line, slack up to its length: Babylon's DISTANCE constraint would hold the distance fixed
+    // (its min and max limits are both maxDistance), a rod that shoved the end planks 0.25 m at the
+    // first tick and buckled the chain (4–5 m/s kicks along a 12-plank deck).
+    const line = new Physics6DoFConstraint(
+      { pivotA: Vector3.Zero(), pivotB: pivot, collision: false },
+      [{ axis: PhysicsConstraintAxis.LINEAR_DISTANCE, minLimit: 0, maxLimit: MOORING_SLACK + el.gap }],
       scene,
     );
     body.addConstraint(plank.body, line);
