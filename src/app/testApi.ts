@@ -25,6 +25,7 @@ export interface EoeCamera {
   ballScreen: { x: number; y: number; radius: number };
 }
 import type { WaterRenderMode } from '../render/waterSurface/waterView';
+import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -103,6 +104,8 @@ export interface EoeTestApi {
    * whether it binds exactly the solvers' own buffers (null without a level or GPU pools).
    */
   setWaterRender(mode: WaterRenderMode): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null;
+  /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
+  environment(): Promise<EnvironmentReport | null>;
 }
 
 declare global {
@@ -268,6 +271,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
       }
       return cameraState();
     },
+    environment: async () => (ctx.session ? readEnvironment(ctx.session.scene) : null),
     ballSounds: () => ({ ...ctx.sounds.ballStats }),
     music: () => ctx.music.state(),
     setMusicVolume: (volume) => ctx.music.setVolume(volume),

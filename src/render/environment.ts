@@ -11,6 +11,7 @@ import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { Color3, Color4 } from '@babylonjs/core/Maths/math.color';
 import { daylightAt, type Daylight } from './sky/daylight';
 import { createSkyDome, type SkyDome } from './sky/skyDome';
+import { createSkyProbe, type SkyProbe } from './sky/skyProbe';
 import { createPostProcess, type LookQuality } from './sky/postProcess';
 import { CourseMaterials } from './materials/courseMaterials';
 
@@ -39,9 +40,10 @@ function color3([r, g, b]: readonly [number, number, number]): Color3 {
 /**
  * A level's light and sky at its time of day (the game spans one day, level 1 in the morning to
  * the last at dusk): the sun, a physically based sky with clouds, fog in the horizon's colour, a
- * hemispheric ambient light whose sky and ground colours are the sky's own at that hour (the
- * image-based light, read from the same model the sky draws), sun shadows, procedural course
- * materials, and tone mapping with a soft post-process.
+ * hemispheric ambient light whose sky and ground colours are the sky's own at that hour (read from
+ * the same model the sky draws), the environment light from the sky's image (SkyProbe: the
+ * rendered sky as a cube map that the course reflects), sun shadows, procedural course materials,
+ * and tone mapping with a soft post-process.
  */
 export class Environment {
   readonly daylight: Daylight;
@@ -49,6 +51,8 @@ export class Environment {
   readonly sun: DirectionalLight;
   readonly ambient: HemisphericLight;
   private readonly sky: SkyDome;
+  /** The sky rendered once into a cube map: the environment light (null at low quality). */
+  readonly skyProbe: SkyProbe | null;
   private readonly materials: CourseMaterials;
   private pipeline: DefaultRenderingPipeline | null = null;
 
@@ -83,7 +87,12 @@ export class Environment {
     this.sun.position = new Vector3(x, Math.max(0.35, y), z).scale(60);
 
     this.sky = createSkyDome(scene, day, this.options.quality === 'low' ? 0 : 256);
-    this.materials = new CourseMaterials(scene, TEXTURE_SIZE[this.options.quality]);
+    this.skyProbe = createSkyProbe(scene, this.sky, this.options.quality);
+    this.materials = new CourseMaterials(
+      scene,
+      TEXTURE_SIZE[this.options.quality],
+      this.skyProbe?.texture ?? null,
+    );
   }
 
   /**
@@ -115,6 +124,7 @@ export class Environment {
 
   dispose(): void {
     this.pipeline?.dispose();
+    this.skyProbe?.dispose();
     this.sky.dispose();
     this.materials.dispose();
   }

@@ -67,13 +67,26 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
     expect(await page.evaluate(() => window.eoeBoot?.engine)).toBe('webgpu');
 
     const ids = shippedLevelIds();
-    const shots: { id: string; sky: [number, number, number]; luma: number; stdDev: number }[] = [];
+    const shots: {
+      id: string;
+      sky: [number, number, number];
+      luma: number;
+      stdDev: number;
+      environment: Awaited<ReturnType<NonNullable<typeof window.eoe>['environment']>>;
+    }[] = [];
     for (const id of ids) {
       await page.evaluate((id) => window.eoe!.loadLevel(id), id);
       await page.evaluate(() => window.eoe!.step(1));
       await page.evaluate(() => window.eoe!.render());
       const png = await saveScreenshot(page, `test-results/screenshots/look-${id}.png`);
-      shots.push({ id, sky: meanTop(png, 0.15), luma: meanLuma(png), stdDev: imageVariety(png).lumaStdDev });
+      const environment = await page.evaluate(() => window.eoe!.environment());
+      shots.push({
+        id,
+        sky: meanTop(png, 0.15),
+        luma: meanLuma(png),
+        stdDev: imageVariety(png).lumaStdDev,
+        environment,
+      });
     }
     console.log(
       shots
@@ -88,6 +101,14 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
       for (let j = i + 1; j < shots.length; j++)
         gaps.push(`${shots[i].id}–${shots[j].id} ${distance(shots[i].sky, shots[j].sky).toFixed(1)}`);
     console.log(`sky distances: ${gaps.join(', ')}`);
+    console.log(
+      shots
+        .map(
+          (s) =>
+            `${s.id} environment ${s.environment?.size ?? 0}² (${s.environment?.reflecting ?? 0} materials reflect it): ${s.environment?.faces.map((f) => f.map((c) => c.toFixed(0)).join(',')).join(' | ')}`,
+        )
+        .join('\n'),
+    );
 
     expect(shots.length).toBeGreaterThanOrEqual(4);
     for (const shot of shots) expect(shot.stdDev, `${shot.id} luminance σ`).toBeGreaterThan(MIN_LUMA_STDDEV);
@@ -99,6 +120,16 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
     const first = shots.find((s) => s.id === 'level-1')!;
     const fourth = shots.find((s) => s.id === 'level-4')!;
     expect(Math.abs(first.luma - fourth.luma)).toBeGreaterThan(MIN_LUMA_GAP_1_4);
+    // The environment light is the sky's own image: a cube map of it on every level, reflected by
+    // the course, lit (no face black), and as different between morning and dusk as the skies.
+    for (const shot of shots) {
+      const env = shot.environment;
+      expect(env, `${shot.id} environment`).not.toBeNull();
+      expect(env!.reflecting, `${shot.id} materials reflecting the sky`).toBeGreaterThanOrEqual(2);
+      for (const face of env!.faces) expect(Math.max(...face), `${shot.id} cube face`).toBeGreaterThan(10);
+    }
+    const up = (s: (typeof shots)[number]) => s.environment!.faces[2];
+    expect(distance(up(first), up(fourth)), 'zenith, level 1 vs level 4').toBeGreaterThan(MIN_SKY_DISTANCE);
     expect(offOrigin).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();

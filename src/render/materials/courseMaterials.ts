@@ -5,6 +5,7 @@ import type { BaseTexture } from '@babylonjs/core/Materials/Textures/baseTexture
 import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
 import { VertexBuffer } from '@babylonjs/core/Buffers/buffer';
 import { Color3 } from '@babylonjs/core/Maths/math.color';
+import { FresnelParameters } from '@babylonjs/core/Materials/fresnelParameters';
 import { SURFACE_COLORS } from '../../game/simulation/entities/looks';
 import { surfaceTexture, type Rgb, type SurfaceKind } from './textures';
 import { cachedPixels, rgbaTexture } from './rawTextures';
@@ -12,6 +13,17 @@ import { cachedPixels, rgbaTexture } from './rawTextures';
 /** Metres one texture tile covers on the course. */
 const TILE_METRES: Record<SurfaceKind, number> = { stone: 3, wood: 2, grass: 4, metal: 2 };
 const BUMP: Record<SurfaceKind, number> = { stone: 6, wood: 3, grass: 2, metal: 4 };
+/**
+ * How much of the sky each surface reflects, facing the view and at grazing angles (Fresnel,
+ * power 4). StandardMaterial reflects like a mirror (no roughness), so the rough surfaces take
+ * only a rim of it, the part their hemispheric ambient does not already give; metal takes a lot.
+ */
+const SKY_REFLECTION: Record<SurfaceKind, { facing: number; grazing: number }> = {
+  stone: { facing: 0, grazing: 0.12 },
+  wood: { facing: 0, grazing: 0.1 },
+  grass: { facing: 0, grazing: 0.04 },
+  metal: { facing: 0.3, grazing: 0.6 },
+};
 
 /** The simulation's colours (built-in StandardMaterials by colour) and the surface each one is. */
 const COLOUR_SURFACES: { color: Rgb; kind: SurfaceKind }[] = [
@@ -74,6 +86,8 @@ export class CourseMaterials {
   constructor(
     private readonly scene: Scene,
     private readonly textureSize = 256,
+    /** The sky's environment map (SkyProbe), reflected by every surface; none at low quality. */
+    private readonly sky: BaseTexture | null = null,
   ) {}
 
   dress(root: TransformNode): number {
@@ -119,6 +133,16 @@ export class CourseMaterials {
       material.specularColor = new Color3(0.55, 0.55, 0.6);
       material.specularPower = 48;
     } else if (kind === 'grass') material.specularColor = new Color3(0.03, 0.04, 0.02);
+    if (this.sky) {
+      const { facing, grazing } = SKY_REFLECTION[kind];
+      material.reflectionTexture = this.sky;
+      material.reflectionFresnelParameters = new FresnelParameters({
+        leftColor: new Color3(grazing, grazing, grazing),
+        rightColor: new Color3(facing, facing, facing),
+        bias: 0,
+        power: 4,
+      });
+    }
     this.done.set(material, kind);
   }
 
