@@ -161,6 +161,8 @@ export class BallLook {
       look.alphaCutOff = Math.min(1, Math.max(0, 1 - opacity));
       this.ball.isVisible = opacity > 0;
     } else {
+      // Also after a dissolve: paper dies hidden, and the ball may come back as another material.
+      this.ball.isVisible = opacity > 0;
       this.ball.visibility = opacity;
     }
     const t = (performance.now() - this.burstStart) / 1000 / BURST_SECONDS; // 0 → 1 over the burst
