@@ -40,7 +40,19 @@ export function floatingBridgePlanks(el: ElementOf<'floatingBridge'>): Plank[] {
   });
 }
 
-/** A rigid box a pool couples besides the ball: a push box or a floating plank. */
+/** Where a raft starts: at `from`, floating at its own draft (density/1000 of its height under the surface). */
+export function raftStart(el: ElementOf<'raft'>): Omit<FloatingBody, 'id'> {
+  const [w, h, l] = el.size;
+  const draft = Math.min(1, el.density / 1000) * h;
+  return {
+    position: [el.from[0], el.from[1] - draft + h / 2, el.from[2]],
+    yaw: 0,
+    size: [w, h, l],
+    mass: el.density * w * h * l,
+  };
+}
+
+/** A rigid box a pool couples besides the ball: a push box, a floating plank or a raft. */
 export interface FloatingBody {
   /** The push box's id, or `<bridge id>-<plank index>`. */
   id: string;
@@ -51,14 +63,15 @@ export interface FloatingBody {
 }
 
 /**
- * The bodies the water couples besides the ball, in level order: each push box, and each plank of
- * each floating bridge. The simulation's body entities follow the same order.
+ * The bodies the water couples besides the ball, in level order: each push box, each plank of
+ * each floating bridge, each raft. The simulation's body entities follow the same order.
  */
 export function floatingBodies(level: LevelData): FloatingBody[] {
   return level.elements.flatMap((e): FloatingBody[] => {
     if (e.type === 'pushBox') return [{ id: e.id, position: e.position, yaw: 0, size: e.size, mass: e.mass }];
     if (e.type === 'floatingBridge')
       return floatingBridgePlanks(e).map((p, i) => ({ id: `${e.id}-${i}`, ...p }));
+    if (e.type === 'raft') return [{ id: e.id, ...raftStart(e) }];
     return [];
   });
 }

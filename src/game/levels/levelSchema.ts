@@ -128,6 +128,24 @@ const floatingBridge = z.strictObject({
   gap: z.number().min(0).default(0),
 });
 
+/**
+ * A raft on a cable ferry: a box floating by the water (the fluid's pressure, or Archimedes where no
+ * fluid runs), pulled back and forth between `from` and `to` (its centre at the water surface) once
+ * every `period` seconds. The cable pulls only across the surface: how deep it floats, and whether
+ * a load sinks it, is the water's doing.
+ */
+const raft = z.strictObject({
+  type: z.literal('raft'),
+  id,
+  from: vec3,
+  to: vec3,
+  size: size3,
+  /** kg/m³ (water is 1000). */
+  density: positive.default(500),
+  /** Seconds for a round trip (it rests a moment at each end). */
+  period: positive,
+});
+
 const switcher = z.strictObject({
   type: z.literal('switcher'),
   position: vec3,
@@ -202,6 +220,7 @@ export const levelElementSchema = z.discriminatedUnion('type', [
   movingPlatform,
   pushBox,
   floatingBridge,
+  raft,
   switcher,
   checkpoint,
   extraLife,

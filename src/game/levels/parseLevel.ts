@@ -90,7 +90,7 @@ function checkReferences(level: LevelData, file: string): void {
   if (floaters > MAX_FLOATING_BODIES && level.elements.some((e) => e.type === 'water'))
     fail(
       'elements',
-      `${floaters} push boxes and planks: a level with water may have at most ${MAX_FLOATING_BODIES}`,
+      `${floaters} push boxes, planks and rafts: a level with water may have at most ${MAX_FLOATING_BODIES}`,
     );
 
   level.elements.forEach((element, index) => {

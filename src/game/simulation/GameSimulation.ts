@@ -289,7 +289,7 @@ export class GameSimulation {
   private applyFluidForces(): void {
     if (this.pools.length === 0) return;
     const started = performance.now();
-    // Body 0 is the ball, then the push boxes and planks in level order (PoolScene.bodyIds).
+    // Body 0 is the ball, then the push boxes, planks and rafts in level order (PoolScene.bodyIds).
     const states = [this.ball.state(), ...this.floaters.map((b) => b.state())];
     const forces = states.map(() => [0, 0, 0, 0, 0, 0]);
     this.pools.forEach((pool, k) => {
@@ -338,7 +338,7 @@ export class GameSimulation {
     this.fluidMsPerTick = performance.now() - started;
   }
 
-  /** Under the analytic fallback, push boxes and planks float on the water boxes (boxWaterForce). */
+  /** Under the analytic fallback, push boxes, planks and rafts float on the water boxes (boxWaterForce). */
   private applyAnalyticFloat(): void {
     if (this.pools.length > 0 || this.waters.length === 0) return;
     this.floaters.forEach((body, k) => {

@@ -216,7 +216,7 @@ export function poolScenes(
   const floaters = floatingBodies(level);
   if (floaters.length + 1 > MAX_POOL_BODIES)
     throw new Error(
-      `${level.id}: ${floaters.length} push boxes and planks; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
+      `${level.id}: ${floaters.length} push boxes, planks and rafts; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
     );
   let waterIndex = 0;
   level.elements.forEach((element, elementIndex) => {

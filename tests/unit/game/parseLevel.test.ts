@@ -154,7 +154,7 @@ describe('parseLevel', () => {
         { type: 'floatingBridge', id: 'deck', from: [-2, 0, 0], to: [2, 0, 0], width: 1, planks: 8 },
       ]),
       path: 'elements',
-      reason: /16 push boxes and planks.*at most 15/,
+      reason: /16 push boxes, planks and rafts.*at most 15/,
     },
     {
       name: 'floating bridge whose gaps leave no room for planks',

@@ -40,7 +40,7 @@ describe('building the shipped levels', () => {
 
   it('the factory has an entry for every element type in the schema, and no other', () => {
     const schemaTypes = levelElementSchema.options.map((o) => o.shape.type.value);
-    expect(schemaTypes.length).toBe(15);
+    expect(schemaTypes.length).toBe(16);
     expect(Object.keys(ELEMENT_FACTORIES).sort()).toEqual([...schemaTypes].sort());
   });
 });

@@ -18,6 +18,7 @@ import {
   type PushBoxEntity,
 } from './movingElements';
 import { buildFloatingBridge, type FloatingBridgeEntity } from './floatingBridge';
+import { buildRaft, type RaftEntity } from './raft';
 import { buildBox, buildCylinder, buildRail, buildRamp } from './staticGeometry';
 
 type Factory<T extends LevelElementType> = (element: ElementOf<T>, ctx: BuildContext) => LevelEntity;
@@ -33,6 +34,7 @@ export const ELEMENT_FACTORIES: { [T in LevelElementType]: Factory<T> } = {
   movingPlatform: buildMovingPlatform,
   pushBox: buildPushBox,
   floatingBridge: buildFloatingBridge,
+  raft: buildRaft,
   switcher: buildSwitcher,
   checkpoint: buildCheckpoint,
   extraLife: buildExtraLife,
@@ -61,6 +63,7 @@ export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
       floaters.push(entity as PushBoxEntity);
     }
     if (element.type === 'floatingBridge') floaters.push(...(entity as FloatingBridgeEntity).planks);
+    if (element.type === 'raft') floaters.push(entity as RaftEntity);
   }
   return { entities, pushBoxes, floaters };
 }
