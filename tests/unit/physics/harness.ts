@@ -9,6 +9,21 @@ import { loadHavokNode } from '../../../src/physics/havokNode';
 export const NONE: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
 export const FORWARD: InputFrame = { ...NONE, moveY: 1 };
 
+/**
+ * A player's stick along one axis (0: x, 2: z, camera heading 0) that keeps the ball over a moving
+ * deck: by how far and how fast the ball is off the deck's centre. A free ball rolls back off a deck
+ * that accelerates under it, and down one that its weight tips.
+ */
+export function stickOver(
+  deck: { position: readonly number[]; velocity: readonly number[] },
+  ball: { position: readonly number[]; velocity: readonly number[] },
+  axis: 0 | 2,
+): number {
+  const push =
+    1.5 * (deck.position[axis] - ball.position[axis]) + 0.8 * (deck.velocity[axis] - ball.velocity[axis]);
+  return Math.max(-1, Math.min(1, push));
+}
+
 /** A level of the given elements with a spawn, far-away goal and kill height. */
 export function level(
   elements: unknown[],

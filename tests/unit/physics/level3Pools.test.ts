@@ -4,7 +4,7 @@ import { elementsOfType, type LevelData } from '../../../src/game/levels/levelSc
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import type { BallMaterialName } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
-import { FORWARD, NONE, withSim } from './harness';
+import { FORWARD, NONE, stickOver, withSim } from './harness';
 
 /**
  * Level 3 as shipped: only a floating ball crosses the first pool (rock sinks, paper dissolves), and
@@ -57,9 +57,8 @@ describe('level 3: crossing the pools needs a floating ball', () => {
   });
 
   /**
-   * Boards the ferry at the first pool's near end and rides it to the ledge: the stick keeps the
-   * ball over the deck's middle (a free ball rolls back off a deck that accelerates under it, and
-   * down one that its weight tips), then pushes it off forward once the raft rests at the far end.
+   * Boards the ferry at the first pool's near end and rides it to the ledge, the stick keeping the
+   * ball over the deck (stickOver), then pushes it off forward once the raft rests at the far end.
    */
   const rideFerry = (material: BallMaterialName) => {
     const [raft] = elementsOfType(LEVEL_3, 'raft');
@@ -69,16 +68,12 @@ describe('level 3: crossing the pools needs a floating ball', () => {
       let lowest = Infinity;
       for (let t = 0; t < (raft.period / 2 + 2) * TICK_RATE; t++) {
         const deck = sim.floatingBodyStates()[0];
-        const steer = (a: number) =>
-          Math.max(
-            -1,
-            Math.min(
-              1,
-              1.5 * (deck.position[a] - s.ball.position[a]) + 0.8 * (deck.velocity[a] - s.ball.velocity[a]),
-            ),
-          );
         const atFarEnd = t > (raft.period / 2) * TICK_RATE;
-        s = tick({ ...NONE, moveX: steer(0), moveY: atFarEnd ? 1 : steer(2) });
+        s = tick({
+          ...NONE,
+          moveX: stickOver(deck, s.ball, 0),
+          moveY: atFarEnd ? 1 : stickOver(deck, s.ball, 2),
+        });
         if (s.ball.position[2] > 16.5 && s.ball.position[2] < 29.5)
           lowest = Math.min(lowest, s.ball.position[1] - s.ball.radius);
         if (s.ball.position[2] > 31) break; // on the ledge (the rock switcher lies ahead)

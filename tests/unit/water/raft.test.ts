@@ -3,7 +3,7 @@ import { BALL_MATERIALS, type BallMaterialName } from '../../../src/game/rules/m
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { raftCablePoint } from '../../../src/game/simulation/entities/raft';
 import type { ElementOf } from '../../../src/game/levels/levelSchema';
-import { withSim } from '../physics/harness';
+import { stickOver, withSim } from '../physics/harness';
 import { levelWith, NONE } from './pools';
 
 const SURFACE = 0;
@@ -34,10 +34,8 @@ function ferryLevel(material: BallMaterialName) {
 }
 
 /**
- * Half a period on the raft (the crossing): where the ball and raft end, and the ball's lowest
- * bottom. A free ball rolls back off a deck that accelerates under it (by 5/7 of the deck's travel),
- * so the player keeps it over the middle, as on level 4's moving platform: stick forward or back by
- * how far and how fast the ball is off the deck's centre.
+ * Half a period on the raft (the crossing), the stick keeping the ball over the deck (stickOver):
+ * where the ball and raft end, and the ball's lowest bottom.
  */
 const ride = (material: BallMaterialName) =>
   withSim(ferryLevel(material), ({ sim, tick, events }) => {
@@ -45,10 +43,7 @@ const ride = (material: BallMaterialName) =>
     let s = tick(NONE);
     for (let t = 1; t <= (raft.period / 2) * TICK_RATE; t++) {
       const deck = sim.floatingBodyStates()[0];
-      const off = deck.position[2] - s.ball.position[2];
-      const drift = deck.velocity[2] - s.ball.velocity[2];
-      const moveY = Math.max(-1, Math.min(1, 1.5 * off + 0.8 * drift));
-      s = tick({ ...NONE, moveY });
+      s = tick({ ...NONE, moveX: stickOver(deck, s.ball, 0), moveY: stickOver(deck, s.ball, 2) });
       if (t > TICK_RATE) lowest = Math.min(lowest, s.ball.position[1] - s.ball.radius);
     }
     return {
