@@ -116,8 +116,11 @@ export class Emitter {
 }
 
 /**
- * The `count` slots to recycle: inside `sink` first, then those farthest from `from`, never one
- * already in `taken`; the picks are added to `taken`. O(N log count) with a small heap.
+ * The `count` slots to recycle, never one already in `taken` (the picks are added to it): with a
+ * `sink`, only particles inside it, so fewer when it holds too few (as the GPU's claims do); without
+ * one, those farthest from `from`, O(N log count) with a small heap. Falling back to the farthest
+ * ones when a sink ran short took the water from under whatever floated at a pool's far end (a raft
+ * there sank 0.9 m in a second).
  */
 export function pickRecycled(
   positions: Float32Array,
@@ -142,6 +145,7 @@ export function pickRecycled(
       }
     }
   }
+  if (sink) return picked;
   const want = count - picked.length;
   if (want <= 0) return picked;
   // Min-heap of (distance², slot) holding the `want` farthest so far.

@@ -119,10 +119,16 @@ export function clampHorizontalSpeed(v: Vec3, maxSpeed: number): Vec3 {
   return [v[0] * k, v[1], v[2] * k];
 }
 
+/** Columns per side of the box's footprint that the analytic float sums Archimedes over. */
+const FLOAT_COLUMNS = 4;
+
 /**
- * The analytic fallback's water force and torque on a floating box (a push box or a plank) where no
- * fluid runs: Archimedes on the box's submerged height, taken level, with the same linear drag as
- * the ball's and a matching drag on its spin.
+ * The analytic fallback's water force and torque on a floating box (a push box, a plank, a raft)
+ * where no fluid runs: Archimedes column by column. The box is cut into FLOAT_COLUMNS² columns along
+ * its own height; each column, tilted with the box, holds up the water its submerged length displaces,
+ * at the middle of that length. So a load off centre tips the box only as far as the water's righting
+ * moment lets it (the level-box version had none: a raft tipped over under a ball at its end). The
+ * same linear drag as the ball's, and a matching drag on its spin. `orientation` is [x, y, z, w].
  */
 export function boxWaterForce(
   size: Vec3,
@@ -131,24 +137,55 @@ export function boxWaterForce(
   velocity: Vec3,
   angularVelocity: Vec3,
   waters: readonly Aabb[],
+  orientation: readonly number[] = [0, 0, 0, 1],
 ): { force: Vec3; torque: Vec3 } {
-  const half = size[1] / 2;
-  let fraction = 0;
-  for (const water of waters) {
-    if (!inFootprint(position, water)) continue;
-    const top = water.center[1] + water.size[1] / 2;
-    const bottom = water.center[1] - water.size[1] / 2;
-    if (position[1] + half < bottom) continue;
-    fraction = Math.max(fraction, Math.min(Math.max(top - (position[1] - half), 0), 2 * half) / size[1]);
+  const force: Vec3 = [0, 0, 0];
+  const torque: Vec3 = [0, 0, 0];
+  const water = waters.find((w) => inFootprint(position, w));
+  if (!water) return { force, torque };
+  const top = water.center[1] + water.size[1] / 2;
+  const bottom = water.center[1] - water.size[1] / 2;
+  const [hx, hy, hz] = [size[0] / 2, size[1] / 2, size[2] / 2];
+  const up = rotateVector(orientation, [0, 1, 0]);
+  const columnVolume = (size[0] * size[1] * size[2]) / (FLOAT_COLUMNS * FLOAT_COLUMNS);
+  let wet = 0;
+  for (let i = 0; i < FLOAT_COLUMNS; i++) {
+    for (let k = 0; k < FLOAT_COLUMNS; k++) {
+      const local: Vec3 = [hx * ((2 * i + 1) / FLOAT_COLUMNS - 1), 0, hz * ((2 * k + 1) / FLOAT_COLUMNS - 1)];
+      const arm = rotateVector(orientation, local);
+      // The column runs from its centre − hy·up to + hy·up; the submerged part is below `top`.
+      const lowY = position[1] + arm[1] - hy * Math.abs(up[1]);
+      const highY = position[1] + arm[1] + hy * Math.abs(up[1]);
+      if (highY < bottom) continue;
+      const share =
+        highY > lowY ? Math.min(1, Math.max(0, (top - lowY) / (highY - lowY))) : top > lowY ? 1 : 0;
+      if (share <= 0) continue;
+      wet += share;
+      const lift = WATER_DENSITY * columnVolume * share * GRAVITY;
+      // At the middle of the submerged length, along the column.
+      const along = hy * (share - 1) * Math.sign(up[1] || 1);
+      const r: Vec3 = [arm[0] + up[0] * along, arm[1] + up[1] * along, arm[2] + up[2] * along];
+      force[1] += lift;
+      torque[0] += -r[2] * lift;
+      torque[2] += r[0] * lift;
+    }
   }
-  const volume = size[0] * size[1] * size[2];
+  const fraction = wet / (FLOAT_COLUMNS * FLOAT_COLUMNS);
   const spin = (mass * (size[0] ** 2 + size[1] ** 2 + size[2] ** 2)) / 12;
-  return {
-    force: [
-      -WATER_DRAG * fraction * mass * velocity[0],
-      WATER_DENSITY * fraction * volume * GRAVITY - WATER_DRAG * fraction * mass * velocity[1],
-      -WATER_DRAG * fraction * mass * velocity[2],
-    ],
-    torque: angularVelocity.map((w) => -WATER_DRAG * fraction * spin * w) as Vec3,
-  };
+  for (let a = 0; a < 3; a++) {
+    force[a] -= WATER_DRAG * fraction * mass * velocity[a];
+    torque[a] -= WATER_DRAG * fraction * spin * angularVelocity[a];
+  }
+  return { force, torque };
+}
+
+/** v turned by the unit quaternion q = [x, y, z, w]. */
+function rotateVector(q: readonly number[], v: readonly number[]): Vec3 {
+  const [x, y, z, w] = q;
+  const t = [2 * (y * v[2] - z * v[1]), 2 * (z * v[0] - x * v[2]), 2 * (x * v[1] - y * v[0])];
+  return [
+    v[0] + w * t[0] + (y * t[2] - z * t[1]),
+    v[1] + w * t[1] + (z * t[0] - x * t[2]),
+    v[2] + w * t[2] + (x * t[1] - y * t[0]),
+  ];
 }

@@ -351,6 +351,7 @@ export class GameSimulation {
         s.velocity,
         s.angularVelocity,
         this.waters,
+        s.orientation,
       );
       if (force[1] !== 0) body.applyForceAndTorque(force, torque);
     });

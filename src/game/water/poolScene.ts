@@ -172,20 +172,27 @@ function emitterOf(g: ElementOf<'geyser'>, water: Box, d: number, sink: Box) {
   };
 }
 
+/** How far around a geyser's nozzle its jet draws water from: this many nozzle radii, and at least SINK_MIN_HALF_WIDTH. */
+const SINK_RADII = 3;
+const SINK_MIN_HALF_WIDTH = 1.5;
+
 /**
- * Where a geyser's jet draws its water from: the half of the pool farther from the nozzle along
- * the pool's longer side, below mid-depth. A jet moves A·v of water a second (0.3 m³/s for a
- * 0.2 m nozzle at 2.5 m/s), so a small sink empties within a second and the emitter falls back to
- * the particles farthest from the nozzle, which may be the ones under a floating ball.
+ * Where a geyser's jet draws its water from: the lower half of the pool around its own foot, as a
+ * pump sucks in what its fountain rains back. A jet moves A·v of water a second (20 m³/s for level
+ * 3's 0.9 m nozzle at 7.7 m/s): drawn from the far half of the pool, as it first was, that much
+ * current ran the length of the pool, and once that half ran short the CPU took the farthest
+ * particles, the surface under a raft moored at the far end, which sank.
  */
-function sinkFor(nozzle: Vec3, water: Box): Box {
-  const long = water.max[0] - water.min[0] >= water.max[2] - water.min[2] ? 0 : 2;
-  const mid = 0.5 * (water.min[long] + water.max[long]);
-  const min: Vec3 = [...water.min];
-  const max: Vec3 = [water.max[0], 0.5 * (water.min[1] + water.max[1]), water.max[2]];
-  if (nozzle[long] < mid) min[long] = mid;
-  else max[long] = mid;
-  return { min, max };
+function sinkFor(nozzle: Vec3, radius: number, water: Box): Box {
+  const half = Math.max(SINK_RADII * radius, SINK_MIN_HALF_WIDTH);
+  return {
+    min: [Math.max(water.min[0], nozzle[0] - half), water.min[1], Math.max(water.min[2], nozzle[2] - half)],
+    max: [
+      Math.min(water.max[0], nozzle[0] + half),
+      0.5 * (water.min[1] + water.max[1]),
+      Math.min(water.max[2], nozzle[2] + half),
+    ],
+  };
 }
 
 /** A geyser belongs to a pool when its base is inside the water's footprint, below the surface and at most a metre under the floor. */
@@ -247,7 +254,7 @@ export function poolScenes(
         (pair): pair is readonly [ElementOf<'geyser'>, number] =>
           pair[0].type === 'geyser' && geyserInPool(pair[0], water),
       );
-    const emitters = geysers.map(([g]) => emitterOf(g, water, d, sinkFor(g.position, water)));
+    const emitters = geysers.map(([g]) => emitterOf(g, water, d, sinkFor(g.position, g.radius, water)));
     const ball = BALL_MATERIALS.wood;
     // Bodies wait high in the headroom until setBodyState brings them to where Havok has them.
     const parkedAbove = (halfHeight: number): Vec3 => [

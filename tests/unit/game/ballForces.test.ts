@@ -93,7 +93,7 @@ describe('buoyancy', () => {
   });
 });
 
-describe('boxWaterForce (the analytic fallback for push boxes and planks)', () => {
+describe('boxWaterForce (the analytic fallback for push boxes, planks and rafts)', () => {
   const size: Vec3 = [1.4, 0.4, 1.2];
   const volume = 1.4 * 0.4 * 1.2;
   const water = { center: [0, -1, 0] as Vec3, size: [4, 2, 4] as Vec3 }; // surface at y = 0
@@ -107,11 +107,35 @@ describe('boxWaterForce (the analytic fallback for push boxes and planks)', () =
   });
 
   it('is zero out of the water, and resists motion and spin in it', () => {
-    expect(boxWaterForce(size, 100, [0, 1, 0], [1, 1, 1], [1, 1, 1], [water]).force).toEqual([-0, 0, -0]);
+    const dry = boxWaterForce(size, 100, [0, 1, 0], [1, 1, 1], [1, 1, 1], [water]);
+    expect([...dry.force, ...dry.torque].map(Math.abs)).toEqual([0, 0, 0, 0, 0, 0]);
     const { force, torque } = boxWaterForce(size, 100, [0, -1, 0], [1, -2, 0.5], [0, 3, 0], [water]);
     expect(force[0]).toBeLessThan(0);
     expect(force[2]).toBeLessThan(0);
     expect(force[1]).toBeGreaterThan(WATER_DENSITY * volume * GRAVITY); // buoyancy plus drag against sinking
     expect(torque[1]).toBeLessThan(0);
+  });
+
+  it('rights a tipped box: rolled about x or z, the deeper side lifts more, and the torque turns it back level', () => {
+    const mass = 500 * volume;
+    const centre = 0; // half under, as 500 kg/m³ floats
+    for (const [axis, sign] of [
+      [0, 1],
+      [0, -1],
+      [2, 1],
+      [2, -1],
+    ] as const) {
+      const angle = (sign * 10 * Math.PI) / 180;
+      const q = [0, 0, 0, Math.cos(angle / 2)];
+      q[axis] = Math.sin(angle / 2);
+      const { force, torque } = boxWaterForce(size, mass, [0, centre, 0], still, still, [water], q);
+      // Still about its weight held up (a small tilt barely changes the displaced volume),
+      expect(force[1] / (mass * GRAVITY)).toBeCloseTo(1, 1);
+      // and the torque about the tilt axis opposes the tilt.
+      expect(Math.sign(torque[axis])).toBe(-sign);
+    }
+    // Level, there is none.
+    const level = boxWaterForce(size, mass, [0, centre, 0], still, still, [water]).torque;
+    expect(Math.hypot(...level)).toBeLessThan(1e-9);
   });
 });

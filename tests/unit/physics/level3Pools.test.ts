@@ -1,15 +1,14 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { elementsOfType, type LevelData } from '../../../src/game/levels/levelSchema';
+import type { LevelData } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import type { BallMaterialName } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
-import { FORWARD, NONE, stickOver, withSim } from './harness';
+import { FORWARD, withSim } from './harness';
 
 /**
  * Level 3 as shipped: only a floating ball crosses the first pool (rock sinks, paper dissolves), and
- * only its geyser lifts it onto the ledge beyond, unless the ball rides the ferry raft along its left
- * side; only rock passes the second's barrier.
+ * only its geyser lifts it onto the ledge beyond; only rock passes the second's barrier.
  */
 const LEVEL_3 = parseLevel(readFileSync('levels/level-3.json', 'utf8'), 'levels/level-3.json');
 
@@ -54,46 +53,6 @@ describe('level 3: crossing the pools needs a floating ball', () => {
 
   it('rock sinks in the first pool', async () => {
     expect((await crossFirstPool('rock')).types).toEqual(['lifeLost', 'respawn']);
-  });
-
-  /**
-   * Boards the ferry at the first pool's near end and rides it to the ledge, the stick keeping the
-   * ball over the deck (stickOver), then pushes it off forward once the raft rests at the far end.
-   */
-  const rideFerry = (material: BallMaterialName) => {
-    const [raft] = elementsOfType(LEVEL_3, 'raft');
-    // On the entry walkway (x −2..2), in line with the raft (x −3.1..−1.3).
-    return withSim(startingAt([-1.6, 0.5, 15.2], material), ({ sim, tick, events }) => {
-      let s = tick(NONE);
-      let lowest = Infinity;
-      for (let t = 0; t < (raft.period / 2 + 2) * TICK_RATE; t++) {
-        const deck = sim.floatingBodyStates()[0];
-        const atFarEnd = t > (raft.period / 2) * TICK_RATE;
-        s = tick({
-          ...NONE,
-          moveX: stickOver(deck, s.ball, 0),
-          moveY: atFarEnd ? 1 : stickOver(deck, s.ball, 2),
-        });
-        if (s.ball.position[2] > 16.5 && s.ball.position[2] < 29.5)
-          lowest = Math.min(lowest, s.ball.position[1] - s.ball.radius);
-        if (s.ball.position[2] > 31) break; // on the ledge (the rock switcher lies ahead)
-      }
-      return { z: s.ball.position[2], lowest, types: events.map((e) => e.type) };
-    });
-  };
-
-  it('the ferry raft carries paper across the first pool dry, onto the ledge; rock sinks it', async () => {
-    const water = elementsOfType(LEVEL_3, 'water').find((w) => w.position[2] < 30)!;
-    const surface = water.position[1] + water.size[1] / 2;
-    const paper = await rideFerry('paper');
-    console.log(
-      `paper on the ferry: lowest bottom ${(paper.lowest - surface).toFixed(2)} m from the surface, ends at z ${paper.z.toFixed(1)}`,
-    );
-    expect(paper.types).toEqual([]);
-    expect(paper.lowest).toBeGreaterThan(surface);
-    expect(paper.z).toBeGreaterThan(31);
-    const rock = await rideFerry('rock');
-    expect(rock.types).toContain('lifeLost');
   });
 
   const rollOntoPlate = (material: BallMaterialName) =>

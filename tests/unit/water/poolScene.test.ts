@@ -132,8 +132,9 @@ describe('level → fluid scene (pure)', () => {
     expect(e).toMatchObject({ direction: [0, 1, 0], radius: 0.3, period: 4, duty: 0.25 });
     // At 1.5 spacings above the floor, inside the water.
     expect(e.position).toEqual([0, -2 + 1.5 * 0.2, -2]);
-    // The nozzle is at z = −2 of a pool running z −3 … 3: the sink is z ≥ 0, below mid-depth.
-    expect(e.sink).toEqual({ min: [-2, -2, 0], max: [2, -1, 3] });
+    // The nozzle is at x = 0, z = −2 of a pool running x −2 … 2, z −3 … 3: the sink is the water
+    // below mid-depth within 1.5 m of it (3 radii would be 0.9 m), cut at the pool's end.
+    expect(e.sink).toEqual({ min: [-1.5, -2, -3], max: [1.5, -1, -0.5] });
     expect(dryGeysers(level)).toEqual([level.elements[2]]);
   });
 
