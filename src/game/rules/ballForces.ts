@@ -1,3 +1,4 @@
+import { quatToMatrix, rotate, type Quat } from '../../fluid/geometry';
 import {
   BALL_MATERIALS,
   GRAVITY,
@@ -146,13 +147,14 @@ export function boxWaterForce(
   const top = water.center[1] + water.size[1] / 2;
   const bottom = water.center[1] - water.size[1] / 2;
   const [hx, hy, hz] = [size[0] / 2, size[1] / 2, size[2] / 2];
-  const up = rotateVector(orientation, [0, 1, 0]);
+  const turn = quatToMatrix(orientation as Quat);
+  const up = rotate(turn, [0, 1, 0]);
   const columnVolume = (size[0] * size[1] * size[2]) / (FLOAT_COLUMNS * FLOAT_COLUMNS);
   let wet = 0;
   for (let i = 0; i < FLOAT_COLUMNS; i++) {
     for (let k = 0; k < FLOAT_COLUMNS; k++) {
       const local: Vec3 = [hx * ((2 * i + 1) / FLOAT_COLUMNS - 1), 0, hz * ((2 * k + 1) / FLOAT_COLUMNS - 1)];
-      const arm = rotateVector(orientation, local);
+      const arm = rotate(turn, local);
       // The column runs from its centre − hy·up to + hy·up; the submerged part is below `top`.
       const lowY = position[1] + arm[1] - hy * Math.abs(up[1]);
       const highY = position[1] + arm[1] + hy * Math.abs(up[1]);
@@ -177,15 +179,4 @@ export function boxWaterForce(
     torque[a] -= WATER_DRAG * fraction * spin * angularVelocity[a];
   }
   return { force, torque };
-}
-
-/** v turned by the unit quaternion q = [x, y, z, w]. */
-function rotateVector(q: readonly number[], v: readonly number[]): Vec3 {
-  const [x, y, z, w] = q;
-  const t = [2 * (y * v[2] - z * v[1]), 2 * (z * v[0] - x * v[2]), 2 * (x * v[1] - y * v[0])];
-  return [
-    v[0] + w * t[0] + (y * t[2] - z * t[1]),
-    v[1] + w * t[1] + (z * t[0] - x * t[2]),
-    v[2] + w * t[2] + (x * t[1] - y * t[0]),
-  ];
 }
