@@ -121,9 +121,14 @@ const floatingBridge = z.strictObject({
   to: vec3,
   width: positive,
   planks: z.number().int().min(1).max(12),
-  thickness: positive.default(0.3),
+  /**
+   * The defaults float calmly on the SPH water: under the game's two-tick coupling lag a plank's
+   * density × thickness should stay near 300 kg/m² or more. A 250 kg/m³, 0.4 m plank (100 kg/m²)
+   * leapt out of the water; 600 × 0.6 sits at 0.2–0.3 m/s of jitter (issue 8's note).
+   */
+  thickness: positive.default(0.6),
   /** kg/m³ of each plank (water is 1000). */
-  density: positive.default(500),
+  density: positive.default(600),
   /** Space between planks, m (the hinges bridge it). Keep it 0 or over 2 spacings: water caught in a narrower slot is crushed and kicks the planks. */
   gap: z.number().min(0).default(0),
 });
