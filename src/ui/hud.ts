@@ -1,3 +1,4 @@
+import { controlsLine, DEFAULT_KEY_BINDINGS } from '../input/keyBindings';
 import { formatTime, h } from './dom';
 
 export interface HudState {
@@ -24,7 +25,7 @@ export class Hud {
   });
   private readonly help = h('div', {
     class: 'hud-help',
-    text: 'WASD roll · Q/E turn · Space look · R checkpoint · Esc pause',
+    text: controlsLine(DEFAULT_KEY_BINDINGS),
   });
   private messageUntil = 0;
   private last = { lives: -1, material: '', time: '', level: '' };

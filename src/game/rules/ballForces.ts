@@ -142,10 +142,11 @@ export function boxWaterForce(
 ): { force: Vec3; torque: Vec3 } {
   const force: Vec3 = [0, 0, 0];
   const torque: Vec3 = [0, 0, 0];
-  const water = waters.find((w) => inFootprint(position, w));
-  if (!water) return { force, torque };
-  const top = water.center[1] + water.size[1] / 2;
-  const bottom = water.center[1] - water.size[1] / 2;
+  // Every water box under the box's centre; each column floats in the one it is deepest in.
+  const under = waters
+    .filter((w) => inFootprint(position, w))
+    .map((w) => ({ top: w.center[1] + w.size[1] / 2, bottom: w.center[1] - w.size[1] / 2 }));
+  if (under.length === 0) return { force, torque };
   const [hx, hy, hz] = [size[0] / 2, size[1] / 2, size[2] / 2];
   const turn = quatToMatrix(orientation as Quat);
   const up = rotate(turn, [0, 1, 0]);
@@ -158,9 +159,12 @@ export function boxWaterForce(
       // The column runs from its centre − hy·up to + hy·up; the submerged part is below `top`.
       const lowY = position[1] + arm[1] - hy * Math.abs(up[1]);
       const highY = position[1] + arm[1] + hy * Math.abs(up[1]);
-      if (highY < bottom) continue;
-      const share =
-        highY > lowY ? Math.min(1, Math.max(0, (top - lowY) / (highY - lowY))) : top > lowY ? 1 : 0;
+      let share = 0;
+      for (const { top, bottom } of under) {
+        if (highY < bottom) continue;
+        const s = highY > lowY ? Math.min(1, Math.max(0, (top - lowY) / (highY - lowY))) : top > lowY ? 1 : 0;
+        share = Math.max(share, s);
+      }
       if (share <= 0) continue;
       wet += share;
       const lift = WATER_DENSITY * columnVolume * share * GRAVITY;
