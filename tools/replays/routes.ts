@@ -35,8 +35,9 @@ export const ROUTES: Record<string, RouteStep[]> = {
   'level-3': [
     // The ball arrives as paper: the wood switcher to the right, not the rock one to the left.
     { to: [2.8, 3], speed: 3, stop: true, radius: 0.4 },
-    { to: [0, 10], speed: 4 },
-    { to: [0, 16], speed: 4 },
+    // Wood pushes the crate into the ditch and rolls across on it as it floats.
+    { to: [0, 4.6], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 16], speed: 3 },
     { to: [0, 30], speed: 3 },
     { to: [0, 31.5], speed: 3 },
     // Rock to weigh down the plate, and rock again for the second pool: it rolls along the floor
