@@ -81,3 +81,32 @@ export function balanceDensityAtWalls(
   for (let i = 0; i < solver.count; i++)
     for (let a = 0; a < 3; a++) setup.positions[4 * ids[i] + a] = pos[4 * i + a];
 }
+
+/** Rate (1/s) at which settleFluid damps velocities: about the tank's slosh rate, ~7 acoustic periods per 1/e at d = 0.01 m. */
+export const SETTLE_DAMPING_RATE = 30;
+
+/**
+ * Lets the fluid settle for `seconds` into the discrete equilibrium of its own SPH forces before
+ * t = 0: symplectic steps under gravity with every velocity damped by e^(−rate·dt), bodies held
+ * where they are, emitters off. The pre-compressed lattice is only near that equilibrium: released
+ * as built, a 6-column tank at rest rearranged, then rang at its acoustic period (±50–80% of
+ * ρ0·g·depth at a probe) with kinetic energy ~1e-3 J/kg, and α = 0.05 takes seconds to damp it.
+ * Settled for 1 s it keeps ~1e-6 J/kg after release. The damper acts only here, never in the run.
+ * Writes the settled positions into `setup` (velocities are left as the scene set them).
+ */
+export function settleFluid(setup: FluidSetup, seconds: number, rate = SETTLE_DAMPING_RATE): number {
+  if (seconds <= 0) return 0;
+  const solver = new CpuSolver({ ...setup, velocities: undefined, emitters: [], integrateBodies: false });
+  let steps = 0;
+  while (solver.time < seconds) {
+    const dt = solver.step(undefined, seconds - solver.time + 1e-12);
+    const keep = Math.exp(-rate * dt);
+    const vel = solver.velocities;
+    for (let i = 0; i < vel.length; i++) vel[i] *= keep;
+    steps++;
+  }
+  const { positions: pos, ids } = solver;
+  for (let i = 0; i < solver.count; i++)
+    for (let a = 0; a < 3; a++) setup.positions[4 * ids[i] + a] = pos[4 * i + a];
+  return steps;
+}

@@ -10,7 +10,7 @@ import {
   type OrientedBox,
   type Quat,
 } from './geometry';
-import { balanceDensityAtWalls } from './initialBalance';
+import { balanceDensityAtWalls, settleFluid } from './initialBalance';
 import { defaultSmoothingRadius, resolveParams, type FluidParams } from './params';
 import { xorshift32 } from './random';
 import { SceneError, type BodyDescription, type Obstacle, type SceneDescription } from './sceneSchema';
@@ -262,5 +262,6 @@ export function buildScene(
       : undefined,
   };
   if (options.balanceAtWalls ?? true) balanceDensityAtWalls(setup, targets, d);
+  if (scene.settle) settleFluid(setup, scene.settle);
   return setup;
 }

@@ -145,6 +145,11 @@ export const sceneSchema = z
     /** Random displacement of the initial lattice, as a fraction of spacing (deterministic). */
     jitter: z.number().min(0).max(0.5, 'must be at most 0.5').optional(),
     initialVelocity: finiteVec3.optional(),
+    /**
+     * Seconds the fluid settles before t = 0, its velocities damped (settleFluid): a tank that
+     * starts at rest, not ringing. Costs that many simulated seconds on the CPU at build time.
+     */
+    settle: z.number({ error: 'expected a number' }).min(0).max(10, 'must be at most 10 s').optional(),
     params: paramsSchema.optional(),
     duration: positive,
     recordEvery: positive,

@@ -6,11 +6,9 @@ import { hydrostaticTank } from './tanks';
 
 describe('hydrostatics in narrow and wide tanks (CPU reference)', () => {
   for (const columns of [6, 10, 40]) {
-    it(`${columns} spacings wide: time-averaged pressure ≥ h from the walls is ρ0·g·depth within ${columns === 6 ? 5 : 3}%`, () => {
+    it(`${columns} spacings wide: time-averaged pressure ≥ h from the walls is ρ0·g·depth within 3%`, () => {
       const { scene, probes, depth } = hydrostaticTank(columns);
-      // 6 columns still ring at α = 0.05 (kinetic energy ~1e-4 of M·g·H): a 0.5 s average read
-      // +1% to +4.3% across runs and settings, so that tank is held to 5%, the others to 3%.
-      const tolerance = columns === 6 ? 0.05 : 0.03;
+      const tolerance = 0.03;
       const solver = new CpuSolver(buildScene(scene));
       const h = solver.params.smoothingRadius;
       for (const p of probes) {
@@ -18,9 +16,14 @@ describe('hydrostatics in narrow and wide tanks (CPU reference)', () => {
       }
       const sums = probes.map(() => 0);
       let samples = 0;
+      // Settled before t = 0, the tank stays at rest (unsettled, it rang at ~1e-3 J/kg).
+      let kineticPerKg = 0;
       while (solver.time < scene.duration - 1e-9) {
         solver.advance(scene.recordEvery);
-        if (solver.time < 0.6) continue;
+        if (solver.time < 0.1) continue;
+        let v2 = 0;
+        for (let i = 0; i < 4 * solver.count; i++) if (i % 4 !== 3) v2 += solver.velocities[i] ** 2;
+        kineticPerKg += (0.5 * v2) / solver.count;
         solver.updateForces();
         probes.forEach((p, k) => (sums[k] += probePressure(solver, solver.grid, solver.kernels.h2, p)));
         samples++;
@@ -36,6 +39,9 @@ describe('hydrostatics in narrow and wide tanks (CPU reference)', () => {
           `probe ${(p[1] / scene.spacing).toFixed(0)}·d above the floor: ${measured.toFixed(0)} vs ${expected.toFixed(0)} Pa`,
         ).toBeLessThan(tolerance);
       });
+      kineticPerKg /= samples;
+      console.log(`${columns} columns: mean kinetic energy ${kineticPerKg.toExponential(1)} J/kg`);
+      expect(kineticPerKg).toBeLessThan(1e-4 * 9.81 * depth);
       expect(solver.escaped).toBe(0);
     });
   }

@@ -18,12 +18,13 @@ export function describeGpuHydrostatics(widths: readonly number[]): void {
 
     // The CPU suite's tanks (hydrostaticWidths.test.ts) at 6, 10 and 40 spacings across, shortened
     // for SwiftShader: 15 spacings deep, 6 thick (4 thick is itself a narrow tank and read 7–11% low),
-    // d = 0.02 m, averaged over 0.35 s after 0.4 s.
+    // d = 0.02 m, settled before t = 0, averaged over 0.35 s after 0.1 s.
     for (const columns of widths) {
-      it(`${columns} spacings wide: probe pressures match the CPU twin's within 5% (and ρ0·g·depth within 6%)`, async () => {
+      it(`${columns} spacings wide: probe pressures match the CPU twin's within 1% (and ρ0·g·depth within 3%)`, async () => {
         const { scene, probes, depth } = hydrostaticTank(columns, 0.02, 15, 6);
-        const settle = 0.4;
-        const end = 0.75;
+        // The scene settles before t = 0 (on the CPU, both twins start from it): averaged from 0.1 s.
+        const settle = 0.1;
+        const end = 0.45;
         const solver = await GpuSolver.create(await testGpu(), buildScene(scene));
         solvers.push(solver);
         const sums = probes.map(() => 0);
@@ -53,14 +54,14 @@ export function describeGpuHydrostatics(widths: readonly number[]): void {
           const expected = solver.params.restDensity * 9.81 * (depth - p[1]);
           const gpuMean = sums[k] / samples;
           const cpuMean = cpuSums[k] / cpuSamples;
+          console.log(
+            `${columns} columns, probe ${k}: GPU ${((gpuMean / expected - 1) * 100).toFixed(1)}%, CPU ${((cpuMean / expected - 1) * 100).toFixed(1)}% of ρgh`,
+          );
           const label = `probe ${(p[1] / scene.spacing).toFixed(1)}·d up: GPU ${gpuMean.toFixed(0)}, CPU ${cpuMean.toFixed(0)}, ρgh ${expected.toFixed(0)} Pa`;
-          // Short, coarse tanks (15·d deep, 0.4 s averaged) are noisier than the CPU suite's 24·d ones,
-          // which meet 3%; the twin check is the GPU's test here.
-          expect(Math.abs(gpuMean - expected) / expected, label).toBeLessThan(0.06);
-          // Two runs whose sums round differently (f32 and atomic order on the GPU, f64 on the CPU)
-          // drift apart in these sloshing tanks: over so short an average they differed by up to
-          // 4% at 6 columns and 3.1% at 40 (GPU +2.3%, CPU −0.8% of ρgh), hence 5%.
-          expect(Math.abs(gpuMean - cpuMean) / cpuMean, label).toBeLessThan(0.05);
+          expect(Math.abs(gpuMean - expected) / expected, label).toBeLessThan(0.03);
+          // Sums that round differently (f32 and atomic order on the GPU, f64 on the CPU) drifted
+          // apart by up to 4% while these tanks rang; settled, they differ by 0.2% of ρgh at most.
+          expect(Math.abs(gpuMean - cpuMean) / cpuMean, label).toBeLessThan(0.01);
         });
       }, 300_000);
     }
