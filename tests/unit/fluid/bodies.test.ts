@@ -74,6 +74,8 @@ describe('a floating plank (CPU reference)', () => {
           rotation: [Math.sin(tip / 2), 0, 0, Math.cos(tip / 2)],
         },
       ],
+      // The pool settles around the held plank first: released unsettled, it read 0.548 (0.560 settled).
+      settle: 0.5,
       duration: 1,
       recordEvery: 1,
     });
