@@ -75,3 +75,33 @@ export function floatingBodies(level: LevelData): FloatingBody[] {
     return [];
   });
 }
+
+/**
+ * An element that moves on its own script: a moving platform between `from` and `to`, or a gate
+ * sinking by its height into the floor. In a pool it is a body whose state the script sets: the
+ * water feels it and is pushed by it, and does not push back.
+ */
+export interface MovingSolid {
+  id: string;
+  /** Its centre where the level starts it. */
+  position: Vec3;
+  size: Vec3;
+  /** Everything its box covers over its whole motion. */
+  sweep: { min: Vec3; max: Vec3 };
+}
+
+export function movingSolids(level: LevelData): MovingSolid[] {
+  const sweepOf = (centres: readonly Vec3[], size: Vec3) => ({
+    min: [0, 1, 2].map((a) => Math.min(...centres.map((c) => c[a])) - size[a] / 2) as Vec3,
+    max: [0, 1, 2].map((a) => Math.max(...centres.map((c) => c[a])) + size[a] / 2) as Vec3,
+  });
+  return level.elements.flatMap((e): MovingSolid[] => {
+    if (e.type === 'movingPlatform')
+      return [{ id: e.id, position: e.from, size: e.size, sweep: sweepOf([e.from, e.to], e.size) }];
+    if (e.type === 'gate') {
+      const open: Vec3 = [e.position[0], e.position[1] - e.size[1], e.position[2]];
+      return [{ id: e.id, position: e.position, size: e.size, sweep: sweepOf([e.position, open], e.size) }];
+    }
+    return [];
+  });
+}

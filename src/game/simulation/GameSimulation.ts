@@ -19,12 +19,23 @@ import { BallEntity } from './entities/ballEntity';
 import { buildLevel } from './entities/buildLevel';
 import type { LevelEntity } from './entities/levelEntity';
 import { LookCache } from './entities/looks';
-import type { BodyPose, FloatingBodyEntity, PushBoxEntity } from './entities/movingElements';
+import type {
+  BodyPose,
+  FloatingBodyEntity,
+  MovingSolidEntity,
+  PushBoxEntity,
+} from './entities/movingElements';
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import { AddedMassCorrection, submergedShare } from '../water/addedMass';
-import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
+import {
+  dryGeysers,
+  movingSolidsInWater,
+  poolScenes,
+  type PoolScene,
+  type WaterQuality,
+} from '../water/poolScene';
 
 export { TICK_RATE } from '../rules/tickRate';
 
@@ -110,6 +121,8 @@ export class GameSimulation {
   /** Push boxes and floating planks: bodies 1… of every pool (floatingBodies order). */
   private readonly floaters: FloatingBodyEntity[];
   private readonly floaterShapes: FloatingBody[];
+  /** Moving platforms and gates that reach into a pool: the pools' last bodies, moved by script. */
+  private readonly solids: MovingSolidEntity[];
   /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
   private readonly waters: Aabb[];
   private readonly geysers: GeyserZone[];
@@ -172,6 +185,8 @@ export class GameSimulation {
     this.pushBoxes = built.pushBoxes;
     this.floaters = built.floaters;
     this.floaterShapes = floatingBodies(level);
+    const inWater = new Set(movingSolidsInWater(level).map((b) => b.id));
+    this.solids = built.solids.filter((b) => inWater.has(b.id));
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;
@@ -289,9 +304,14 @@ export class GameSimulation {
   private applyFluidForces(): void {
     if (this.pools.length === 0) return;
     const started = performance.now();
-    // Body 0 is the ball, then the push boxes, planks and rafts in level order (PoolScene.bodyIds).
-    const states = [this.ball.state(), ...this.floaters.map((b) => b.state())];
-    const forces = states.map(() => [0, 0, 0, 0, 0, 0]);
+    // Body 0 is the ball, then the push boxes, planks and rafts in level order, then the moving
+    // platforms and gates in water (PoolScene.bodyIds). Only the first two kinds feel the water.
+    const states = [
+      this.ball.state(),
+      ...this.floaters.map((b) => b.state()),
+      ...this.solids.map((b) => b.state()),
+    ];
+    const forces = states.slice(0, 1 + this.floaters.length).map(() => [0, 0, 0, 0, 0, 0]);
     this.pools.forEach((pool, k) => {
       if (this.rebuilding.has(k)) return;
       try {
@@ -359,7 +379,11 @@ export class GameSimulation {
 
   /** Every pool's scene with its water seeded around where the bodies are now. */
   private scenesNow(): PoolScene[] {
-    const at = [this.ball.position(), ...this.floaters.map((b) => b.position())];
+    const at = [
+      this.ball.position(),
+      ...this.floaters.map((b) => b.position()),
+      ...this.solids.map((b) => b.state().position),
+    ];
     return poolScenes(this.level, this.waterQuality, at, this.waterBudget);
   }
 

@@ -41,8 +41,9 @@ export interface FluidPool {
   /** Whether the last tick was held because the solver's device is behind. */
   readonly behind: boolean;
   /**
-   * Advances the fluid by one tick with every coupled body (the ball, then the level's push boxes,
-   * in PoolScene.bodyIds order) in the state Havok has it; throws FluidUnstableError.
+   * Advances the fluid by one tick with every coupled body (the ball, the push boxes, planks and
+   * rafts, then the moving platforms and gates in water: PoolScene.bodyIds order) in the state
+   * Havok has it; throws FluidUnstableError.
    */
   tick(bodies: readonly BallState[]): void;
   /** The fluid's force and torque on body k from `lagTicks` ticks ago, or the newest that has arrived. */

@@ -3,7 +3,12 @@ import type { Obstacle } from '../../fluid/sceneSchema';
 import { orientedBoxCorners, yawQuat } from '../../fluid/geometry';
 import type { Box, Vec3 } from '../../fluid/vec';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
-import { floatingBodies, MAX_FLOATING_BODIES } from '../levels/floatingBodies';
+import {
+  floatingBodies,
+  MAX_FLOATING_BODIES,
+  movingSolids,
+  type MovingSolid,
+} from '../levels/floatingBodies';
 import { BALL_MATERIALS, GRAVITY } from '../rules/materials';
 
 /**
@@ -50,7 +55,7 @@ export interface PoolScene {
   scene: SceneDescription;
   /** Index in level.elements of the geyser behind each of scene.emitters. */
   geyserElements: number[];
-  /** What each of scene.bodies is: 'ball', then the push boxes' ids. */
+  /** What each of scene.bodies is: 'ball', the floaters' ids, then the moving platforms' and gates' in water. */
   bodyIds: string[];
   /** Where each body waits while it is away from the pool: high in the headroom, clear of the water. */
   parked: Vec3[];
@@ -207,8 +212,9 @@ function geyserInPool(g: ElementOf<'geyser'>, water: Box): boolean {
  * with `headroom` above it and an open top (splashes leave and are recycled); the other five
  * faces are walls, where level geometry usually stands too. Static geometry that shares volume
  * with the domain (boxes, ramps, rails, cylinders) is clipped to the domain plus two smoothing
- * radii where it is axis-aligned, and becomes an obstacle. Moving elements (gates, platforms,
- * bridges, push boxes) are not part of the water yet.
+ * radii where it is axis-aligned, and becomes an obstacle. Moving platforms and gates whose motion
+ * reaches into the pool are bodies moved by their script (movingSolidsInWater); collapsing bridges
+ * are not part of the water yet.
  */
 export function poolScenes(
   level: LevelData,
@@ -219,11 +225,13 @@ export function poolScenes(
   maxParticles = Infinity,
 ): PoolScene[] {
   const pools: PoolScene[] = [];
-  // The same bodies in every pool (parked where they are away): the ball, then these.
+  // The same bodies in every pool (parked where they are away): the ball, then the floaters, then
+  // the moving platforms and gates whose motion reaches into a pool.
   const floaters = floatingBodies(level);
-  if (floaters.length + 1 > MAX_POOL_BODIES)
+  const solids = movingSolidsInWater(level);
+  if (floaters.length + solids.length + 1 > MAX_POOL_BODIES)
     throw new Error(
-      `${level.id}: ${floaters.length} push boxes, planks and rafts; a level with water may have at most ${MAX_POOL_BODIES - 1}`,
+      `${level.id}: ${floaters.length} push boxes, planks and rafts and ${solids.length} moving platforms or gates in water; a level may have at most ${MAX_POOL_BODIES - 1}`,
     );
   let waterIndex = 0;
   level.elements.forEach((element, elementIndex) => {
@@ -262,10 +270,21 @@ export function poolScenes(
       Math.min(domain.max[1] - 1e-3, Math.max(water.max[1] + halfHeight + 2 * d, domain.max[1] - halfHeight)),
       0.5 * (domain.min[2] + domain.max[2]),
     ];
-    const parked = [parkedAbove(ball.radius), ...floaters.map((b) => parkedAbove(b.size[1] / 2))];
+    const parked = [
+      parkedAbove(ball.radius),
+      ...floaters.map((b) => parkedAbove(b.size[1] / 2)),
+      ...solids.map((b) => parkedAbove(b.size[1] / 2)),
+    ];
     // A body that starts in the pool starts there (the water is seeded around it), else parked.
-    const starts = bodiesAt ?? [level.spawn.position, ...floaters.map((b) => b.position)];
-    const start = (k: number): Vec3 => (insideBox(starts[k], domain) ? ([...starts[k]] as Vec3) : parked[k]);
+    const homes = [
+      level.spawn.position,
+      ...floaters.map((b) => b.position),
+      ...solids.map((b) => b.position),
+    ];
+    const start = (k: number): Vec3 => {
+      const at = bodiesAt?.[k] ?? homes[k];
+      return insideBox(at, domain) ? ([...at] as Vec3) : parked[k];
+    };
     const boxBodies = floaters.map((b, i) => ({
       shape: 'box' as const,
       size: [...b.size] as Vec3,
@@ -282,6 +301,14 @@ export function poolScenes(
       bodies: [
         { shape: 'sphere', radius: ball.radius, density: ball.density, position: start(0) },
         ...boxBodies,
+        // Moved by their script through setBodyState; `fixed` so headless runs hold them too.
+        ...solids.map((b, i) => ({
+          shape: 'box' as const,
+          size: [...b.size] as Vec3,
+          density: 2000,
+          position: start(1 + floaters.length + i),
+          fixed: true,
+        })),
       ],
       emitters,
       duration: 1,
@@ -293,11 +320,20 @@ export function poolScenes(
       water,
       scene,
       geyserElements: geysers.map(([, i]) => i),
-      bodyIds: ['ball', ...floaters.map((b) => b.id)],
+      bodyIds: ['ball', ...floaters.map((b) => b.id), ...solids.map((b) => b.id)],
       parked,
     });
   });
   return pools;
+}
+
+/** The moving platforms and gates whose motion reaches into some pool's domain (headroom included). */
+export function movingSolidsInWater(level: LevelData): MovingSolid[] {
+  const domains = elementsOfType(level, 'water').map((w) => {
+    const b = waterBox(w);
+    return { min: b.min, max: [b.max[0], b.max[1] + w.headroom, b.max[2]] as Vec3 };
+  });
+  return movingSolids(level).filter((s) => domains.some((d) => overlaps(s.sweep, d, 1e-6)));
 }
 
 /** Geysers that stand in no pool: they keep the analytic column push. */

@@ -81,6 +81,39 @@ describe('level → fluid scene (pure)', () => {
     expect(poolScenes(level)[0].bodyIds).toEqual(['ball', 'raft']);
   });
 
+  it('a moving platform or gate whose motion reaches into the pool is a body moved by its script; one that stays clear is not', () => {
+    const through = {
+      type: 'movingPlatform',
+      id: 'wader',
+      from: [-1.5, 0, 0],
+      to: [1.5, 0, 0],
+      size: [0.6, 0.8, 1.6],
+      period: 4,
+    };
+    // Sinking by its height, the gate's bottom goes from 1 m above the water to its surface: it
+    // reaches into the 1.5 m of headroom, where splashes fly.
+    const gate = {
+      type: 'gate',
+      id: 'sluice',
+      position: [0, 2, 2],
+      size: [4, 2, 0.4],
+      trigger: { position: [0, 0.5, 9], size: [1, 1, 1], by: 'ball' },
+    };
+    const away = { ...through, id: 'ferry', from: [0, 0, 9], to: [0, 0, 12] };
+    const level = levelWith(
+      [water, through, gate, away, { type: 'box', position: [0, -0.5, 10], size: [4, 1, 6] }],
+      {
+        position: [0, 1, 9],
+        material: 'wood',
+      },
+    );
+    const [pool] = poolScenes(level);
+    expect(pool.bodyIds).toEqual(['ball', 'wader', 'sluice']);
+    const bodies = pool.scene.bodies!;
+    expect(bodies.slice(1).map((b) => b.shape === 'box' && b.fixed)).toEqual([true, true]);
+    expect(bodies[1].shape === 'box' && bodies[1].size).toEqual([0.6, 0.8, 1.6]);
+  });
+
   it('level geometry sharing volume with the pool becomes obstacles; geometry beside or away from it does not', () => {
     const level = levelWith(
       [

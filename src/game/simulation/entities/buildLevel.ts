@@ -15,6 +15,7 @@ import {
   buildMovingPlatform,
   buildPushBox,
   type FloatingBodyEntity,
+  type MovingSolidEntity,
   type PushBoxEntity,
 } from './movingElements';
 import { buildFloatingBridge, type FloatingBridgeEntity } from './floatingBridge';
@@ -48,12 +49,15 @@ export interface BuiltLevel {
   pushBoxes: PushBoxEntity[];
   /** The bodies the water couples besides the ball, in the order of floatingBodies(level). */
   floaters: FloatingBodyEntity[];
+  /** Moving platforms and gates, in the order of movingSolids(level). */
+  solids: MovingSolidEntity[];
 }
 
 export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
   const entities: LevelEntity[] = [buildGoal(level.goal, ctx)];
   const pushBoxes: PushBoxEntity[] = [];
   const floaters: FloatingBodyEntity[] = [];
+  const solids: MovingSolidEntity[] = [];
   for (const element of level.elements) {
     const factory = ELEMENT_FACTORIES[element.type] as Factory<typeof element.type>;
     const entity = factory(element, ctx);
@@ -64,6 +68,8 @@ export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
     }
     if (element.type === 'floatingBridge') floaters.push(...(entity as FloatingBridgeEntity).planks);
     if (element.type === 'raft') floaters.push(entity as RaftEntity);
+    if (element.type === 'movingPlatform' || element.type === 'gate')
+      solids.push(entity as MovingSolidEntity);
   }
-  return { entities, pushBoxes, floaters };
+  return { entities, pushBoxes, floaters, solids };
 }

@@ -15,8 +15,14 @@ import { poseAlong } from './staticGeometry';
 /** Gates sink into the floor over this long once opened. */
 const GATE_OPEN_SECONDS = 1;
 
+/** A moving platform or a gate: its pose and velocity, for the pools it moves through (movingSolids). */
+export interface MovingSolidEntity extends LevelEntity {
+  readonly id: string;
+  state(): BodyPose;
+}
+
 /** Back and forth between from and to, easing at the ends: (1 - cos)/2 per round trip. */
-export function buildMovingPlatform(el: ElementOf<'movingPlatform'>, ctx: BuildContext): LevelEntity {
+export function buildMovingPlatform(el: ElementOf<'movingPlatform'>, ctx: BuildContext): MovingSolidEntity {
   const mesh = CreateBox(el.id, { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
   mesh.parent = ctx.root;
   mesh.position.set(...el.from);
@@ -27,12 +33,14 @@ export function buildMovingPlatform(el: ElementOf<'movingPlatform'>, ctx: BuildC
     return new Vector3(...lerp(el.from, el.to, (1 - Math.cos(phase)) / 2));
   };
   return {
+    id: el.id,
+    state: () => bodyPose(mesh, body),
     beforeStep: (tick) => body.setTargetTransform(at(tick + 1), Quaternion.Identity()),
     dispose: () => mesh.dispose(),
   };
 }
 
-export function buildGate(el: ElementOf<'gate'>, ctx: BuildContext): LevelEntity {
+export function buildGate(el: ElementOf<'gate'>, ctx: BuildContext): MovingSolidEntity {
   const mesh = CreateBox(el.id, { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
   mesh.parent = ctx.root;
   mesh.position.set(...el.position);
@@ -54,6 +62,8 @@ export function buildGate(el: ElementOf<'gate'>, ctx: BuildContext): LevelEntity
   let open = false;
   let progress = 0;
   return {
+    id: el.id,
+    state: () => bodyPose(mesh, body),
     beforeStep: () => {
       if (open) progress = Math.min(1, progress + 1 / (GATE_OPEN_SECONDS * TICK_RATE));
       body.setTargetTransform(closed.add(new Vector3(0, -el.size[1] * progress, 0)), Quaternion.Identity());
