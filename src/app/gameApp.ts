@@ -74,7 +74,11 @@ export class GameApp {
       states,
       testMode,
       water: chooseWater(engine, window.location.search),
-      backdrop: createTitleBackdrop(engine),
+      // Under ?test at low quality: every test page builds it, and SwiftShader draws it slowly.
+      backdrop: createTitleBackdrop(engine, {
+        quality: testMode ? 'low' : progress.settings.graphicsQuality,
+        reducedMotion: progress.settings.reducedMotion,
+      }),
       session: undefined,
       startLevel: (id) => this.startLevel(id),
       showMenu: (name) => states.switchTo(name === 'title' ? new TitleState() : new LevelSelectState()),

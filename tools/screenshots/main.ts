@@ -11,7 +11,9 @@ import type { EoeState } from '../../src/app/testApi';
  * `npm run screenshots`: the README's pictures, made from the game itself. Builds the game,
  * serves the build on a free loopback port, opens headless Chromium (WebGPU on SwiftShader, the
  * browser tests' flags) and, through the `?test` API, loads each level, lets it run a moment and
- * saves docs/screenshots/level-N.png; then a pool with a wooden ball in it, water.png.
+ * saves docs/screenshots/level-N.jpg; then a pool with a wooden ball in it, water.jpg; and the
+ * title screen as a player first sees it (no `?test`: its own quality and the camera circling),
+ * title.jpg. JPEG at quality 85: a PNG of these frames was 430–680 KB, too heavy for a README.
  */
 const OUT = 'docs/screenshots';
 const VIEWPORT = { width: 960, height: 540 };
@@ -24,7 +26,8 @@ const SETTLE_TICKS = 90;
 const SETTLE_TICKS_WITH_WATER = 2;
 /** The pool picture: the ball has dropped in and the water has moved for about a second. */
 const POOL_TICKS = 120;
-const SIZE_WARNING_BYTES = 300 * 1024;
+const SIZE_WARNING_BYTES = 200 * 1024;
+const JPEG_QUALITY = 85;
 
 /** A 4 × 0.75 × 4 m pool (6,144 particles) in late-morning light; the wooden ball drops in and floats. */
 const POOL_LEVEL = JSON.stringify({
@@ -46,17 +49,24 @@ const POOL_LEVEL = JSON.stringify({
   ],
 });
 
-async function openGame(browser: Browser, url: string): Promise<Page> {
+async function openGame(browser: Browser, url: string, query = '?test', frames = 1): Promise<Page> {
   const context = await browser.newContext({ viewport: VIEWPORT });
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`  page error: ${e.message}`));
-  await page.goto(`${url}?test`);
+  await page.goto(`${url}${query}`);
   await page.waitForFunction(
-    () => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= 1,
-    undefined,
+    (n) => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= n,
+    frames,
     { timeout: 180_000 },
   );
   return page;
+}
+
+async function save(page: Page, path: string): Promise<void> {
+  await page.screenshot({ path, type: 'jpeg', quality: JPEG_QUALITY });
+  const bytes = statSync(path).size;
+  const note = bytes > SIZE_WARNING_BYTES ? ` (over ${SIZE_WARNING_BYTES / 1024} KB)` : '';
+  console.log(`${path}: ${(bytes / 1024).toFixed(0)} KB${note}`);
 }
 
 /** Steps in chunks (one evaluate never runs for long), draws, and saves the canvas. */
@@ -68,10 +78,7 @@ async function capture(page: Page, ticks: number, path: string): Promise<void> {
   // The level's name flashes over the middle for its first seconds: keep it out of the picture.
   await page.addStyleTag({ content: '#hud-message { visibility: hidden; }' });
   await page.evaluate(() => window.eoe!.render());
-  await page.screenshot({ path });
-  const bytes = statSync(path).size;
-  const note = bytes > SIZE_WARNING_BYTES ? ` (over ${SIZE_WARNING_BYTES / 1024} KB)` : '';
-  console.log(`${path}: ${(bytes / 1024).toFixed(0)} KB${note}`);
+  await save(page, path);
 }
 
 async function main(): Promise<void> {
@@ -89,16 +96,19 @@ async function main(): Promise<void> {
   const browser = await launchChromium();
   try {
     mkdirSync(OUT, { recursive: true });
+    const title = await openGame(browser, url, '', 3);
+    await save(title, `${OUT}/title.jpg`);
+    await title.context().close();
     for (const [index, id] of shippedLevelIds().entries()) {
       const page = await openGame(browser, url);
       const loaded = await page.evaluate((level) => window.eoe!.loadLevel(level), id);
       const ticks = loaded.water.length > 0 ? SETTLE_TICKS_WITH_WATER : SETTLE_TICKS;
-      await capture(page, ticks, `${OUT}/level-${index + 1}.png`);
+      await capture(page, ticks, `${OUT}/level-${index + 1}.jpg`);
       await page.context().close();
     }
     const page = await openGame(browser, url);
     await page.evaluate((text) => window.eoe!.loadLevelText(text, 'levels/screenshot-pool.json'), POOL_LEVEL);
-    await capture(page, POOL_TICKS, `${OUT}/water.png`);
+    await capture(page, POOL_TICKS, `${OUT}/water.jpg`);
     await page.context().close();
   } finally {
     await browser.close();

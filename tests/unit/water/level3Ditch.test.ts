@@ -24,14 +24,25 @@ describe("level 3's ditch on SPH water (CPU fluid)", () => {
     const floorY = ditch.position[1] - ditch.size[1] / 2;
     const farEdge = ditch.position[2] + ditch.size[2] / 2;
     const d = poolSpacing(ditch, 'low');
+    // The crate starts with its centre 0.2 m short of the ditch's near edge, the ball right behind
+    // it: the SPH pool costs the same every tick, and the level's 2 m of pushing on dry deck (the
+    // analytic test's) is not this test.
+    const nearEdge = ditch.position[2] - ditch.size[2] / 2;
+    const crateZ = nearEdge - 0.2;
     const level = {
       ...LEVEL_3,
       spawn: {
         ...LEVEL_3.spawn,
-        position: [0, 0.5, 4.5] as [number, number, number],
+        position: [0, 0.5, crateZ - sz / 2 - 0.55] as [number, number, number],
         material: 'wood' as const,
       },
-      elements: LEVEL_3.elements.filter((e) => e.type !== 'water' || e === ditch),
+      elements: LEVEL_3.elements
+        .filter((e) => e.type !== 'water' || e === ditch)
+        .map((e) =>
+          e === crate
+            ? { ...crate, position: [0, crate.position[1], crateZ] as [number, number, number] }
+            : e,
+        ),
     };
     await withSim(
       level,
