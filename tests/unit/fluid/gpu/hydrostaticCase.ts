@@ -25,7 +25,9 @@ export function describeGpuHydrostatics(widths: readonly number[]): void {
         // The scene settles before t = 0 (on the CPU, both twins start from it): averaged from 0.1 s.
         const settle = 0.1;
         const end = 0.45;
-        const solver = await GpuSolver.create(await testGpu(), buildScene(scene));
+        // One build for both twins: the scene's settling runs once, on the CPU.
+        const setup = buildScene(scene);
+        const solver = await GpuSolver.create(await testGpu(), setup);
         solvers.push(solver);
         const sums = probes.map(() => 0);
         let samples = 0;
@@ -40,7 +42,7 @@ export function describeGpuHydrostatics(widths: readonly number[]): void {
         const state = await solver.readState();
         expect(state.stats.escaped).toBe(0);
         expect(state.stats.nonFinite).toBe(0);
-        const cpu = new CpuSolver(buildScene(scene));
+        const cpu = new CpuSolver(setup);
         const cpuSums = probes.map(() => 0);
         let cpuSamples = 0;
         while (cpu.time < end - 1e-9) {
