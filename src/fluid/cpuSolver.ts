@@ -102,6 +102,11 @@ export class CpuSolver {
   private readonly respawnDims: Vec3;
   private readonly respawnVelocity: Vec3;
   nonFinite = 0;
+  /**
+   * Settling only (1/s): each step keeps e^(−rate·dt) of the velocity it leaves (settleFluid, a
+   * game pool settling before anyone comes near). 0, the default, in a run.
+   */
+  velocityDamping = 0;
   /** Accumulated wall time (ms) of the neighbour search (sort + reorder) and of everything else. */
   readonly timings = { neighbourSearchMs: 0, restMs: 0 };
 
@@ -624,6 +629,7 @@ export class CpuSolver {
       throw new FluidUnstableError(this.stepCount, nonFinite);
     }
     const open = this.open;
+    const keep = Math.exp(-this.velocityDamping * dt);
     for (let i = 0; i < n; i++) {
       let outside = false;
       let leaving = false;
@@ -641,7 +647,7 @@ export class CpuSolver {
           v = v > 0 ? -v * SAFETY_NET_RESTITUTION : v;
           outside = true;
         }
-        vel[4 * i + a] = v;
+        vel[4 * i + a] = v * keep;
         pos[4 * i + a] = x;
       }
       if (leaving && open) {

@@ -97,12 +97,10 @@ export const SETTLE_DAMPING_RATE = 30;
 export function settleFluid(setup: FluidSetup, seconds: number, rate = SETTLE_DAMPING_RATE): number {
   if (seconds <= 0) return 0;
   const solver = new CpuSolver({ ...setup, velocities: undefined, emitters: [], integrateBodies: false });
+  solver.velocityDamping = rate;
   let steps = 0;
   while (solver.time < seconds) {
-    const dt = solver.step(undefined, seconds - solver.time + 1e-12);
-    const keep = Math.exp(-rate * dt);
-    const vel = solver.velocities;
-    for (let i = 0; i < vel.length; i++) vel[i] *= keep;
+    solver.step(undefined, seconds - solver.time + 1e-12);
     steps++;
   }
   const { positions: pos, ids } = solver;

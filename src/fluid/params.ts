@@ -88,16 +88,20 @@ export function defaultViscosity(restDensity: number): number {
   return restDensity * WATER_KINEMATIC_VISCOSITY;
 }
 
-/** Σ_j W_poly6(x_i − x_j) over a full cubic lattice of spacing d (1/m³), itself included. */
-export function latticeDensitySum(smoothingRadius: number, spacing: number): number {
+/**
+ * Σ_j W_poly6(x_i − x_j) over a full lattice (1/m³), itself included: cubic of side d, or with
+ * the sides (sx, sy, sz) of a lattice fitted to the fluid boxes (scene.ts fittedLattice).
+ */
+export function latticeDensitySum(smoothingRadius: number, spacing: number | readonly number[]): number {
+  const [sx, sy, sz] = typeof spacing === 'number' ? [spacing, spacing, spacing] : spacing;
   const h2 = smoothingRadius * smoothingRadius;
-  const reach = Math.ceil(smoothingRadius / spacing);
+  const reach = [sx, sy, sz].map((s) => Math.ceil(smoothingRadius / s));
   const coefficient = 315 / (64 * Math.PI * smoothingRadius ** 9);
   let sum = 0;
-  for (let i = -reach; i <= reach; i++) {
-    for (let j = -reach; j <= reach; j++) {
-      for (let k = -reach; k <= reach; k++) {
-        const q = h2 - spacing * spacing * (i * i + j * j + k * k);
+  for (let i = -reach[0]; i <= reach[0]; i++) {
+    for (let j = -reach[1]; j <= reach[1]; j++) {
+      for (let k = -reach[2]; k <= reach[2]; k++) {
+        const q = h2 - ((i * sx) ** 2 + (j * sy) ** 2 + (k * sz) ** 2);
         if (q > 0) sum += coefficient * q * q * q;
       }
     }
@@ -113,7 +117,7 @@ export function latticeDensitySum(smoothingRadius: number, spacing: number): num
 export function calibratedParticleMass(
   restDensity: number,
   smoothingRadius: number,
-  spacing: number,
+  spacing: number | readonly number[],
 ): number {
   return restDensity / latticeDensitySum(smoothingRadius, spacing);
 }
@@ -140,6 +144,8 @@ export function latticeGradientCorrection(smoothingRadius: number, spacing: numb
 
 export interface ParamContext {
   spacing: number;
+  /** The fluid lattice's sides where they differ from `spacing` (scene.ts fittedLattice): the mass is calibrated on it. */
+  latticeSpacing?: readonly number[];
   /** Height of the scene's fluid (m), for the speed of sound. */
   fluidHeight: number;
 }
@@ -162,7 +168,8 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
     gravity: [gravity[0], gravity[1], gravity[2]],
     timeStep: overrides.timeStep ?? null,
     particleMass:
-      overrides.particleMass ?? calibratedParticleMass(restDensity, smoothingRadius, context.spacing),
+      overrides.particleMass ??
+      calibratedParticleMass(restDensity, smoothingRadius, context.latticeSpacing ?? context.spacing),
     cflFactor: overrides.cflFactor ?? 0.4,
     maxTimeStep: overrides.maxTimeStep ?? 5e-3,
     clampNegativePressure: overrides.clampNegativePressure ?? true,

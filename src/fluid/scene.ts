@@ -40,7 +40,7 @@ export interface BuildOptions {
 function precompressHydrostatically(
   positions: Float32Array,
   lattice: number[],
-  d: number,
+  cell: Vec3,
   params: FluidParams,
 ): Float64Array {
   const n = positions.length / 4;
@@ -49,6 +49,7 @@ function precompressHydrostatically(
   const axes = [0, 1, 2].filter((a) => g[a] !== 0);
   if (axes.length !== 1) return targets;
   const up = axes[0];
+  const d = cell[up];
   const sign = g[up] < 0 ? 1 : -1; // +1 when "up" is +axis
   const [u, v] = [0, 1, 2].filter((a) => a !== up);
   const a = Math.abs(g[up]) / params.stiffness;
@@ -74,6 +75,42 @@ function precompressHydrostatically(
     if (depth > params.smoothingRadius) targets[p] = params.restDensity * (1 + a * depth);
   }
   return targets;
+}
+
+/**
+ * The fluid lattice: over the bounds of the fluid boxes (clipped to the domain), per axis the
+ * whole number of cells nearest extent/d, so the cells fill those bounds exactly. At spacings that
+ * divide the boxes it is the cubic lattice of side d; elsewhere each side is within 1/(2n) of d
+ * (n cells along it), where a lattice of side d lost up to a layer per axis: a pool 6 × 1.6 × 14 m
+ * at d = 0.20009 m kept 29 × 7 × 69 of its 30 × 8 × 70 cells (85% of its water), and the 0.2 m
+ * gaps at its walls caved in at up to 8 m/s. Particle mass is calibrated on this lattice
+ * (resolveParams), so it starts at ρ0 and holds the boxes' volume.
+ */
+export function fittedLattice(
+  fluid: readonly Box[],
+  domain: Box,
+  d: number,
+): { origin: Vec3; counts: Vec3; spacing: Vec3 } {
+  const origin: Vec3 = [Infinity, Infinity, Infinity];
+  const end: Vec3 = [-Infinity, -Infinity, -Infinity];
+  for (const b of fluid)
+    for (let a = 0; a < 3; a++) {
+      const lo = Math.max(b.min[a], domain.min[a]);
+      const hi = Math.min(b.max[a], domain.max[a]);
+      if (hi <= lo) continue;
+      origin[a] = Math.min(origin[a], lo);
+      end[a] = Math.max(end[a], hi);
+    }
+  const counts: Vec3 = [0, 0, 0];
+  const spacing: Vec3 = [d, d, d];
+  for (let a = 0; a < 3; a++) {
+    if (!(end[a] > origin[a])) return { origin: [0, 0, 0], counts: [0, 0, 0], spacing };
+    const cells = (end[a] - origin[a]) / d;
+    counts[a] = Math.max(1, Math.round(cells));
+    // Whole to rounding: the cubic lattice exactly, so scenes sized in spacings are unchanged.
+    if (Math.abs(cells - counts[a]) > 1e-9 * cells) spacing[a] = (end[a] - origin[a]) / counts[a];
+  }
+  return { origin, counts, spacing };
 }
 
 function expandBox(b: Box, by: number): Box {
@@ -134,8 +171,9 @@ export function bodySetup(b: BodyDescription): RigidBodySetup {
 }
 
 /**
- * Turns a scene into solver input: the fluid lattice (one lattice at d/2 from domain.min, so
- * overlapping boxes do not double particles and a box filling the domain holds N·d³ of it),
+ * Turns a scene into solver input: the fluid lattice (fittedLattice: one lattice over the fluid
+ * boxes' bounds, so overlapping boxes do not double particles and a box that is not a whole
+ * number of spacings still holds its volume),
  * boundary particles on the domain walls and on every obstacle, each sheet set back by
  * boundarySheetInset, and the parameters resolved from the physical defaults.
  */
@@ -179,7 +217,8 @@ export function buildScene(
         : boxDistanceFunction({ center: b.position, halfSize: b.halfSize!, rotation: b.orientation! }),
     ),
   ];
-  const counts = [0, 1, 2].map((a) => Math.floor((domain.max[a] - domain.min[a]) / d + 1e-9));
+  const fitted = fittedLattice(scene.fluid, domain, d);
+  const { origin, counts, spacing: cell } = fitted;
   const random = xorshift32(0x9e3779b9);
   const jitter = (scene.jitter ?? 0) * d;
   const tolerance = 1e-6 * d;
@@ -191,9 +230,9 @@ export function buildScene(
     for (let j = 0; j < counts[1]; j++) {
       for (let i = 0; i < counts[0]; i++) {
         const p: Vec3 = [
-          domain.min[0] + (i + 0.5) * d,
-          domain.min[1] + (j + 0.5) * d,
-          domain.min[2] + (k + 0.5) * d,
+          origin[0] + (i + 0.5) * cell[0],
+          origin[1] + (j + 0.5) * cell[1],
+          origin[2] + (k + 0.5) * cell[2],
         ];
         if (!scene.fluid.some((b) => insideHalfOpen(p, b, tolerance))) continue;
         // A particle stands for the cube of side d around it: keep it where that cube is outside every solid.
@@ -212,8 +251,12 @@ export function buildScene(
     throw new SceneError('fluid', 'the boxes hold no particle inside the domain at this spacing');
 
   // Fluid height for the speed of sound: the lattice's extent plus half a layer below and above.
-  const fluidHeight = hi[1] - lo[1] + d;
-  const params: FluidParams = resolveParams(scene.params ?? {}, { spacing: d, fluidHeight });
+  const fluidHeight = hi[1] - lo[1] + cell[1];
+  const params: FluidParams = resolveParams(scene.params ?? {}, {
+    spacing: d,
+    fluidHeight,
+    latticeSpacing: cell,
+  });
   // Walls next to an open face run on past it by h: ending at the opening, their rims leaked
   // particles out sideways (3 of ~1,000 as water poured out).
   const wallBox = expandBox(domain, inset);
@@ -235,7 +278,7 @@ export function buildScene(
   ];
   const boundary = createBoundaryParticles(surfaces, params.smoothingRadius, params.restDensity);
   const positions = new Float32Array(points);
-  const targets = precompressHydrostatically(positions, lattice, d, params);
+  const targets = precompressHydrostatically(positions, lattice, cell, params);
   let velocities: Float32Array | undefined;
   if (scene.initialVelocity) {
     velocities = new Float32Array(positions.length);

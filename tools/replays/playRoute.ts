@@ -1,6 +1,7 @@
 import { ReplayRecorder, type Replay } from '../../src/game/replay/replayFormat';
 import type { LevelData } from '../../src/game/levels/levelSchema';
 import { createHeadlessSimulation } from '../../src/game/simulation/headless';
+import type { WaterQuality } from '../../src/game/water/poolScene';
 import { Autopilot, type RouteStep } from './autopilot';
 
 /** Drives the autopilot through a level in Node and records every tick's input. */
@@ -10,8 +11,15 @@ export async function recordRoute(
   havok: unknown,
   maxTicks = 120 * 180,
   log?: (line: string) => void,
+  /** The pools' water: the labelled analytic fallback (default), or the CPU SPH solver at a quality. */
+  water: { mode: 'analytic' } | { mode: 'cpu'; quality: WaterQuality } = { mode: 'analytic' },
 ): Promise<Replay> {
-  const { sim, dispose } = await createHeadlessSimulation(level, havok);
+  const { sim, dispose } = await createHeadlessSimulation(
+    level,
+    havok,
+    undefined,
+    water.mode === 'cpu' ? { water: 'cpu', waterQuality: water.quality } : undefined,
+  );
   const pilot = new Autopilot(route);
   const recorder = new ReplayRecorder();
   const ghostEvery = 6;
@@ -39,6 +47,7 @@ export async function recordRoute(
     }
     const end = sim.snapshot();
     return recorder.finish(level.id, {
+      water: water.mode,
       ghostEvery,
       ghost,
       result: { status: end.status, elapsedSeconds: end.elapsedSeconds, finalPosition: end.ball.position },

@@ -1,15 +1,29 @@
 /**
- * Records the shipped replays: `npx tsx tools/replays/record.ts [level-id…]`.
+ * Records the shipped replays: `npx tsx tools/replays/record.ts [--water cpu[:low|medium|high]] [level-id…]`.
  * Runs each level's autopilot route in Node (NullEngine + Havok) and writes
  * replays/<level-id>.json when the route reaches the goal; fails otherwise.
+ * With `--water cpu` the pools are the CPU SPH solver (low quality unless named), not the
+ * analytic fallback, and the replay goes to replays/sph/<level-id>.json: slow (a level with
+ * pools takes 0.1–0.4 s a tick), so no test plays these back; they show that each route
+ * reaches the goal on the real water.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import type { WaterQuality } from '../../src/game/water/poolScene';
 import { parseLevel } from '../../src/game/levels/parseLevel';
 import { loadHavokNode } from '../../src/physics/havokNode';
 import { recordRoute } from './playRoute';
 import { ROUTES } from './routes';
 
-const ids = process.argv.slice(2).length > 0 ? process.argv.slice(2) : Object.keys(ROUTES);
+const args = process.argv.slice(2);
+const waterAt = args.indexOf('--water');
+const waterArg = waterAt >= 0 ? args.splice(waterAt, 2)[1] : 'analytic';
+const [waterMode, waterQuality = 'low'] = (waterArg ?? '').split(':');
+if (waterMode !== 'analytic' && waterMode !== 'cpu') throw new Error(`--water: expected analytic or cpu, got "${waterArg}"`);
+if (!['low', 'medium', 'high'].includes(waterQuality)) throw new Error(`--water cpu:<quality>: expected low, medium or high`);
+const water =
+  waterMode === 'cpu' ? { mode: 'cpu' as const, quality: waterQuality as WaterQuality } : { mode: 'analytic' as const };
+const outDir = water.mode === 'cpu' ? 'replays/sph' : 'replays';
+const ids = args.length > 0 ? args : Object.keys(ROUTES);
 const verbose = process.env.VERBOSE === '1';
 const havok = await loadHavokNode();
 let failed = false;
@@ -22,6 +36,7 @@ for (const id of ids) {
     havok,
     undefined,
     verbose ? (l) => console.log(`  ${l}`) : undefined,
+    water,
   );
   const result = replay.result;
   console.log(
@@ -31,6 +46,7 @@ for (const id of ids) {
     failed = true;
     continue;
   }
-  writeFileSync(`replays/${id}.json`, JSON.stringify(replay) + '\n');
+  mkdirSync(outDir, { recursive: true });
+  writeFileSync(`${outDir}/${id}.json`, JSON.stringify(replay) + '\n');
 }
 process.exit(failed ? 1 : 0);

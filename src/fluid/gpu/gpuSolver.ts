@@ -118,6 +118,7 @@ export class GpuSolver {
   private readonly statsRing: StatsRing;
   private readonly reader: BufferReader;
   private readonly dtScratch = new Float32Array(1);
+  private velocityDampingRate = 0;
   private forcesCurrent = false;
   /** stepCount when the forces (and the stats maxima) were last computed. */
   private forcesStep = 0;
@@ -279,6 +280,7 @@ export class GpuSolver {
       bodyCount: this.bodies.length,
       openFaces: this.open ? openFaceMask(this.open.faces) : 0,
       emitterCount: this.emitters.length,
+      velocityDamping: this.velocityDampingRate,
       respawnMin: this.open?.respawn.min ?? [0, 0, 0],
       respawnDims: this.open ? respawnDims(this.open.respawn, this.spacing) : [1, 1, 1],
       spacing: this.spacing,
@@ -478,6 +480,20 @@ export class GpuSolver {
     if (maxAcceleration > 0) dt = Math.min(dt, 0.25 * Math.sqrt(h / maxAcceleration));
     if (viscosity > 0) dt = Math.min(dt, (0.125 * restDensity * h * h) / viscosity);
     return dt;
+  }
+
+  /**
+   * Damps every particle's velocity by e^(−rate·dt) per step from the next step on (CpuSolver's
+   * velocityDamping): for settling a pool at rest, never in a run (0 turns it off).
+   */
+  setVelocityDamping(rate: number): void {
+    if (rate === this.velocityDampingRate) return;
+    this.velocityDampingRate = rate;
+    this.device.queue.writeBuffer(
+      this.buffers.params,
+      SIM_PARAMS.offsets.velocityDamping,
+      new Float32Array([rate]),
+    );
   }
 
   /** One step, recorded and submitted without waiting. `dt` absent: fixed timeStep, else the adaptive one, at most `limit`. */

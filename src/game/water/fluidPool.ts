@@ -1,5 +1,6 @@
 import type { BodyForce, RigidBodyState } from '../../fluid/bodies';
 import { CpuSolver } from '../../fluid/cpuSolver';
+import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
 import { buildScene } from '../../fluid/scene';
 import type { Box, Vec3 } from '../../fluid/vec';
 import { TICK_SECONDS } from '../rules/tickRate';
@@ -137,6 +138,32 @@ export function runTick(
   return steps;
 }
 
+/** Pool seconds a new pool settles for, while every body is out of its reach. */
+export const POOL_SETTLE_SECONDS = 1.5;
+
+/**
+ * The damping a pool runs under this tick (1/s): SETTLE_DAMPING_RATE for its first
+ * POOL_SETTLE_SECONDS while no body is within reach (all parked), then 0 for good. Seeded, a pool
+ * is only near the equilibrium of its SPH forces: a 6 × 1.6 × 14 m pool rang at ~1e-2 J/kg (rms
+ * 0.15 m/s) for seconds, more at level geometry inside it. Settled, it is at rest by the time the
+ * player arrives. No body ever meets damped water: settling ends the moment one comes within reach
+ * (a ball or push box dropped in at the start sees none, and a pool with a floating bridge or a
+ * raft in it does not settle at all).
+ */
+export function settlingRate(
+  state: { settled: boolean },
+  poolSeconds: number,
+  bodies: readonly BallState[],
+  reaches: readonly Box[],
+): number {
+  if (
+    !state.settled &&
+    (poolSeconds >= POOL_SETTLE_SECONDS || reaches.some((reach, k) => insideBox(bodies[k].position, reach)))
+  )
+    state.settled = true;
+  return state.settled ? 0 : SETTLE_DAMPING_RATE;
+}
+
 /**
  * Every body's force per tick as it arrives, handed back with the coupling's fixed lag: the force
  * of tick t − L once it is there, else the newest there is (a GPU or worker that is late).
@@ -184,6 +211,7 @@ export class CpuFluidPool implements FluidPool {
   private readonly forces: LaggedForces;
   private tickCount = 0;
   private lastSubSteps = 0;
+  private readonly settling = { settled: false };
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
   ballContacts = 0;
   /** The CPU pool runs in the tick's own time: never behind. */
@@ -207,6 +235,7 @@ export class CpuFluidPool implements FluidPool {
 
   tick(bodies: readonly BallState[]): void {
     const s = this.solver;
+    s.velocityDamping = settlingRate(this.settling, s.time, bodies, this.slots.reach);
     const impulses = s.bodies.map(() => [0, 0, 0, 0, 0, 0]);
     let contacts = 0;
     let elapsed = 0;

@@ -9,6 +9,7 @@ import {
   LaggedForces,
   bodySlots,
   runTick,
+  settlingRate,
   type BallState,
   type BodySlots,
   type FluidPool,
@@ -37,6 +38,7 @@ export class GpuFluidPool implements FluidPool {
   private readonly stepTicks = new Map<number, number>();
   private readonly forces: LaggedForces;
   private tickCount = 0;
+  private readonly settling = { settled: false };
   private lastSubSteps = 0;
   ballContacts = 0;
   /** Ticks the water stood still since the pool was built because the GPU was behind. */
@@ -96,6 +98,7 @@ export class GpuFluidPool implements FluidPool {
       return;
     }
     const s = this.solver;
+    s.setVelocityDamping(settlingRate(this.settling, s.time, bodies, this.slots.reach));
     s.beginForceAverage();
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {

@@ -34,6 +34,36 @@ describe('walls where the scene puts them (CPU reference)', () => {
     }
   });
 
+  it('boxes that are not a whole number of spacings hold their volume: the fitted lattice fills them, its mass within 2%', () => {
+    // 25.5 × 13.7 × 9.3 and 4.4 × 7.6 × 12.2 spacings: a lattice of side d kept 25 × 13 × 9 (88%)
+    // and 4 × 7 × 12 (82%) of their cells.
+    for (const size of [
+      [25.5, 13.7, 9.3],
+      [4.4, 7.6, 12.2],
+    ]) {
+      const L = size.map((n) => n * d);
+      const domain = { min: [0, 0, 0], max: [L[0], L[1] + 5 * d, L[2]] };
+      const setup = buildScene(sceneWith({ domain, fluid: [{ min: [0, 0, 0], max: L }] }), {
+        balanceAtWalls: false,
+      });
+      const mass = (setup.positions.length / 4) * setup.params.particleMass;
+      const expected = setup.params.restDensity * L[0] * L[1] * L[2];
+      expect(Math.abs(mass - expected) / expected, `${size.join(' × ')} spacings`).toBeLessThan(0.02);
+      // Every particle lies inside the box, at least a third of a spacing from its faces.
+      for (let i = 0; i < setup.positions.length; i += 4)
+        for (let a = 0; a < 3; a++) {
+          expect(setup.positions[i + a]).toBeGreaterThan(d / 3);
+          expect(setup.positions[i + a]).toBeLessThan(L[a] - d / 3);
+        }
+      // Filled to its faces: the outermost layers lie within a spacing of them on every side.
+      for (let a = 0; a < 3; a++) {
+        let hi = -Infinity;
+        for (let i = a; i < setup.positions.length; i += 4) hi = Math.max(hi, setup.positions[i]);
+        expect(L[a] - hi, `${size.join(' × ')}: axis ${a}`).toBeLessThan(0.7 * d);
+      }
+    }
+  });
+
   it('a box minus an axis-aligned, a yawed and a ramp obstacle holds its remaining volume within 2%', () => {
     const L = 40 * d;
     const obstacles = [

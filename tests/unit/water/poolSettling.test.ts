@@ -1,0 +1,62 @@
+import { describe, expect, it } from 'vitest';
+import { TICK_RATE } from '../../../src/game/rules/tickRate';
+import { POOL_SETTLE_SECONDS, type CpuFluidPool } from '../../../src/game/water/fluidPool';
+import { levelWith, withFluidSim } from './pools';
+
+/**
+ * A pool settles at its start while nobody is near (GameSimulation, CPU fluid): seeded, it rang;
+ * settled, it is at rest by the time the ball arrives, and the ball never meets damped water.
+ */
+describe('a new pool settles while no body is within its reach', () => {
+  const pool = (ballAt: [number, number, number]) =>
+    levelWith(
+      [
+        { type: 'box', position: [0, -1.75, 0], size: [3.5, 0.5, 2.5] },
+        // 2.5 × 0.85 × 1.5 m at d = 0.1: not whole spacings (the fitted lattice fills it).
+        { type: 'water', position: [0, -1.075, 0], size: [2.55, 0.85, 1.45], spacing: 0.1 },
+        { type: 'box', position: [0, -0.5, 8], size: [2, 1, 2] }, // dry land, far away
+      ],
+      { position: ballAt, material: 'wood' },
+    );
+
+  const kineticPerKg = (p: CpuFluidPool) => {
+    let v2 = 0;
+    const v = p.solver.velocities;
+    for (let i = 0; i < p.solver.count; i++) v2 += v[4 * i] ** 2 + v[4 * i + 1] ** 2 + v[4 * i + 2] ** 2;
+    return (0.5 * v2) / p.solver.count;
+  };
+
+  it('with the ball away, the pool is at rest after settling and runs undamped from then on', async () => {
+    await withFluidSim(pool([0, 0.5, 8]), ({ sim, tick }) => {
+      const p = sim.fluidPools[0] as CpuFluidPool;
+      tick();
+      const seeded = kineticPerKg(p);
+      let peak = 0;
+      for (let t = 1; t < POOL_SETTLE_SECONDS * TICK_RATE; t++) {
+        tick();
+        peak = Math.max(peak, kineticPerKg(p));
+      }
+      expect(p.solver.velocityDamping).toBeGreaterThan(0);
+      tick();
+      expect(p.solver.velocityDamping).toBe(0);
+      let after = 0;
+      for (let t = 0; t < TICK_RATE / 2; t++) {
+        tick();
+        after = Math.max(after, kineticPerKg(p));
+      }
+      console.log(
+        `pool settling: kinetic energy ${seeded.toExponential(1)} J/kg after one tick, peak ${peak.toExponential(1)} while settling, at most ${after.toExponential(1)} in the 0.5 s after`,
+      );
+      // Left to itself (no settling) this pool still held 2.6e-2 J/kg then, 84% of its seeding
+      // transient (and a pool of whole spacings grew from 3.8e-3 to 1.4e-2); settled, 2.5e-3.
+      expect(after).toBeLessThan(0.25 * seeded);
+    });
+  }, 120_000);
+
+  it('a ball dropped in at the start meets undamped water: the pool does not settle', async () => {
+    await withFluidSim(pool([0, 0.2, 0]), ({ sim, tick }) => {
+      tick();
+      expect((sim.fluidPools[0] as CpuFluidPool).solver.velocityDamping).toBe(0);
+    });
+  }, 120_000);
+});
