@@ -43,6 +43,35 @@ describe('GpuSolver matches CpuSolver', () => {
     expect(counts.reduce((a, b) => a + b, 0) / gpu.count).toBeGreaterThan(10);
   });
 
+  it('settling damps velocities alike: after 20 damped steps both keep the same kinetic energy, within 1%', async () => {
+    const setup = buildScene({ ...damBreakScene(0.02), params: { timeStep: 5e-4 } });
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    solvers.push(gpu);
+    const free = new CpuSolver(setup);
+    cpu.velocityDamping = 200;
+    gpu.setVelocityDamping(200);
+    for (let s = 0; s < 20; s++) {
+      cpu.step();
+      gpu.step();
+      free.step();
+    }
+    const state = await gpu.readState();
+    const kinetic = (v: Float32Array) => {
+      let sum = 0;
+      for (let i = 0; i < v.length; i++) if (i % 4 !== 3) sum += v[i] * v[i];
+      return sum;
+    };
+    const [damped, onGpu, undamped] = [
+      kinetic(cpu.velocities),
+      kinetic(state.velocities),
+      kinetic(free.velocities),
+    ];
+    // e^(−200·5e-4) = 0.905 a step: the damping takes most of what 20 steps of a collapsing column gain.
+    expect(damped).toBeLessThan(0.5 * undamped);
+    expect(Math.abs(onGpu - damped) / damped).toBeLessThan(0.01);
+  });
+
   it('a dam break after 50 steps: mean position difference under 0.1 × spacing', async () => {
     const spacing = 0.02;
     const scene = damBreakScene(spacing);
