@@ -77,6 +77,11 @@ export function balanceDensityAtWalls(
       pos[4 * i + 2] += mz;
     }
   }
+  writePositionsBack(solver, setup);
+}
+
+/** The solver's positions, in its sorted slots, back into the setup's original particle order. */
+function writePositionsBack(solver: CpuSolver, setup: FluidSetup): void {
   const { positions: pos, ids } = solver;
   for (let i = 0; i < solver.count; i++)
     for (let a = 0; a < 3; a++) setup.positions[4 * ids[i] + a] = pos[4 * i + a];
@@ -94,17 +99,10 @@ export const SETTLE_DAMPING_RATE = 30;
  * Settled for 1 s it keeps ~1e-6 J/kg after release. The damper acts only here, never in the run.
  * Writes the settled positions into `setup` (velocities are left as the scene set them).
  */
-export function settleFluid(setup: FluidSetup, seconds: number, rate = SETTLE_DAMPING_RATE): number {
-  if (seconds <= 0) return 0;
+export function settleFluid(setup: FluidSetup, seconds: number, rate = SETTLE_DAMPING_RATE): void {
+  if (seconds <= 0) return;
   const solver = new CpuSolver({ ...setup, velocities: undefined, emitters: [], integrateBodies: false });
   solver.velocityDamping = rate;
-  let steps = 0;
-  while (solver.time < seconds) {
-    solver.step(undefined, seconds - solver.time + 1e-12);
-    steps++;
-  }
-  const { positions: pos, ids } = solver;
-  for (let i = 0; i < solver.count; i++)
-    for (let a = 0; a < 3; a++) setup.positions[4 * ids[i] + a] = pos[4 * i + a];
-  return steps;
+  while (solver.time < seconds) solver.step(undefined, seconds - solver.time + 1e-12);
+  writePositionsBack(solver, setup);
 }

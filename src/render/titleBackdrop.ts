@@ -10,7 +10,7 @@ import { CreateCylinder } from '@babylonjs/core/Meshes/Builders/cylinderBuilder'
 import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
 import { BALL_MATERIAL_NAMES } from '../game/rules';
 import { parseLevel } from '../game/levels/parseLevel';
-import { SURFACE_COLORS } from '../game/simulation/entities/looks';
+import { LookCache, SURFACE_COLORS } from '../game/simulation/entities/looks';
 import { BallLook } from './ballLook';
 import { createEnvironment } from './environment';
 import type { LookQuality } from './sky/postProcess';
@@ -37,13 +37,6 @@ const TITLE_COURSE = parseLevel(
   },
   'title',
 );
-
-function surface(scene: Scene, kind: keyof typeof SURFACE_COLORS): StandardMaterial {
-  const material = new StandardMaterial(`title.${kind}`, scene);
-  material.diffuseColor = new Color3(...SURFACE_COLORS[kind]);
-  material.specularColor = new Color3(0.1, 0.1, 0.1);
-  return material;
-}
 
 /**
  * Behind the title and the menus: a floating stone walkway over still water at dawn, the four
@@ -75,14 +68,15 @@ export function createTitleBackdrop(
   scene.activeCamera = camera;
 
   const course = new TransformNode('titleCourse', scene);
-  const stone = surface(scene, 'stone');
-  const wood = surface(scene, 'wood');
+  // The levels' course materials (the colours CourseMaterials textures), disposed with the scene.
+  const looks = new LookCache(scene);
+  const stone = looks.get(SURFACE_COLORS.stone);
   for (const element of TITLE_COURSE.elements) {
     if (element.type !== 'box') continue;
     const [width, height, depth] = element.size;
     const box = CreateBox('titleWalkway', { width, height, depth }, scene);
     box.position.set(...element.position);
-    box.material = element.surface === 'wood' ? wood : stone;
+    box.material = looks.get(SURFACE_COLORS[element.surface]);
     box.parent = course;
   }
   for (const x of [-3.5, 3.5]) {

@@ -29,13 +29,7 @@ import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import { AddedMassCorrection, submergedShare } from '../water/addedMass';
-import {
-  dryGeysers,
-  movingSolidsInWater,
-  poolScenes,
-  type PoolScene,
-  type WaterQuality,
-} from '../water/poolScene';
+import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
 
 export { TICK_RATE } from '../rules/tickRate';
 
@@ -185,8 +179,9 @@ export class GameSimulation {
     this.pushBoxes = built.pushBoxes;
     this.floaters = built.floaters;
     this.floaterShapes = floatingBodies(level);
-    const inWater = new Set(movingSolidsInWater(level).map((b) => b.id));
-    this.solids = built.solids.filter((b) => inWater.has(b.id));
+    // The moving platforms and gates that the pools' scenes made bodies (every pool has the same).
+    const poolBodies = new Set(scenes[0]?.bodyIds ?? []);
+    this.solids = built.solids.filter((b) => poolBodies.has(b.id));
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;

@@ -328,7 +328,7 @@ export function poolScenes(
 }
 
 /** The moving platforms and gates whose motion reaches into some pool's domain (headroom included). */
-export function movingSolidsInWater(level: LevelData): MovingSolid[] {
+function movingSolidsInWater(level: LevelData): MovingSolid[] {
   const domains = elementsOfType(level, 'water').map((w) => {
     const b = waterBox(w);
     return { min: b.min, max: [b.max[0], b.max[1] + w.headroom, b.max[2]] as Vec3 };
