@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
-import { probePressure } from '../../../src/fluid/diagnostics';
+import { kineticEnergy, probePressure } from '../../../src/fluid/diagnostics';
 import { buildScene } from '../../../src/fluid/scene';
 import { hydrostaticTank } from './tanks';
 
@@ -21,9 +21,7 @@ describe('hydrostatics in narrow and wide tanks (CPU reference)', () => {
       while (solver.time < scene.duration - 1e-9) {
         solver.advance(scene.recordEvery);
         if (solver.time < 0.1) continue;
-        let v2 = 0;
-        for (let i = 0; i < 4 * solver.count; i++) if (i % 4 !== 3) v2 += solver.velocities[i] ** 2;
-        kineticPerKg += (0.5 * v2) / solver.count;
+        kineticPerKg += kineticEnergy(solver, 1) / solver.count;
         solver.updateForces();
         probes.forEach((p, k) => (sums[k] += probePressure(solver, solver.grid, solver.kernels.h2, p)));
         samples++;

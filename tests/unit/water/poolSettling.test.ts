@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { kineticEnergy } from '../../../src/fluid/diagnostics';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { POOL_SETTLE_SECONDS, type CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { levelWith, withFluidSim } from './pools';
@@ -19,12 +20,7 @@ describe('a new pool settles while no body is within its reach', () => {
       { position: ballAt, material: 'wood' },
     );
 
-  const kineticPerKg = (p: CpuFluidPool) => {
-    let v2 = 0;
-    const v = p.solver.velocities;
-    for (let i = 0; i < p.solver.count; i++) v2 += v[4 * i] ** 2 + v[4 * i + 1] ** 2 + v[4 * i + 2] ** 2;
-    return (0.5 * v2) / p.solver.count;
-  };
+  const kineticPerKg = (p: CpuFluidPool) => kineticEnergy(p.solver, 1) / p.solver.count;
 
   it('with the ball away, the pool is at rest after settling and runs undamped from then on', async () => {
     await withFluidSim(pool([0, 0.5, 8]), ({ sim, tick }) => {

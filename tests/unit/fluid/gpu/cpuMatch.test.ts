@@ -1,5 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../../src/fluid/cpuSolver';
+import { kineticEnergy } from '../../../../src/fluid/diagnostics';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
 import { buildScene } from '../../../../src/fluid/scene';
 import { compareForces, slotsById, testGpu } from './gpuContext';
@@ -57,16 +58,7 @@ describe('GpuSolver matches CpuSolver', () => {
       free.step();
     }
     const state = await gpu.readState();
-    const kinetic = (v: Float32Array) => {
-      let sum = 0;
-      for (let i = 0; i < v.length; i++) if (i % 4 !== 3) sum += v[i] * v[i];
-      return sum;
-    };
-    const [damped, onGpu, undamped] = [
-      kinetic(cpu.velocities),
-      kinetic(state.velocities),
-      kinetic(free.velocities),
-    ];
+    const [damped, onGpu, undamped] = [cpu, state, free].map((s) => kineticEnergy(s, 1));
     // e^(−200·5e-4) = 0.905 a step: the damping takes most of what 20 steps of a collapsing column gain.
     expect(damped).toBeLessThan(0.5 * undamped);
     expect(Math.abs(onGpu - damped) / damped).toBeLessThan(0.01);
