@@ -1,4 +1,6 @@
-import { ReplayRecorder, type Replay } from '../../src/game/replay/replayFormat';
+import { DriftMeter, ReplayPlayer, ReplayRecorder, type Replay } from '../../src/game/replay/replayFormat';
+import type { GameEvent } from '../../src/game/rules/events';
+import type { GameSnapshot } from '../../src/game/simulation/GameSimulation';
 import type { LevelData } from '../../src/game/levels/levelSchema';
 import { createHeadlessSimulation } from '../../src/game/simulation/headless';
 import type { WaterQuality } from '../../src/game/water/poolScene';
@@ -48,10 +50,56 @@ export async function recordRoute(
     const end = sim.snapshot();
     return recorder.finish(level.id, {
       water: water.mode,
+      ...(water.mode === 'cpu' ? { waterQuality: water.quality } : {}),
       ghostEvery,
       ghost,
       result: { status: end.status, elapsedSeconds: end.elapsedSeconds, finalPosition: end.ball.position },
     });
+  } finally {
+    dispose();
+  }
+}
+
+/** What a replay's playback reached. */
+export interface Playback {
+  end: GameSnapshot;
+  events: GameEvent['type'][];
+  /** The ball's position every 60 ticks, flattened (to compare two runs bit for bit). */
+  trace: number[];
+  drift: DriftMeter;
+}
+
+/**
+ * Plays a replay's inputs from a fresh scene and Havok world on the water it was recorded on
+ * (the analytic fallback, or the CPU SPH solver at its quality), measuring how far the ball
+ * strays from the recorded states (`tolerance`, m).
+ */
+export async function playReplay(
+  level: LevelData,
+  replay: Replay,
+  havok: unknown,
+  tolerance = 1e-3,
+): Promise<Playback> {
+  if (replay.water === 'gpu' || replay.water === 'worker')
+    throw new Error(`replay of ${replay.levelId}: recorded on the ${replay.water} water, which Node does not run`);
+  const { sim, dispose } = await createHeadlessSimulation(
+    level,
+    havok,
+    undefined,
+    replay.water === 'cpu' ? { water: 'cpu', waterQuality: replay.waterQuality ?? 'low' } : undefined,
+  );
+  const player = new ReplayPlayer(replay);
+  const drift = new DriftMeter(replay, tolerance);
+  const events: GameEvent['type'][] = [];
+  const trace: number[] = [];
+  try {
+    while (!player.done) {
+      sim.tick(player.next());
+      drift.observe(sim.ballState().position);
+      for (const e of sim.drainEvents()) events.push(e.type);
+      if (sim.snapshot().tick % 60 === 0) trace.push(...sim.snapshot().ball.position);
+    }
+    return { end: sim.snapshot(), events, trace, drift };
   } finally {
     dispose();
   }

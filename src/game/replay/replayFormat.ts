@@ -49,6 +49,8 @@ export const replaySchema = z.strictObject({
   version: z.union([z.literal(1), z.literal(REPLAY_VERSION)]),
   /** Which solver ran the pools when it was recorded (version 1: the analytic water). */
   water: z.enum(['analytic', 'gpu', 'cpu', 'worker']).default('analytic'),
+  /** The water quality it was recorded at, where a fluid solver ran (absent: low, the recorder's default). */
+  waterQuality: z.enum(['low', 'medium', 'high']).optional(),
   levelId: z.string().min(1),
   tickRate: z.literal(TICK_RATE),
   /** Number of ticks to play. */
@@ -109,7 +111,7 @@ export class ReplayRecorder {
 
   finish(
     levelId: string,
-    extra: Partial<Pick<Replay, 'ghost' | 'ghostEvery' | 'result' | 'water'>> = {},
+    extra: Partial<Pick<Replay, 'ghost' | 'ghostEvery' | 'result' | 'water' | 'waterQuality'>> = {},
   ): Replay {
     return {
       format: REPLAY_FORMAT,

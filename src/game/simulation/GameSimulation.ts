@@ -27,11 +27,12 @@ import type {
 } from './entities/movingElements';
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
+import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
 import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import { AddedMassCorrection, submergedShare } from '../water/addedMass';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
-
 export { TICK_RATE } from '../rules/tickRate';
+import { TICK_SECONDS } from '../rules/tickRate';
 
 /** One tick of player input. Stick values in [-1, 1], camera-relative: +x right, +y forward. */
 export interface InputFrame {
@@ -332,6 +333,9 @@ export class GameSimulation {
         }
       });
     });
+    // A settling pool's resident floaters settle with its water (PoolSettling).
+    const keep = Math.exp(-SETTLE_DAMPING_RATE * TICK_SECONDS);
+    for (const b of new Set(this.pools.flatMap((p) => p.settlingResidents))) this.floaters[b - 1].damp(keep);
     // The added-mass correction keeps light bodies stable under the lagged force (addedMass.ts).
     forces.forEach((f, b) => {
       if (!this.correctAddedMass) return;

@@ -49,6 +49,8 @@ export interface FluidPool {
   tick(bodies: readonly BallState[]): void;
   /** The fluid's force and torque on body k from `lagTicks` ticks ago, or the newest that has arrived. */
   bodyForce(k: number): Readonly<BodyForce>;
+  /** The resident floaters (body indices) that the pool damped with its water in its newest tick: PoolSettling. */
+  readonly settlingResidents: readonly number[];
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
   settle(): Promise<void>;
   info(): PoolInfo;
@@ -138,30 +140,44 @@ export function runTick(
   return steps;
 }
 
-/** Pool seconds a new pool settles for, while every body is out of its reach. */
+/** Pool seconds a new pool settles for, while every body but its residents is out of its reach. */
 export const POOL_SETTLE_SECONDS = 1.5;
 
 /**
- * The damping a pool runs under this tick (1/s): SETTLE_DAMPING_RATE for its first
- * POOL_SETTLE_SECONDS while no body is within reach (all parked), then 0 for good. Seeded, a pool
- * is only near the equilibrium of its SPH forces: a 6 × 1.6 × 14 m pool rang at ~1e-2 J/kg (rms
- * 0.15 m/s) for seconds, more at level geometry inside it. Settled, it is at rest by the time the
- * player arrives. No body ever meets damped water: settling ends the moment one comes within reach
- * (a ball or push box dropped in at the start sees none, and a pool with a floating bridge or a
- * raft in it does not settle at all).
+ * A new pool's settling: SETTLE_DAMPING_RATE for its first POOL_SETTLE_SECONDS while no body but
+ * its residents is within reach, then 0 for good. Seeded, a pool is only near the equilibrium of
+ * its SPH forces: a 6 × 1.6 × 14 m pool rang at ~1e-2 J/kg (rms 0.15 m/s) for seconds, more at
+ * level geometry inside it. Settled, it is at rest by the time the player arrives.
+ * - No body ever meets damped water: settling ends the moment one comes within reach (a ball or
+ *   push box dropped in at the start sees none).
+ * - The residents (PoolScene.residents: a bridge's planks, a raft, floating in the water from the
+ *   start) settle with the water. GameSimulation damps them at the same rate while `damped` lists
+ *   them. Left out, they kept the pool ringing, and the pool rocked them at 0.1 m/s for good.
  */
-export function settlingRate(
-  state: { settled: boolean },
-  poolSeconds: number,
-  bodies: readonly BallState[],
-  reaches: readonly Box[],
-): number {
-  if (
-    !state.settled &&
-    (poolSeconds >= POOL_SETTLE_SECONDS || reaches.some((reach, k) => insideBox(bodies[k].position, reach)))
-  )
-    state.settled = true;
-  return state.settled ? 0 : SETTLE_DAMPING_RATE;
+export class PoolSettling {
+  private settled = false;
+
+  constructor(
+    private readonly residents: readonly number[],
+    private readonly reaches: readonly Box[],
+  ) {}
+
+  /** The velocity damping (1/s) of the tick that starts at `poolSeconds`, with the bodies where Havok has them. */
+  rate(poolSeconds: number, bodies: readonly BallState[]): number {
+    if (
+      !this.settled &&
+      // (A microsecond's slack: the pool's clock is a sum of sub-steps, rounded.)
+      (poolSeconds >= POOL_SETTLE_SECONDS - 1e-6 ||
+        this.reaches.some((reach, k) => !this.residents.includes(k) && insideBox(bodies[k].position, reach)))
+    )
+      this.settled = true;
+    return this.settled ? 0 : SETTLE_DAMPING_RATE;
+  }
+
+  /** The residents damped with the water in the newest tick (none once settled). */
+  get damped(): readonly number[] {
+    return this.settled ? [] : this.residents;
+  }
 }
 
 /**
@@ -211,7 +227,7 @@ export class CpuFluidPool implements FluidPool {
   private readonly forces: LaggedForces;
   private tickCount = 0;
   private lastSubSteps = 0;
-  private readonly settling = { settled: false };
+  private readonly settling: PoolSettling;
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
   ballContacts = 0;
   /** The CPU pool runs in the tick's own time: never behind. */
@@ -231,11 +247,16 @@ export class CpuFluidPool implements FluidPool {
       this.solver.params.smoothingRadius,
     );
     this.forces = new LaggedForces(lagTicks);
+    this.settling = new PoolSettling(pool.residents, this.slots.reach);
+  }
+
+  get settlingResidents(): readonly number[] {
+    return this.settling.damped;
   }
 
   tick(bodies: readonly BallState[]): void {
     const s = this.solver;
-    s.velocityDamping = settlingRate(this.settling, s.time, bodies, this.slots.reach);
+    s.velocityDamping = this.settling.rate(s.time, bodies);
     const impulses = s.bodies.map(() => [0, 0, 0, 0, 0, 0]);
     let contacts = 0;
     let elapsed = 0;

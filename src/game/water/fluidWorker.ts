@@ -14,7 +14,15 @@ export type WorkerRequest =
 
 export type WorkerReply =
   | { type: 'ready'; particles: number }
-  | { type: 'ticked'; tick: number; forces: BodyForce[]; info: PoolInfo; positions: Float32Array; ms: number }
+  | {
+      type: 'ticked';
+      tick: number;
+      forces: BodyForce[];
+      info: PoolInfo;
+      positions: Float32Array;
+      ms: number;
+      settlingResidents: number[];
+    }
   | { type: 'failed'; tick: number; unstable: boolean; message: string };
 
 let pool: CpuFluidPool | null = null;
@@ -49,6 +57,7 @@ self.onmessage = (event: MessageEvent<WorkerRequest>) => {
       info: pool.info(),
       positions,
       ms: performance.now() - started,
+      settlingResidents: [...pool.settlingResidents],
     },
     [positions.buffer],
   );

@@ -9,7 +9,7 @@ import {
   LaggedForces,
   bodySlots,
   runTick,
-  settlingRate,
+  PoolSettling,
   type BallState,
   type BodySlots,
   type FluidPool,
@@ -38,7 +38,7 @@ export class GpuFluidPool implements FluidPool {
   private readonly stepTicks = new Map<number, number>();
   private readonly forces: LaggedForces;
   private tickCount = 0;
-  private readonly settling = { settled: false };
+  private readonly settling: PoolSettling;
   private lastSubSteps = 0;
   ballContacts = 0;
   /** Ticks the water stood still since the pool was built because the GPU was behind. */
@@ -58,6 +58,11 @@ export class GpuFluidPool implements FluidPool {
     solver.statsEveryStep = false;
     this.slots = bodySlots(solver.bodies, pool.parked, solver.domain, solver.params.smoothingRadius);
     this.forces = new LaggedForces(lagTicks);
+    this.settling = new PoolSettling(pool.residents, this.slots.reach);
+  }
+
+  get settlingResidents(): readonly number[] {
+    return this.settling.damped;
   }
 
   static async create(
@@ -98,7 +103,7 @@ export class GpuFluidPool implements FluidPool {
       return;
     }
     const s = this.solver;
-    s.setVelocityDamping(settlingRate(this.settling, s.time, bodies, this.slots.reach));
+    s.setVelocityDamping(this.settling.rate(s.time, bodies));
     s.beginForceAverage();
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {

@@ -59,6 +59,11 @@ export interface PoolScene {
   bodyIds: string[];
   /** Where each body waits while it is away from the pool: high in the headroom, clear of the water. */
   parked: Vec3[];
+  /**
+   * The floaters (body indices) that start in this pool's water, a bridge's planks or a raft: the
+   * pool settles with them in it, damping them too (fluidPool's settlingRate).
+   */
+  residents: number[];
 }
 
 /** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
@@ -322,6 +327,12 @@ export function poolScenes(
       geyserElements: geysers.map(([, i]) => i),
       bodyIds: ['ball', ...floaters.map((b) => b.id), ...solids.map((b) => b.id)],
       parked,
+      // Floating from the start: over the water, its bottom below the surface.
+      residents: floaters.flatMap((b, i) => {
+        const at = start(i + 1);
+        const bottomInWater = at[1] - b.size[1] / 2 < water.max[1] && at[1] > water.min[1];
+        return bottomInWater && insideBox([at[0], water.min[1] + 1e-3, at[2]], water) ? [i + 1] : [];
+      }),
     });
   });
   return pools;

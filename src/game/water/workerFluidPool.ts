@@ -19,6 +19,8 @@ export class WorkerFluidPool implements FluidPool {
   positions: Float32Array | null = null;
   /** Worker milliseconds of the newest tick. */
   workerMs = 0;
+  /** As the worker's pool had them in its newest answer. */
+  settlingResidents: readonly number[] = [];
   private tickCount = 0;
   private inFlight: number | null = null;
   private readonly forces: LaggedForces;
@@ -65,6 +67,7 @@ export class WorkerFluidPool implements FluidPool {
       this.ballContacts = reply.forces[0]?.contacts ?? 0;
       this.positions = reply.positions;
       this.workerMs = reply.ms;
+      this.settlingResidents = reply.settlingResidents;
       this.latestInfo = { ...reply.info, heldTicks: this.heldTicks };
     } else if (reply.type === 'failed' && reply.unstable) {
       this.failure = new FluidUnstableError(reply.tick, 1);

@@ -1,35 +1,17 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import { DriftMeter, ReplayPlayer, parseReplay } from '../../../src/game/replay/replayFormat';
-import type { GameSnapshot } from '../../../src/game/simulation/GameSimulation';
-import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
+import { parseReplay } from '../../../src/game/replay/replayFormat';
 import { loadHavokNode } from '../../../src/physics/havokNode';
+import { playReplay } from '../../../tools/replays/playRoute';
 
-/** Plays a shipped replay from a fresh scene and Havok world; returns the final state and the events seen. */
-async function play(
-  id: string,
-): Promise<{ end: GameSnapshot; events: string[]; trace: number[]; drift: DriftMeter }> {
+/** Plays a shipped replay from a fresh scene and Havok world. */
+async function play(id: string) {
   const level = parseLevel(readFileSync(`levels/${id}.json`, 'utf8'), `levels/${id}.json`);
   const replay = parseReplay(readFileSync(`replays/${id}.json`, 'utf8'));
   expect(replay.levelId).toBe(id);
-  const { sim, dispose } = await createHeadlessSimulation(level, await loadHavokNode());
-  const player = new ReplayPlayer(replay);
   // The recording's own engine: only the states' rounding (0.5 mm per axis) may separate them.
-  const drift = new DriftMeter(replay, 1e-3);
-  const events: string[] = [];
-  const trace: number[] = [];
-  try {
-    while (!player.done) {
-      sim.tick(player.next());
-      drift.observe(sim.ballState().position);
-      for (const e of sim.drainEvents()) events.push(e.type);
-      if (sim.snapshot().tick % 60 === 0) trace.push(...sim.snapshot().ball.position);
-    }
-    return { end: sim.snapshot(), events, trace, drift };
-  } finally {
-    dispose();
-  }
+  return playReplay(level, replay, await loadHavokNode(), 1e-3);
 }
 
 describe('shipped replays', () => {

@@ -81,6 +81,35 @@ describe('level → fluid scene (pure)', () => {
     expect(poolScenes(level)[0].bodyIds).toEqual(['ball', 'raft']);
   });
 
+  it('the floaters in the water from the start are its residents (they settle with it); a box above it, the ball and a moving platform are not', () => {
+    const floating = { type: 'pushBox', id: 'float', position: [1, -0.1, 0], size: [1, 0.4, 1], mass: 200 };
+    // Its bottom 5 cm above the surface: it is dropped in.
+    const above = { ...floating, id: 'above', position: [-1, 0.25, 0] };
+    const beside = { ...floating, id: 'beside', position: [3, -0.1, 0] };
+    const platform = {
+      type: 'movingPlatform',
+      id: 'wader',
+      from: [0, 0, -2],
+      to: [0, 0, 2],
+      size: [1, 0.4, 1],
+      period: 4,
+    };
+    const level = levelWith([water, floating, above, beside, platform], {
+      position: [0, -0.3, 1.5],
+      material: 'wood',
+    });
+    const [pool] = poolScenes(level);
+    expect(pool.bodyIds).toEqual(['ball', 'float', 'above', 'beside', 'wader']);
+    expect(pool.residents).toEqual([1]);
+    // Level 4's moat: the bridge's twelve planks and the raft float in it from the start.
+    const level4 = parseLevel(readFileSync('levels/level-4.json', 'utf8'), 'level-4.json');
+    const [moat] = poolScenes(level4, 'low');
+    expect(moat.residents).toEqual(
+      moat.bodyIds.flatMap((id, k) => (id.startsWith('moat-bridge') || id === 'raft' ? [k] : [])),
+    );
+    expect(moat.residents).toHaveLength(13);
+  });
+
   it('a moving platform or gate whose motion reaches into the pool is a body moved by its script; one that stays clear is not', () => {
     const through = {
       type: 'movingPlatform',

@@ -150,6 +150,8 @@ export interface FloatingBodyEntity {
   applyForceAndTorque(force: [number, number, number], torque: [number, number, number]): void;
   /** Raises the box's inertia by `kg` (the added-mass correction; 0 out of the water). */
   setExtraMass(kg: number): void;
+  /** Scales its velocity and spin by `keep` (a pool settling with it in the water: PoolSettling). */
+  damp(keep: number): void;
 }
 
 export type PushBoxEntity = LevelEntity & FloatingBodyEntity;
@@ -171,6 +173,10 @@ export function floatingBody(id: string, mesh: Mesh, body: PhysicsBody, mass: nu
       if (Math.abs(kg - extraMass) <= 0.005 * (mass + extraMass)) return;
       extraMass = kg;
       body.setMassProperties({ mass: mass + kg });
+    },
+    damp: (keep) => {
+      body.setLinearVelocity(body.getLinearVelocity().scaleInPlace(keep));
+      body.setAngularVelocity(body.getAngularVelocity().scaleInPlace(keep));
     },
   };
 }
