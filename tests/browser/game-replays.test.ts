@@ -15,8 +15,9 @@ describe('shipped replays reach the goal in the browser', () => {
   let errors: string[];
   beforeAll(async () => {
     browser = await launchChromium();
-    // The shipped replays were recorded on the analytic water; the pools' SPH water (the default
-    // under WebGPU) is tested in game-water.test.ts until the levels are re-designed around it.
+    // The shipped input replays were recorded on the labelled analytic water: input playback is
+    // exact only on the solver that recorded it. The pools' SPH water (the default under WebGPU) is
+    // tested in game-water.test.ts; the routes recorded on SPH (replays/sph) by replays:check.
     ({ page, errors } = await openTestPage(browser, 'test&water=analytic', LIGHT_LOOK));
   });
   afterAll(async () => {
