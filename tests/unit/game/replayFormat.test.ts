@@ -52,6 +52,14 @@ describe('replay format', () => {
     expect(() => parseReplay({ format: 'eoe-replay', version: 3 })).toThrow(/version/);
   });
 
+  it('keeps the water quality a fluid replay was recorded at, and names a quality it does not know', () => {
+    const recorder = new ReplayRecorder();
+    recorder.record({ moveX: 0, moveY: 1, rotateView: 0, raiseView: false, restart: false });
+    const sph = recorder.finish('x', { water: 'cpu', waterQuality: 'medium' });
+    expect(parseReplay(JSON.stringify(sph))).toMatchObject({ water: 'cpu', waterQuality: 'medium' });
+    expect(() => parseReplay({ ...sph, waterQuality: 'ultra' })).toThrow(/^replay: waterQuality: /);
+  });
+
   it('version 1 files still load: no states, recorded on the analytic water', () => {
     const v1 = {
       format: 'eoe-replay',
