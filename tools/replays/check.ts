@@ -3,7 +3,7 @@
  * `npx tsx tools/replays/check.ts [--sph] [level-id…]` (`npm run replays:check`).
  * Without --sph: replays/<id>.json, on the analytic water (the unit tests do this too). With
  * --sph: replays/sph/<id>.json on the CPU SPH water at the quality each was recorded at; slow
- * (0.1–0.4 s a tick, 10–20 minutes a level), so no test runs it. Exits 1 when a replay falls short
+ * (0.1–0.4 s a tick, 10–25 minutes a level), so no test runs it. Exits 1 when a replay falls short
  * of the goal or its ball strays more than 1 mm from the recorded states.
  */
 import { existsSync, readFileSync } from 'node:fs';
