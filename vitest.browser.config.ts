@@ -1,8 +1,9 @@
 import { defineConfig } from 'vitest/config';
 
 // Browser tests: each file drives Debian's Chromium through playwright-core against the production
-// build, served once by globalSetup. Run serially: SwiftShader is CPU-bound and the machines have
-// two cores (two files at a time took 236 s on a clean clone, one at a time 208 s).
+// build, served once by globalSetup. Two files run side by side: much of a file's time is page
+// loads and waits, not SwiftShader's rendering. Back to back on the two-core machine, the suite
+// took 211 s this way and 260 s one file at a time.
 export default defineConfig({
   test: {
     include: ['tests/browser/**/*.test.ts'],
@@ -10,7 +11,8 @@ export default defineConfig({
     globalSetup: ['tests/browser/global-setup.ts'],
     testTimeout: 300_000,
     hookTimeout: 180_000,
-    fileParallelism: false,
+    fileParallelism: true,
+    maxWorkers: 2,
     pool: 'forks',
   },
 });
