@@ -31,8 +31,9 @@ import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
 import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import { AddedMassCorrection, submergedShare } from '../water/addedMass';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
-export { TICK_RATE } from '../rules/tickRate';
 import { TICK_SECONDS } from '../rules/tickRate';
+
+export { TICK_RATE } from '../rules/tickRate';
 
 /** One tick of player input. Stick values in [-1, 1], camera-relative: +x right, +y forward. */
 export interface InputFrame {

@@ -2,6 +2,7 @@ import { parseScene, type SceneDescription } from '../../fluid/scene';
 import type { Obstacle } from '../../fluid/sceneSchema';
 import { orientedBoxCorners, yawQuat } from '../../fluid/geometry';
 import type { Box, Vec3 } from '../../fluid/vec';
+import { submergedShare } from './addedMass';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
 import {
   floatingBodies,
@@ -61,7 +62,7 @@ export interface PoolScene {
   parked: Vec3[];
   /**
    * The floaters (body indices) that start in this pool's water, a bridge's planks or a raft: the
-   * pool settles with them in it, damping them too (fluidPool's settlingRate).
+   * pool settles with them in it, damping them too (fluidPool's PoolSettling).
    */
   residents: number[];
 }
@@ -329,9 +330,8 @@ export function poolScenes(
       parked,
       // Floating from the start: over the water, its bottom below the surface.
       residents: floaters.flatMap((b, i) => {
-        const at = start(i + 1);
-        const bottomInWater = at[1] - b.size[1] / 2 < water.max[1] && at[1] > water.min[1];
-        return bottomInWater && insideBox([at[0], water.min[1] + 1e-3, at[2]], water) ? [i + 1] : [];
+        const shape = { shape: 'box' as const, halfSize: b.size.map((v) => v / 2) as Vec3 };
+        return submergedShare(shape, start(i + 1), water) > 0 ? [i + 1] : [];
       }),
     });
   });
