@@ -65,7 +65,8 @@ const ROWS: SettingRow[] = [
   },
   {
     id: 'cycle-water-render',
-    label: (s) => `Water drawn as: ${s.waterRender}${NEXT_LEVEL}`,
+    label: (s) =>
+      `Water drawn as: ${s.waterRender === 'particles' ? 'particles (debug view)' : 'surface'}${NEXT_LEVEL}`,
     step: (s, dir) => ({ ...s, waterRender: cycle(['surface', 'particles'] as const, s.waterRender, dir) }),
   },
   {

@@ -83,7 +83,8 @@ describe('settings and saved data', () => {
 
     await press('cycle-preset', 'Enter', 'Enter'); // medium → high → low
     expect(await label('cycle-preset')).toBe('Quality preset: low');
-    expect(await label('cycle-water-render')).toContain('particles');
+    // Low draws the cheaper surface; particles are a debug view.
+    expect(await label('cycle-water-render')).toContain('surface');
     expect(await label('toggle-shadows')).toContain('off');
     await press('toggle-shadows', 'Enter'); // one field on its own: the preset reads "changed"
     expect(await label('cycle-preset')).toContain('changed');
@@ -105,7 +106,7 @@ describe('settings and saved data', () => {
     const expected = {
       graphicsQuality: 'low',
       waterQuality: 'low',
-      waterRender: 'particles',
+      waterRender: 'surface',
       shadows: true,
       trees: 'few',
       postProcess: false,
@@ -125,7 +126,7 @@ describe('settings and saved data', () => {
     const after = {
       'cycle-preset': 'Quality preset: low (changed below)',
       'cycle-water-quality': 'Water particles: low',
-      'cycle-water-render': 'Water drawn as: particles',
+      'cycle-water-render': 'Water drawn as: surface',
       'toggle-shadows': 'Shadows: on',
       'cycle-trees': 'Trees: few',
       'toggle-post': 'Post-processing (bloom, haze): off',

@@ -107,6 +107,12 @@ export class GpuSolver {
   private readonly bodyUpload: Float32Array<ArrayBuffer>;
   private readonly bodyBounds = new Float32Array(4 * MAX_GPU_BODIES);
   private readonly bodyDispatches: Dispatch[];
+  /** In-flight offsets (setBodyOffsetInputs): applied to the samples once in use, advanced on request. */
+  private offsetApplyDispatch: Dispatch | null = null;
+  private offsetAdvanceDispatch: Dispatch | null = null;
+  private bodyOffsetsOn = false;
+  private offsetAdvanceRequested = false;
+  private readonly offsetInputScratch = new Float32Array(8 * MAX_GPU_BODIES);
   /** Workgroups of every per-particle pass (2D beyond the per-dimension limit). */
   private readonly particleGrid: [number, number];
   private readonly device: GPUDevice;
@@ -244,6 +250,19 @@ export class GpuSolver {
             },
           ]
         : [];
+    if (this.bodies.length > 0) {
+      const samples = this.bodies.reduce((sum, body) => sum + body.sampleCount, 0);
+      this.offsetApplyDispatch = {
+        pipeline: k.bodyOffsetApply.pipeline,
+        bindGroup: k.bodyOffsetApply.bind(b),
+        grid: workgroupGrid(samples / WORKGROUP_SIZE, maxDim),
+      };
+      this.offsetAdvanceDispatch = {
+        pipeline: k.bodyOffsetAdvance.pipeline,
+        bindGroup: k.bodyOffsetAdvance.bind({ ...b, bodyResults: b.stats }),
+        grid: [1, 1],
+      };
+    }
     this.integrateDispatch = dispatch(k.integrate);
     this.emitDispatch = this.emitters.length > 0 ? dispatch(k.emit) : null;
     this.neighbourDispatch = dispatch(k.neighbourCount);
@@ -341,6 +360,7 @@ export class GpuSolver {
     if (this.bodies.length > 0) this.uploadBodySamples();
     this.sort.encode(encoder);
     const pass = encoder.beginComputePass({ label: 'GpuSolver.forces' });
+    if (this.bodyOffsetsOn && this.offsetApplyDispatch) encodeDispatch(pass, this.offsetApplyDispatch);
     for (const d of this.afterSort) encodeDispatch(pass, d);
     for (const d of this.bodyDispatches) encodeDispatch(pass, d);
     pass.end();
@@ -364,7 +384,11 @@ export class GpuSolver {
     }
     this.device.queue.writeBuffer(this.buffers.bodySamples, 0, up);
     this.bodies.forEach((body, k) => {
-      this.bodyBounds.set([...body.position, body.extent + this.params.smoothingRadius], 4 * k);
+      // A spacing of room for the body's in-flight offset (millimetres).
+      this.bodyBounds.set(
+        [...body.position, body.extent + this.params.smoothingRadius + this.spacing],
+        4 * k,
+      );
     });
     this.device.queue.writeBuffer(this.buffers.bodyBounds, 0, this.bodyBounds);
     const starts = this.bodySort.cellStarts;
@@ -403,6 +427,43 @@ export class GpuSolver {
       new Uint8Array(this.emitterData).set(new Uint8Array(one), k * EMITTER.size);
     });
     this.device.queue.writeBuffer(this.buffers.emitters, 0, this.emitterData);
+  }
+
+  /**
+   * In-flight offsets (game/water/coupling.ts, InFlightOffsets, on the GPU): from now on each
+   * body's samples are moved by its offset, and `inputs` (one per body) say what its owner applies
+   * in the coming game tick: the force (N), 1/mass, and whether to start again from zero (the
+   * body is out of reach). The tick's last step, marked by requestBodyOffsetAdvance(), advances
+   * the offsets from the tick's fluid impulse, on the GPU: the CPU never reads them back.
+   */
+  setBodyOffsetInputs(
+    inputs: readonly { applied: readonly number[]; inverseMass: number; reset: boolean }[],
+    seconds: number,
+  ): void {
+    this.bodyOffsetsOn = true;
+    const data = this.offsetInputScratch;
+    inputs.forEach((input, k) => {
+      data.set([input.applied[0], input.applied[1], input.applied[2], input.inverseMass], 8 * k);
+      data.set([seconds, input.reset ? 1 : 0, 0, 0], 8 * k + 4);
+    });
+    this.device.queue.writeBuffer(this.buffers.bodyOffsetInputs, 0, data, 0, 8 * this.bodies.length);
+  }
+
+  /** The next step ends a game tick: it advances the in-flight offsets (setBodyOffsetInputs). */
+  requestBodyOffsetAdvance(): void {
+    this.offsetAdvanceRequested = true;
+  }
+
+  /** Each body's in-flight offset: dx and dv (tests; a read-back the game never waits on). */
+  async readBodyOffsets(): Promise<{ position: number[]; velocity: number[] }[]> {
+    const [raw] = await this.reader.read([
+      { buffer: this.buffers.bodyOffsets, size: 32 * this.bodies.length },
+    ]);
+    const f = new Float32Array(raw);
+    return this.bodies.map((_, k) => ({
+      position: [f[8 * k], f[8 * k + 1], f[8 * k + 2]],
+      velocity: [f[8 * k + 4], f[8 * k + 5], f[8 * k + 6]],
+    }));
   }
 
   /** The game's tick: the body's pose and velocity from its own physics (Havok). */
@@ -510,6 +571,9 @@ export class GpuSolver {
     const pass = encoder.beginComputePass({ label: 'GpuSolver.integrate' });
     encodeDispatch(pass, this.integrateDispatch);
     if (this.emitDispatch) encodeDispatch(pass, this.emitDispatch);
+    if (this.offsetAdvanceRequested && this.offsetAdvanceDispatch)
+      encodeDispatch(pass, this.offsetAdvanceDispatch);
+    this.offsetAdvanceRequested = false;
     pass.end();
     encoder.copyBufferToBuffer(this.buffers.sortedIds, 0, this.buffers.ids, 0, this.buffers.ids.size);
     this.submit(encoder);

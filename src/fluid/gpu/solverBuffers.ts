@@ -33,8 +33,12 @@ export interface SolverBuffers {
   bodyCellStarts: GPUBuffer;
   /** Per workgroup of the bodyForces pass and per body: (force, torque). */
   bodyPartials: GPUBuffer;
-  /** Uniform: each body's centre and reach (extent + h), 8 × vec4. */
+  /** Uniform: each body's centre and reach (extent + h + d: room for its offset), 16 × vec4. */
   bodyBounds: GPUBuffer;
+  /** Per body: its in-flight offset (dx, 0), (dv, 0), which bodyOffsetApply adds to its samples. */
+  bodyOffsets: GPUBuffer;
+  /** Per body, written each game tick: (force its owner applies, 1/m), (offset time constant, reset). */
+  bodyOffsetInputs: GPUBuffer;
   /** One Emitter struct per emitter, written every step; their disk offsets; their claim counters. */
   emitters: GPUBuffer;
   emitterDisks: GPUBuffer;
@@ -87,6 +91,8 @@ export function createSolverBuffers(
     bodyCellStarts: make('bodyCellStarts', 4 * cells),
     bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),
     bodyBounds: make('bodyBounds', 16 * MAX_GPU_BODIES, GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST),
+    bodyOffsets: make('bodyOffsets', 32 * bodies.bodies),
+    bodyOffsetInputs: make('bodyOffsetInputs', 32 * bodies.bodies),
     emitters: make('emitters', EMITTER.size * emitters.count),
     emitterDisks: make('emitterDisks', 16 * emitters.diskPoints),
     emitterClaims: make('emitterClaims', 4 * emitters.count),

@@ -15,7 +15,7 @@ export type PresetFields = Pick<
 >;
 
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<PresetFields>>> = {
-  low: { waterQuality: 'low', waterRender: 'particles', shadows: false, trees: 'few', postProcess: false },
+  low: { waterQuality: 'low', waterRender: 'surface', shadows: false, trees: 'few', postProcess: false },
   medium: { waterQuality: 'medium', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
   high: { waterQuality: 'high', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
 };

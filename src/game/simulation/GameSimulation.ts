@@ -12,7 +12,7 @@ import {
 } from '../rules/ballForces';
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
-import { BALL_MATERIALS, type BallMaterialName } from '../rules/materials';
+import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../rules/materials';
 import type { Aabb, Vec3 } from '../rules/vec';
 import { DEFAULT_SETTINGS, type GameSettings } from '../save/saveData';
 import { BallEntity } from './entities/ballEntity';
@@ -28,8 +28,10 @@ import type {
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
-import { CpuFluidPool, COUPLING_LAG_TICKS, type FluidPool, type PoolInfo } from '../water/fluidPool';
-import { AddedMassCorrection, submergedShare } from '../water/addedMass';
+import { CpuFluidPool, NO_FORCE, type FluidPool, type PoolInfo } from '../water/fluidPool';
+import type { ArrivedForce } from '../water/coupling';
+import type { CoupledShape } from '../water/addedMass';
+import { WaterCoupling, type CouplingOptions } from '../water/coupling';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
 import { TICK_SECONDS } from '../rules/tickRate';
 
@@ -94,8 +96,8 @@ export interface GameSimulationOptions {
   /** Default 'analytic'. */
   water?: WaterMode;
   waterQuality?: WaterQuality;
-  /** The added-mass correction of the lagged coupling (game/water/addedMass.ts); default on. */
-  addedMassCorrection?: boolean;
+  /** How the pools' lagged forces are made implicit (game/water/coupling.ts); default: all of it. */
+  coupling?: CouplingOptions;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
   waterBudget?: number;
 }
@@ -129,9 +131,8 @@ export class GameSimulation {
   private readonly rebuilding = new Set<number>();
   /** Per pool: whether it was behind last tick (to report each slow-down once). */
   private readonly waterBehind: boolean[] = [];
-  /** Per coupled body (the ball, then the push boxes): its added-mass correction. */
-  private readonly addedMass: AddedMassCorrection[];
-  private readonly correctAddedMass: boolean;
+  /** The ball's and the floaters' forces from the pools, made implicit (coupling.ts). */
+  private readonly coupling: WaterCoupling;
   private readonly waterQuality: WaterQuality | undefined;
   private readonly waterBudget: number | undefined;
   private lastSlowReport = -Infinity;
@@ -195,16 +196,20 @@ export class GameSimulation {
       ? []
       : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
-    const lag = pools[0]?.lagTicks ?? COUPLING_LAG_TICKS;
-    this.correctAddedMass = opts.addedMassCorrection ?? true;
     this.waterQuality = opts.waterQuality;
     this.waterBudget = opts.waterBudget;
-    this.addedMass = [
-      new AddedMassCorrection({ shape: 'sphere', radius: BALL_MATERIALS.wood.radius }, lag),
-      ...this.floaterShapes.map(
-        (b) => new AddedMassCorrection({ shape: 'box', halfSize: b.size.map((v) => v / 2) as Vec3 }, lag),
-      ),
+    const shapes: CoupledShape[] = [
+      { shape: 'sphere', radius: BALL_MATERIALS.wood.radius },
+      ...this.floaterShapes.map((b) => ({
+        shape: 'box' as const,
+        halfSize: b.size.map((v) => v / 2) as Vec3,
+      })),
     ];
+    this.coupling = new WaterCoupling(
+      shapes,
+      scenes.map((p) => p.water),
+      opts.coupling,
+    );
   }
 
   /** Havok's pose of each push box and floating plank (floatingBodies order): for tests and tools. */
@@ -308,53 +313,44 @@ export class GameSimulation {
       ...this.floaters.map((b) => b.state()),
       ...this.solids.map((b) => b.state()),
     ];
-    const forces = states.slice(0, 1 + this.floaters.length).map(() => [0, 0, 0, 0, 0, 0]);
+    this.coupling.startTick(states);
+    const masses = [ballMass(BALL_MATERIALS[this.ball.material]), ...this.floaterShapes.map((b) => b.mass)];
+    const dynamics = masses.map((m, b) => this.coupling.dynamics(b, m));
+    const arrived = states.slice(0, 1 + this.floaters.length).map(() => [] as ArrivedForce[]);
     this.pools.forEach((pool, k) => {
-      if (this.rebuilding.has(k)) return;
-      try {
-        pool.tick(states);
-      } catch (error) {
-        if (!(error instanceof FluidUnstableError)) throw error;
-        this.rebuildPool(k);
-        return;
-      }
-      if (pool.behind !== this.waterBehind[k]) {
-        this.waterBehind[k] = pool.behind;
-        const tick = this.rules.tick + 1;
-        if (pool.behind && tick - this.lastSlowReport >= SLOW_REPORT_TICKS) {
-          this.lastSlowReport = tick;
-          this.events.push({ type: 'waterSlowed', tick, pool: pool.id });
+      if (!this.rebuilding.has(k)) {
+        try {
+          pool.tick(states, dynamics);
+        } catch (error) {
+          if (!(error instanceof FluidUnstableError)) throw error;
+          this.rebuildPool(k);
         }
       }
-      forces.forEach((sum, b) => {
-        const f = pool.bodyForce(b);
-        for (let a = 0; a < 3; a++) {
-          sum[a] += f.force[a];
-          sum[3 + a] += f.torque[a];
-        }
-      });
+      // A pool sitting out (rebuilding) adds nothing; its place keeps the pools' order.
+      const sittingOut = this.rebuilding.has(k);
+      arrived.forEach((list, b) => list.push(sittingOut ? NO_FORCE : pool.bodyForce(b)));
+      if (sittingOut || pool.behind === this.waterBehind[k]) return;
+      this.waterBehind[k] = pool.behind;
+      const tick = this.rules.tick + 1;
+      if (pool.behind && tick - this.lastSlowReport >= SLOW_REPORT_TICKS) {
+        this.lastSlowReport = tick;
+        this.events.push({ type: 'waterSlowed', tick, pool: pool.id });
+      }
     });
     // A settling pool's resident floaters settle with its water (PoolSettling).
     const keep = Math.exp(-SETTLE_DAMPING_RATE * TICK_SECONDS);
     for (const b of new Set(this.pools.flatMap((p) => p.settlingResidents))) this.floaters[b - 1].damp(keep);
-    // The added-mass correction keeps light bodies stable under the lagged force (addedMass.ts).
-    forces.forEach((f, b) => {
-      if (!this.correctAddedMass) return;
-      const correction = this.addedMass[b];
-      const share = Math.max(
-        0,
-        ...this.poolScenes.map((p) => submergedShare(correction.shape, states[b].position, p.water)),
-      );
-      const extra = correction.addedMass(share);
-      const c = correction.correction(states[b].velocity, extra);
-      for (let a = 0; a < 3; a++) f[a] += c[a];
-      if (b === 0) this.ball.setExtraMass(extra);
-      else this.floaters[b - 1].setExtraMass(extra);
+    arrived.forEach((forces, b) => {
+      const { force, torque, extraMass } = this.coupling.forBody(b, forces);
+      if (b === 0) {
+        this.ball.setExtraMass(extraMass);
+        this.ball.applyForce(force);
+        this.ball.applyTorque(torque);
+      } else {
+        this.floaters[b - 1].setExtraMass(extraMass);
+        this.floaters[b - 1].applyForceAndTorque(force, torque);
+      }
     });
-    const [ball, ...boxes] = forces;
-    this.ball.applyForce([ball[0], ball[1], ball[2]]);
-    this.ball.applyTorque([ball[3], ball[4], ball[5]]);
-    boxes.forEach((f, i) => this.floaters[i].applyForceAndTorque([f[0], f[1], f[2]], [f[3], f[4], f[5]]));
     this.fluidMsPerTick = performance.now() - started;
   }
 
@@ -422,7 +418,7 @@ export class GameSimulation {
         this.ball.setMaterial(event.to);
         break;
       case 'respawn':
-        for (const c of this.addedMass) c.reset();
+        this.coupling.reset();
         this.ball.setMaterial(event.material);
         this.ball.teleport(event.position);
         if (event.reason === 'levelRestart') this.heading = this.level.spawn.heading;

@@ -1,25 +1,9 @@
 import type { Box, Vec3 } from '../../fluid/vec';
-import { GRAVITY, WATER_DENSITY } from '../rules/materials';
-import { TICK_SECONDS } from '../rules/tickRate';
 
 /**
- * Stable coupling of light bodies to lagged fluid forces (the added-mass correction of
- * partitioned fluid–structure solvers).
- *
- * A body accelerating through water drags water along: the fluid's force holds a term −m_a·a, with
- * m_a the added mass (half the displaced water's mass for a sphere). Havok applies the fluid's
- * force L ticks late. That term then answers an old acceleration, and when m_a exceeds the body's
- * own mass (paper: 52 kg against 262 kg; a 128 kg raft against about 200 kg) each answer
- * overshoots the last, so the body shakes itself apart.
- *
- * So each tick the body's inertia in Havok is raised by an estimate m̂_a of the added mass, and
- * the force it receives is
- *   F = F_fluid(t − L) + m̂_a·a(t − L) + m̂_a·g.
- * The first two terms replace the old acceleration's share of the fluid's force by the current
- * one (which the raised inertia carries implicitly). The third gives back the weight Havok now
- * puts on m̂_a. At rest (a = 0) the body feels exactly F_fluid − m·g, so what floats and how deep
- * is untouched. Only the part of the real added mass that m̂_a misses stays explicit, a ratio
- * (m_a − m̂_a)/(m + m̂_a), well below 1.
+ * The shapes the coupling knows, how much of each is under a water box's rest surface, and the
+ * added mass (the water a body drags along as it accelerates) that coupling.ts's WaterCoupling carries
+ * in Havok's inertia.
  */
 
 /** m̂_a as a share of the submerged volume's water mass: a sphere's heave added mass is ½ρV. */
@@ -47,42 +31,4 @@ export function bodyVolume(shape: CoupledShape): number {
   return shape.shape === 'sphere'
     ? (4 / 3) * Math.PI * shape.radius ** 3
     : 8 * shape.halfSize[0] * shape.halfSize[1] * shape.halfSize[2];
-}
-
-/** One body's correction: its velocity history and the estimate of its added mass. */
-export class AddedMassCorrection {
-  /** Velocity at the start of each recent tick, newest last (what the fluid saw that tick). */
-  private readonly history: Vec3[] = [];
-
-  constructor(
-    readonly shape: CoupledShape,
-    readonly lagTicks: number,
-  ) {}
-
-  /** m̂_a for a body with `share` of its volume under water. */
-  addedMass(share: number): number {
-    return ADDED_MASS_COEFFICIENT[this.shape.shape] * WATER_DENSITY * bodyVolume(this.shape) * share;
-  }
-
-  /**
-   * Records this tick's starting velocity and returns the force to add to the lagged fluid force,
-   * m̂_a·(a(t − L) + g·up), for a body whose inertia in Havok is raised by `addedMass`.
-   */
-  correction(velocity: Vec3, addedMass: number): Vec3 {
-    this.history.push([...velocity]);
-    if (this.history.length > this.lagTicks + 2) this.history.shift();
-    const lagged = this.history.length - 1 - this.lagTicks;
-    const a: Vec3 =
-      lagged >= 1
-        ? ([0, 1, 2].map(
-            (k) => (this.history[lagged][k] - this.history[lagged - 1][k]) / TICK_SECONDS,
-          ) as Vec3)
-        : [0, 0, 0];
-    return [addedMass * a[0], addedMass * (a[1] + GRAVITY), addedMass * a[2]];
-  }
-
-  /** A teleport (respawn) breaks the velocity history. */
-  reset(): void {
-    this.history.length = 0;
-  }
 }

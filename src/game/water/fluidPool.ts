@@ -6,6 +6,7 @@ import type { Box, Vec3 } from '../../fluid/vec';
 import { TICK_SECONDS } from '../rules/tickRate';
 import { nextSubStep } from '../../fluid/params';
 import { BALL_BODY, insideBox, type PoolScene } from './poolScene';
+import { InFlightOffsets, type ArrivedForce } from './coupling';
 
 /**
  * The coupling's fixed lag: the force applied to the ball at tick t is the fluid's force computed
@@ -28,10 +29,26 @@ export interface PoolInfo {
   heldTicks: number;
 }
 
-/** The ball as the fluid sees it each tick (from Havok). */
+/** A coupled body as the fluid sees it each tick (from Havok). */
 export type BallState = RigidBodyState;
 
-export const ZERO_FORCE: Readonly<BodyForce> = { force: [0, 0, 0], torque: [0, 0, 0], contacts: 0 };
+/**
+ * What a lock-step pool needs besides the pose to carry a body through its sub-steps: its mass in
+ * Havok and the acceleration of everything but the water (gravity, contacts, the player's push)
+ * over the last tick. Moved bodies (platforms, gates) have none: the water does not move them.
+ */
+export interface BodyDynamics {
+  mass: number;
+  otherAcceleration: Vec3;
+}
+
+/** What a pool hands out before any force has arrived. */
+export const NO_FORCE: Readonly<ArrivedForce> = {
+  force: [0, 0, 0],
+  torque: [0, 0, 0],
+  contacts: 0,
+  ageTicks: null,
+};
 
 /** One pool's fluid as GameSimulation drives it, whichever solver runs it. */
 export interface FluidPool {
@@ -46,9 +63,12 @@ export interface FluidPool {
    * rafts, then the moving platforms and gates in water: PoolScene.bodyIds order) in the state
    * Havok has it; throws FluidUnstableError.
    */
-  tick(bodies: readonly BallState[]): void;
-  /** The fluid's force and torque on body k from `lagTicks` ticks ago, or the newest that has arrived. */
-  bodyForce(k: number): Readonly<BodyForce>;
+  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void;
+  /**
+   * The fluid's force and torque on body k from `lagTicks` ticks ago, or the newest that has
+   * arrived, with its age (WaterCoupling corrects it for what the body did since).
+   */
+  bodyForce(k: number): Readonly<ArrivedForce>;
   /** The resident floaters (body indices) that the pool damped with its water in its newest tick: PoolSettling. */
   readonly settlingResidents: readonly number[];
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
@@ -120,15 +140,25 @@ export function runTick(
   solver: TickSolver,
   bodies: readonly BallState[],
   slots: BodySlots,
-  hooks: { prepare?: () => void; beforeStep?: (dt: number, last: boolean) => void } = {},
+  hooks: {
+    prepare?: () => void;
+    beforeStep?: (dt: number, last: boolean) => void;
+    /** Where body k is `elapsed` into the tick (default: along its velocity from the tick's start). */
+    bodyAt?: (k: number, elapsed: number) => BallState;
+  } = {},
 ): number {
   const present = solver.bodies.map((_, k) => insideBox(bodies[k].position, slots.reach[k]));
+  const bodyAt =
+    hooks.bodyAt ?? ((k: number, elapsed: number) => bodyInFluid(bodies[k], elapsed, true, slots.parked[k]));
   let remaining = TICK_SECONDS;
   let elapsed = 0;
   let steps = 0;
   while (remaining > TICK_SECONDS * 1e-9) {
     for (let k = 0; k < present.length; k++)
-      solver.setBodyState(k, bodyInFluid(bodies[k], elapsed, present[k], slots.parked[k]));
+      solver.setBodyState(
+        k,
+        present[k] ? bodyAt(k, elapsed) : bodyInFluid(bodies[k], 0, false, slots.parked[k]),
+      );
     hooks.prepare?.();
     const dt = nextSubStep(solver.params.timeStep ?? solver.stableTimeStep(), remaining);
     hooks.beforeStep?.(dt, remaining - dt <= TICK_SECONDS * 1e-9);
@@ -206,19 +236,31 @@ export class LaggedForces {
     return this.newest;
   }
 
-  /** Body k's force to apply after `ticks` ticks have run: that of tick ticks − 1 − L. */
-  forBody(k: number, ticks: number): Readonly<BodyForce> {
+  /** Body k's force to apply after `ticks` ticks have run: that of tick ticks − 1 − L, with its age. */
+  forBody(k: number, ticks: number): Readonly<ArrivedForce> {
     const wanted = ticks - 1 - this.lagTicks;
-    if (wanted < 0) return ZERO_FORCE;
-    return (this.byTick.get(wanted) ?? this.byTick.get(this.newest))?.[k] ?? ZERO_FORCE;
+    if (wanted < 0) return NO_FORCE;
+    const tick = this.byTick.has(wanted) ? wanted : this.newest;
+    const force = this.byTick.get(tick)?.[k];
+    return force ? { ...force, ageTicks: ticks - 1 - tick } : NO_FORCE;
   }
 }
 
 /**
- * One pool on the CPU reference solver: each tick the bodies' states go in, the fluid advances by
- * one tick in CFL sub-steps with the bodies moving along their velocities, and each body's mean
- * force and torque over the tick (impulse / tick) go into a ring that hands them back L ticks
- * later. A body away from the pool is parked above it, where no particle reaches it.
+ * One pool on the CPU reference solver. Each tick the bodies' states go in and the fluid advances
+ * by one tick in CFL sub-steps; each body's mean force and torque over the tick (impulse / tick)
+ * come out. A body away from the pool is parked above it, where no particle reaches it.
+ *
+ * Lock-step (lagTicks 0, with the bodies' dynamics given): the bodies in reach move through the
+ * sub-steps under the fluid's force of each sub-step plus the rest of what Havok applied last
+ * tick, and the force goes to Havok in the same tick. The fluid's contact with a body is stiff (a
+ * wood ball in a 2 m pool at d = 0.1 m bounces on it at 8 Hz): resolved at the fluid's own step it
+ * is part of the SPH, answered ticks late it pumps energy (docs/water-coupling.md).
+ * Lagged (lagTicks L > 0, the game's default, as a GPU's read-back ring): the force of tick t − L
+ * is handed out. With the dynamics given, the bodies move along their velocities shifted by their
+ * in-flight offsets (coupling.ts): the fluid sees each body as if Havok had already applied what
+ * the fluid pushed, so the stiff contact is answered at once and the lag pumps nothing. Without
+ * them (or `useInFlight` false), the plain lag of before.
  */
 export class CpuFluidPool implements FluidPool {
   readonly id: string;
@@ -236,6 +278,8 @@ export class CpuFluidPool implements FluidPool {
   constructor(
     pool: PoolScene,
     readonly lagTicks = COUPLING_LAG_TICKS,
+    /** Lagged: show the fluid the impulses Havok has not applied yet (default true; false: the old plain lag). */
+    private readonly useInFlight = true,
   ) {
     this.id = pool.id;
     const setup = buildScene(pool.scene);
@@ -248,32 +292,80 @@ export class CpuFluidPool implements FluidPool {
     );
     this.forces = new LaggedForces(lagTicks);
     this.settling = new PoolSettling(pool.residents, this.slots.reach);
+    this.inFlight = new InFlightOffsets(this.solver.bodies.length);
   }
 
   get settlingResidents(): readonly number[] {
     return this.settling.damped;
   }
 
-  tick(bodies: readonly BallState[]): void {
+  /** The fluid's impulses Havok has not applied yet (lagged ticks with dynamics). */
+  private readonly inFlight: InFlightOffsets;
+  /** Whether the last tick moved the bodies by what it hands out (lock-step or in-flight offsets). */
+  private compensating = false;
+
+  /** Body k's in-flight offset (tests: the GPU pool's twin). */
+  inFlightOffset(k: number): { position: Vec3; velocity: Vec3 } {
+    return this.inFlight.offset(k);
+  }
+
+  /** Whether a tick carries the bodies through its sub-steps (see the class comment). */
+  get lockStep(): boolean {
+    return this.lagTicks === 0;
+  }
+
+  /**
+   * `applied`: the force Havok applies in this tick per body, where the caller applies the forces
+   * with a lag of its own (the worker's page); absent, what this pool hands out next.
+   */
+  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[], applied?: readonly Vec3[]): void {
     const s = this.solver;
     s.velocityDamping = this.settling.rate(s.time, bodies);
     const impulses = s.bodies.map(() => [0, 0, 0, 0, 0, 0]);
     let contacts = 0;
     let elapsed = 0;
+    const lockStep = this.lockStep && !applied;
+    const carried =
+      lockStep && dynamics ? bodies.map((b) => ({ ...b, velocity: [...b.velocity] as Vec3 })) : null;
+    const offsets = lockStep || !dynamics || !this.useInFlight ? null : this.inFlight;
+    const present = bodies.map((b, k) => insideBox(b.position, this.slots.reach[k]));
+    present.forEach((inReach, k) => !inReach && this.inFlight.reset(k));
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       prepare: () => s.updateForces(),
+      // Bodies without dynamics (moved by script), and every body when lagged, move along their velocity.
+      bodyAt: (k, at) =>
+        carried && dynamics?.[k]
+          ? carried[k]
+          : bodyInFluid(
+              offsets && dynamics?.[k] ? offsets.shifted(k, bodies[k]) : bodies[k],
+              at,
+              true,
+              this.slots.parked[k],
+            ),
       beforeStep: (dt) => {
         s.bodies.forEach((body, k) => {
           for (let a = 0; a < 3; a++) {
             impulses[k][a] += body.force[a] * dt;
             impulses[k][3 + a] += body.torque[a] * dt;
           }
+          // Symplectic Euler with this sub-step's fluid force, as the fluid's own particles move.
+          // (The spin stays Havok's for the tick: a rolling ball's is not the water's to change.)
+          const d = dynamics?.[k];
+          if (!carried || !d) return;
+          const v = carried[k].velocity;
+          const p = [...carried[k].position] as Vec3;
+          for (let a = 0; a < 3; a++) {
+            v[a] += (body.force[a] / d.mass + d.otherAcceleration[a]) * dt;
+            p[a] += v[a] * dt;
+          }
+          carried[k].position = p;
         });
         contacts = Math.max(contacts, s.bodies[BALL_BODY].contacts);
         elapsed += dt;
       },
     });
     this.ballContacts = contacts;
+    this.compensating = dynamics !== undefined && (lockStep || this.useInFlight);
     this.forces.record(
       this.tickCount,
       impulses.map((j, k) => ({
@@ -282,11 +374,25 @@ export class CpuFluidPool implements FluidPool {
         contacts: s.bodies[k].contacts,
       })),
     );
+    // What Havok applies in this tick (the force handed out next), against what the fluid pushed.
+    if (offsets && dynamics)
+      dynamics.forEach((d, k) => {
+        if (!present[k]) return;
+        const applied = this.forces.forBody(k, this.tickCount + 1);
+        offsets.advance(
+          k,
+          elapsed,
+          [0, 1, 2].map((a) => impulses[k][a] / elapsed),
+          applied.force,
+          d.mass,
+        );
+      });
     this.tickCount++;
   }
 
-  bodyForce(k: number): Readonly<BodyForce> {
-    return this.forces.forBody(k, this.tickCount);
+  bodyForce(k: number): Readonly<ArrivedForce> {
+    const force = this.forces.forBody(k, this.tickCount);
+    return this.compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
   }
 
   settle(): Promise<void> {

@@ -1,5 +1,6 @@
 /// <reference lib="webworker" />
-import { CpuFluidPool, type BallState, type PoolInfo } from './fluidPool';
+import { CpuFluidPool, type BallState, type BodyDynamics, type PoolInfo } from './fluidPool';
+import type { Vec3 } from '../../fluid/vec';
 import type { BodyForce } from '../../fluid/bodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { PoolScene } from './poolScene';
@@ -7,10 +8,19 @@ import type { PoolScene } from './poolScene';
 /**
  * One pool on the CPU reference solver in a Web Worker (the WebGL2 fallback). The page posts each
  * tick's body states; the worker advances one tick and answers with that tick's forces (no lag
- * here: the page applies its own) and the particle positions in a transferred buffer.
+ * here: the page applies its own, and sends what it applies so the pool keeps the bodies'
+ * in-flight offsets) and the particle positions in a transferred buffer.
  */
 export type WorkerRequest =
-  { type: 'init'; pool: PoolScene } | { type: 'tick'; tick: number; bodies: BallState[] };
+  | { type: 'init'; pool: PoolScene }
+  | {
+      type: 'tick';
+      tick: number;
+      bodies: BallState[];
+      /** The bodies' dynamics and the forces the page applies in this tick: the in-flight offsets (coupling.ts). */
+      dynamics?: BodyDynamics[];
+      applied?: Vec3[];
+    };
 
 export type WorkerReply =
   | { type: 'ready'; particles: number }
@@ -37,7 +47,7 @@ self.onmessage = (event: MessageEvent<WorkerRequest>) => {
   if (!pool) return;
   const started = performance.now();
   try {
-    pool.tick(request.bodies);
+    pool.tick(request.bodies, request.dynamics, request.applied);
   } catch (error) {
     post({
       type: 'failed',
@@ -47,7 +57,10 @@ self.onmessage = (event: MessageEvent<WorkerRequest>) => {
     });
     return;
   }
-  const forces = request.bodies.map((_, k) => ({ ...pool!.bodyForce(k) }));
+  const forces = request.bodies.map((_, k): BodyForce => {
+    const { force, torque, contacts } = pool!.bodyForce(k);
+    return { force, torque, contacts };
+  });
   const positions = pool.solver.positions.slice();
   post(
     {

@@ -1,4 +1,4 @@
-import type { BodyForce } from '../../fluid/bodies';
+import { IN_FLIGHT_SECONDS, type ArrivedForce } from './coupling';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { Vec3 } from '../../fluid/vec';
 import type { GpuContext } from '../../fluid/gpu/context';
@@ -11,11 +11,12 @@ import {
   runTick,
   PoolSettling,
   type BallState,
+  type BodyDynamics,
   type BodySlots,
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
-import { BALL_BODY, type PoolScene } from './poolScene';
+import { BALL_BODY, insideBox, type PoolScene } from './poolScene';
 
 /**
  * Read-backs in flight at which the GPU counts as behind: each tick asks for one, so this many
@@ -41,6 +42,8 @@ export class GpuFluidPool implements FluidPool {
   private readonly settling: PoolSettling;
   private lastSubSteps = 0;
   ballContacts = 0;
+  /** Whether the newest tick moved the bodies' samples by their in-flight offsets (dynamics given). */
+  private compensating = false;
   /** Ticks the water stood still since the pool was built because the GPU was behind. */
   heldTicks = 0;
   /** Whether the last tick was held (the water slows down instead of the game stalling). */
@@ -89,7 +92,7 @@ export class GpuFluidPool implements FluidPool {
     return this.spacingMetres;
   }
 
-  tick(bodies: readonly BallState[]): void {
+  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void {
     this.collect();
     const stats = this.solver.latestStats;
     if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);
@@ -105,10 +108,23 @@ export class GpuFluidPool implements FluidPool {
     const s = this.solver;
     s.setVelocityDamping(this.settling.rate(s.time, bodies));
     s.beginForceAverage();
+    // In-flight offsets (coupling.ts): what Havok applies in this tick is the force handed out
+    // next; the GPU moves each body's samples by what it has pushed beyond that.
+    this.compensating = dynamics !== undefined;
+    if (dynamics)
+      s.setBodyOffsetInputs(
+        s.bodies.map((_, k) => ({
+          applied: this.forces.forBody(k, this.tickCount + 1).force,
+          inverseMass: dynamics[k] ? 1 / dynamics[k].mass : 0,
+          reset: !dynamics[k] || !insideBox(bodies[k].position, this.slots.reach[k]),
+        })),
+        IN_FLIGHT_SECONDS,
+      );
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {
         if (!last) return;
         s.requestStats();
+        if (dynamics) s.requestBodyOffsetAdvance();
         this.stepTicks.set(s.stepCount, this.tickCount);
       },
     });
@@ -138,9 +154,10 @@ export class GpuFluidPool implements FluidPool {
     for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
   }
 
-  bodyForce(k: number): Readonly<BodyForce> {
+  bodyForce(k: number): Readonly<ArrivedForce> {
     this.collect();
-    return this.forces.forBody(k, this.tickCount);
+    const force = this.forces.forBody(k, this.tickCount);
+    return this.compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
   }
 
   async settle(): Promise<void> {

@@ -1,6 +1,14 @@
-import type { BodyForce } from '../../fluid/bodies';
+import type { ArrivedForce } from './coupling';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
-import { COUPLING_LAG_TICKS, LaggedForces, type BallState, type FluidPool, type PoolInfo } from './fluidPool';
+import {
+  COUPLING_LAG_TICKS,
+  LaggedForces,
+  type BallState,
+  type BodyDynamics,
+  type FluidPool,
+  type PoolInfo,
+} from './fluidPool';
+import type { Vec3 } from '../../fluid/vec';
 import type { WorkerReply, WorkerRequest } from './fluidWorker';
 import type { PoolScene } from './poolScene';
 
@@ -22,6 +30,8 @@ export class WorkerFluidPool implements FluidPool {
   /** As the worker's pool had them in its newest answer. */
   settlingResidents: readonly number[] = [];
   private tickCount = 0;
+  /** Whether the newest request sent the bodies' dynamics (the worker keeps their in-flight offsets). */
+  private compensating = false;
   private inFlight: number | null = null;
   private readonly forces: LaggedForces;
   private latestInfo: PoolInfo;
@@ -76,24 +86,33 @@ export class WorkerFluidPool implements FluidPool {
     for (const resolve of this.waiters.splice(0)) resolve();
   }
 
-  tick(bodies: readonly BallState[]): void {
+  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void {
     if (this.failure) throw this.failure;
     this.behind = this.inFlight !== null;
     if (this.behind) this.heldTicks++;
     else {
       this.inFlight = this.tickCount;
+      this.compensating = dynamics !== undefined;
       const request: WorkerRequest = {
         type: 'tick',
         tick: this.tickCount,
         bodies: bodies.map((b) => ({ ...b })),
+        // What this page applies in this tick: the force handed out next (in-flight offsets).
+        ...(dynamics
+          ? {
+              dynamics: dynamics.map((d) => ({ ...d })),
+              applied: bodies.map((_, k) => [...this.forces.forBody(k, this.tickCount + 1).force] as Vec3),
+            }
+          : {}),
       };
       this.worker.postMessage(request);
     }
     this.tickCount++;
   }
 
-  bodyForce(k: number): Readonly<BodyForce> {
-    return this.forces.forBody(k, this.tickCount);
+  bodyForce(k: number): Readonly<ArrivedForce> {
+    const force = this.forces.forBody(k, this.tickCount);
+    return this.compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
   }
 
   settle(): Promise<void> {

@@ -112,7 +112,8 @@ describe('quality presets', () => {
     expect(lookOptions(low)).toMatchObject({
       graphicsQuality: 'low',
       waterQuality: 'low',
-      waterRender: 'particles',
+      // Low draws the cheaper surface (half resolution, one smoothing pass), not loose particles.
+      waterRender: 'surface',
       shadows: false,
       trees: 'few',
       postProcess: false,

@@ -141,7 +141,7 @@ describe('the ball in a pool of SPH water (GameSimulation, CPU fluid)', () => {
     expect(wet).toBeLessThan(0.85 * dry);
   });
 
-  it('the added-mass correction keeps a floating ball steady under a long coupling lag (8 ticks)', async () => {
+  it('the added-mass correction keeps a floating ball steady under a long plain coupling lag (8 ticks, no in-flight offsets: the GPU and worker pools)', async () => {
     const bobbing = (addedMassCorrection: boolean) =>
       (async () => {
         const level = poolLevel('wood', POOL_SURFACE + R + 0.1, { spacing: 0.125 });
@@ -150,8 +150,8 @@ describe('the ball in a pool of SPH water (GameSimulation, CPU fluid)', () => {
           await loadHavokNode(),
           {},
           {
-            water: (pool) => Promise.resolve(new CpuFluidPool(pool, 8)),
-            addedMassCorrection,
+            water: (pool) => Promise.resolve(new CpuFluidPool(pool, 8, false)),
+            coupling: { addedMass: addedMassCorrection },
           },
         );
         try {

@@ -51,6 +51,33 @@ describe('GpuFluidPool', () => {
     expect(gpu.info()).toMatchObject({ solver: 'gpu', particles: cpu.info().particles, heldTicks: 0 });
   });
 
+  it('moves the body by its in-flight offset as the CPU twin does: the impulses Havok has not applied yet, on the GPU', async () => {
+    const gpu = await GpuFluidPool.create(await testGpu(), scene);
+    pools.push(gpu);
+    const cpu = new CpuFluidPool(scene);
+    const dynamics = [{ mass: 300, otherAcceleration: [0, -9.81, 0] as [number, number, number] }];
+    const offsets: [number, number][] = [];
+    // The ball lowered into the water at 0.5 m/s, as above: the lift rises each tick, and Havok
+    // gets it two ticks late, so the offset's velocity points up.
+    for (let t = 0; t < 60; t++) {
+      const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
+      await gpu.settle();
+      gpu.tick([ball], dynamics);
+      cpu.tick([ball], dynamics);
+      if (t % 10 === 9) {
+        const [g] = await gpu.solver.readBodyOffsets();
+        offsets.push([g.velocity[1], cpu.inFlightOffset(0).velocity[1]]);
+      }
+    }
+    console.log(
+      `in-flight offset's vertical velocity (GPU / CPU) every 10 ticks, mm/s: ${offsets.map(([g, c]) => `${(g * 1e3).toFixed(2)}/${(c * 1e3).toFixed(2)}`).join(' ')}`,
+    );
+    expect(gpu.bodyForce(0).compensated).toBe(true);
+    const [g, c] = offsets[offsets.length - 1];
+    expect(c).toBeGreaterThan(0);
+    expect(Math.abs(g - c)).toBeLessThan(0.2 * Math.abs(c));
+  });
+
   it('when the GPU falls behind, ticks hold the water instead of waiting, and it moves again once the GPU catches up', async () => {
     const gpu = await GpuFluidPool.create(await testGpu(), scene);
     pools.push(gpu);

@@ -1,0 +1,25 @@
+// Each body's samples, uploaded at the pose the body's owner (the game's Havok) gave, moved by the
+// body's in-flight offset: the motion that the fluid's impulses not yet applied by the owner add
+// (game/water/coupling.ts, InFlightOffsets). Positions move by dx, velocities by dv. Runs after
+// every upload, before density. The samples stay in the cells the CPU sorted them into: an offset
+// is millimetres, against cells of h.
+
+@group(0) @binding(0) var<storage, read_write> bodySamples: array<vec4f>;
+@group(0) @binding(1) var<storage, read> bodyOffsets: array<vec4f>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn bodyOffsetApply(
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+) {
+  let s = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+  if (s >= arrayLength(&bodySamples) / 3u) {
+    return;
+  }
+  let sample = bodySamples[3u * s];
+  let motion = bodySamples[3u * s + 1u];
+  let k = u32(motion.w);
+  bodySamples[3u * s] = vec4f(sample.xyz + bodyOffsets[2u * k].xyz, sample.w);
+  bodySamples[3u * s + 1u] = vec4f(motion.xyz + bodyOffsets[2u * k + 1u].xyz, motion.w);
+}
