@@ -3,7 +3,9 @@ import { kineticEnergy } from '../../../src/fluid/diagnostics';
 import { BALL_MATERIALS, WATER_DENSITY, ballMass } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
-import { CpuFluidPool } from '../../../src/game/water/fluidPool';
+import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
+import { IN_FLIGHT_SECONDS, InFlightOffsets, WaterCoupling } from '../../../src/game/water/coupling';
+import { GRAVITY } from '../../../src/game/rules/materials';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
 import { NONE, POOL_SURFACE, capFraction, poolLevel } from './pools';
@@ -115,14 +117,13 @@ describe('the water coupling does not pump energy (CPU fluid, a wood ball set do
     // Archimedes within 5% (measured 0.682 against 0.7: the SPH surface is d/2 soft).
     expect(Math.abs(run.submerged - ratio) / ratio).toBeLessThan(0.05);
   };
-  const lockStep = setDown(0, 20);
 
   it("the game's coupling (the force two ticks late, the fluid seeing the impulses in flight): water and ball come to rest for 20 s, where lock-step does", async () => {
     const game = await setDown(2, 20);
     report('two-tick lag with in-flight offsets', game);
     expectAtRest(game);
     // Lag does not matter: the float depth as lock-step's within 2%, the settling time within 20%.
-    const reference = await lockStep;
+    const reference = await setDown(0, 20);
     report('lock-step', reference);
     expectAtRest(reference);
     expect(Math.abs(game.submerged - reference.submerged) / reference.submerged).toBeLessThan(0.02);
@@ -137,5 +138,60 @@ describe('the water coupling does not pump energy (CPU fluid, a wood ball set do
     expect(atRest(run)).toBe(false);
     expect(settleSeconds(run)).toBeGreaterThan(7);
     expect(mean(run.energy.slice(5))).toBeGreaterThan(5 * NOISE_J_PER_KG);
+  });
+});
+
+describe('the in-flight offsets and WaterCoupling (bookkeeping, no fluid)', () => {
+  const dt = 1 / TICK_RATE;
+  const at = (y: number, vy = 0): BallState => ({
+    position: [0, y, 0],
+    orientation: [0, 0, 0, 1],
+    velocity: [0, vy, 0],
+    angularVelocity: [0, 0, 0],
+  });
+
+  it('an offset holds what the fluid pushed beyond what Havok applied, and hands it back over IN_FLIGHT_SECONDS', () => {
+    const offsets = new InFlightOffsets(1);
+    // Havok applies what the fluid pushes: nothing is in flight.
+    for (let t = 0; t < 10; t++) offsets.advance(0, dt, [0, 500, 0], [0, 500, 0], 100);
+    expect(offsets.offset(0).velocity[1]).toBe(0);
+    // The fluid pushes 100 N more than Havok got, for one tick: Δv = 100 N · dt / 100 kg, then the leak.
+    offsets.advance(0, dt, [0, 600, 0], [0, 500, 0], 100);
+    const keep = Math.exp(-dt / IN_FLIGHT_SECONDS);
+    expect(offsets.offset(0).velocity[1]).toBeCloseTo(dt * keep, 12);
+    expect(offsets.offset(0).position[1]).toBeCloseTo(dt * keep * dt * keep, 12);
+    // Havok then gets it (two ticks late, as the pool hands it out): the offset leaks to nothing.
+    for (let t = 0; t < TICK_RATE; t++) offsets.advance(0, dt, [0, 500, 0], [0, 500, 0], 100);
+    expect(offsets.offset(0).velocity[1]).toBeCloseTo(
+      dt * Math.exp((-(TICK_RATE + 1) * dt) / IN_FLIGHT_SECONDS),
+      12,
+    );
+    expect(offsets.shifted(0, at(1)).position[1]).toBeCloseTo(1 + offsets.offset(0).position[1], 12);
+    offsets.reset(0);
+    expect(offsets.offset(0)).toEqual({ position: [0, 0, 0], velocity: [0, 0, 0] });
+  });
+
+  it('a compensated force goes to Havok as it is; an uncompensated one gets the added-mass correction of its own age', () => {
+    const water = {
+      min: [-5, -2, -5] as [number, number, number],
+      max: [5, 0, 5] as [number, number, number],
+    };
+    const coupling = new WaterCoupling([{ shape: 'sphere', radius: R }], [water]);
+    // The ball half under the surface, its velocity jumping from 0 to −0.12 m/s two ticks ago.
+    for (const v of [0, -0.12, -0.12]) coupling.startTick([at(0, v)]);
+    const force = {
+      force: [0, 3000, 0] as [number, number, number],
+      torque: [0, 0, 0] as [number, number, number],
+      contacts: 10,
+    };
+    const compensated = coupling.forBody(0, [{ ...force, ageTicks: 2, compensated: true }]);
+    expect(compensated).toEqual({ force: [0, 3000, 0], torque: [0, 0, 0], extraMass: 0 });
+    // Half a sphere: ½ρV of it as added mass; the tick the force is from started with a = −0.12 / dt.
+    const plain = coupling.forBody(0, [{ ...force, ageTicks: 1 }]);
+    const added = 0.5 * WATER_DENSITY * ((4 / 3) * Math.PI * R ** 3) * 0.5;
+    expect(plain.extraMass).toBeCloseTo(added, 9);
+    expect(plain.force[1]).toBeCloseTo(3000 + added * (-0.12 / dt + GRAVITY), 6);
+    // Two ticks old: the tick before the jump, a = 0.
+    expect(coupling.forBody(0, [{ ...force, ageTicks: 2 }]).force[1]).toBeCloseTo(3000 + added * GRAVITY, 6);
   });
 });
