@@ -251,7 +251,6 @@ export class GpuSolver {
           ]
         : [];
     if (this.bodies.length > 0) {
-      const samples = this.bodies.reduce((sum, body) => sum + body.sampleCount, 0);
       this.offsetApplyDispatch = {
         pipeline: k.bodyOffsetApply.pipeline,
         bindGroup: k.bodyOffsetApply.bind(b),

@@ -12,10 +12,10 @@ import type { BallState, BodyDynamics } from './fluidPool';
  * - A lock-step pool (the CPU pool at lag 0) carries the body through its sub-steps under the
  *   fluid's force of each sub-step plus what Havok applied besides (`dynamics`), and hands the
  *   tick's mean force back in the same tick: applied as it is.
- * - A lagged pool with in-flight offsets (the CPU pool at lag > 0) shows the fluid each body
- *   moved by the impulses Havok has not applied yet (InFlightOffsets) and hands out the force of
- *   tick t − age: applied as it is too.
- * - A lagged pool without them (the GPU's read-back ring, the worker, so far) hands out a force
+ * - A lagged pool with in-flight offsets (the game's CPU, GPU and worker pools) shows the fluid
+ *   each body moved by the impulses Havok has not applied yet (InFlightOffsets) and hands out the
+ *   force of tick t − age: applied as it is too.
+ * - A lagged pool without them (given no dynamics, or the plain lag of tests) hands out a force
  *   computed `age` ticks ago. A body accelerating through water drags water along: the fluid's force holds a term
  *   −m_a·a, and answering an old acceleration it overshoots when m_a exceeds the body's mass
  *   (paper: 52 kg against 262 kg; a 128 kg raft against about 200 kg). So Havok's inertia is
@@ -89,7 +89,7 @@ export class InFlightOffsets {
     this.offsets.fill(0, 6 * k, 6 * k + 6);
   }
 
-  /** Body k's offset: Δx and Δv (tests, the debug overlay). */
+  /** Body k's offset: Δx and Δv (tests). */
   offset(k: number): { position: Vec3; velocity: Vec3 } {
     const o = this.offsets;
     return {

@@ -50,6 +50,14 @@ export const NO_FORCE: Readonly<ArrivedForce> = {
   ageTicks: null,
 };
 
+/**
+ * A pool's handed-out force, flagged `compensated` when the pool moved the bodies by what it hands
+ * out in the tick it computed it (lock-step, in-flight offsets): Havok applies it as it is.
+ */
+export function handedOut(force: Readonly<ArrivedForce>, compensating: boolean): Readonly<ArrivedForce> {
+  return compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
+}
+
 /** One pool's fluid as GameSimulation drives it, whichever solver runs it. */
 export interface FluidPool {
   readonly id: string;
@@ -330,18 +338,13 @@ export class CpuFluidPool implements FluidPool {
     const offsets = lockStep || !dynamics || !this.useInFlight ? null : this.inFlight;
     const present = bodies.map((b, k) => insideBox(b.position, this.slots.reach[k]));
     present.forEach((inReach, k) => !inReach && this.inFlight.reset(k));
+    // Where the fluid sees each body at the tick's start: moved by its in-flight offset when it has one.
+    const seen = bodies.map((b, k) => (offsets && dynamics?.[k] ? offsets.shifted(k, b) : b));
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       prepare: () => s.updateForces(),
       // Bodies without dynamics (moved by script), and every body when lagged, move along their velocity.
       bodyAt: (k, at) =>
-        carried && dynamics?.[k]
-          ? carried[k]
-          : bodyInFluid(
-              offsets && dynamics?.[k] ? offsets.shifted(k, bodies[k]) : bodies[k],
-              at,
-              true,
-              this.slots.parked[k],
-            ),
+        carried && dynamics?.[k] ? carried[k] : bodyInFluid(seen[k], at, true, this.slots.parked[k]),
       beforeStep: (dt) => {
         s.bodies.forEach((body, k) => {
           for (let a = 0; a < 3; a++) {
@@ -378,12 +381,12 @@ export class CpuFluidPool implements FluidPool {
     if (offsets && dynamics)
       dynamics.forEach((d, k) => {
         if (!present[k]) return;
-        const applied = this.forces.forBody(k, this.tickCount + 1);
+        const force = applied?.[k] ?? this.forces.forBody(k, this.tickCount + 1).force;
         offsets.advance(
           k,
           elapsed,
           [0, 1, 2].map((a) => impulses[k][a] / elapsed),
-          applied.force,
+          force,
           d.mass,
         );
       });
@@ -391,8 +394,7 @@ export class CpuFluidPool implements FluidPool {
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {
-    const force = this.forces.forBody(k, this.tickCount);
-    return this.compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
+    return handedOut(this.forces.forBody(k, this.tickCount), this.compensating);
   }
 
   settle(): Promise<void> {

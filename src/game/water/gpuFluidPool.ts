@@ -7,6 +7,7 @@ import { buildScene } from '../../fluid/scene';
 import {
   COUPLING_LAG_TICKS,
   LaggedForces,
+  handedOut,
   bodySlots,
   runTick,
   PoolSettling,
@@ -156,8 +157,7 @@ export class GpuFluidPool implements FluidPool {
 
   bodyForce(k: number): Readonly<ArrivedForce> {
     this.collect();
-    const force = this.forces.forBody(k, this.tickCount);
-    return this.compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
+    return handedOut(this.forces.forBody(k, this.tickCount), this.compensating);
   }
 
   async settle(): Promise<void> {

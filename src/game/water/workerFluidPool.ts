@@ -3,6 +3,7 @@ import { FluidUnstableError } from '../../fluid/cpuSolver';
 import {
   COUPLING_LAG_TICKS,
   LaggedForces,
+  handedOut,
   type BallState,
   type BodyDynamics,
   type FluidPool,
@@ -111,8 +112,7 @@ export class WorkerFluidPool implements FluidPool {
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {
-    const force = this.forces.forBody(k, this.tickCount);
-    return this.compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
+    return handedOut(this.forces.forBody(k, this.tickCount), this.compensating);
   }
 
   settle(): Promise<void> {

@@ -8,6 +8,7 @@ import { IN_FLIGHT_SECONDS, InFlightOffsets, WaterCoupling } from '../../../src/
 import { GRAVITY } from '../../../src/game/rules/materials';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
+import { poolScenes } from '../../../src/game/water/poolScene';
 import { NONE, POOL_SURFACE, capFraction, poolLevel } from './pools';
 
 /**
@@ -193,5 +194,32 @@ describe('the in-flight offsets and WaterCoupling (bookkeeping, no fluid)', () =
     expect(plain.force[1]).toBeCloseTo(3000 + added * (-0.12 / dt + GRAVITY), 6);
     // Two ticks old: the tick before the jump, a = 0.
     expect(coupling.forBody(0, [{ ...force, ageTicks: 2 }]).force[1]).toBeCloseTo(3000 + added * GRAVITY, 6);
+  });
+});
+
+describe("the worker's pool keeps the offsets from the forces its page applies", () => {
+  it('a lag-0 pool told what Havok applies tracks the offsets of the lag-2 pool that hands those forces out', () => {
+    const [scene] = poolScenes(poolLevel('wood', 0, { spacing: 0.125 }));
+    const page = new CpuFluidPool(scene, 2);
+    const worker = new CpuFluidPool(scene, 0);
+    const dynamics = [{ mass: 300, otherAcceleration: [0, -GRAVITY, 0] as [number, number, number] }];
+    // The ball lowered into the water at 0.5 m/s: the lift rises every tick, so forces are in flight.
+    for (let t = 0; t < 40; t++) {
+      const ball: BallState = {
+        position: [0, 0.1 - t / 240, 0],
+        orientation: [0, 0, 0, 1],
+        velocity: [0, -0.5, 0],
+        angularVelocity: [0, 0, 0],
+      };
+      // What the page applies in this tick: the force it hands out next (as WorkerFluidPool sends it).
+      page.tick([ball], dynamics);
+      worker.tick([ball], dynamics, [page.bodyForce(0).force]);
+    }
+    const [p, w] = [page.inFlightOffset(0).velocity[1], worker.inFlightOffset(0).velocity[1]];
+    console.log(
+      `in-flight offset after 40 ticks: page's pool ${(p * 1e3).toFixed(3)} mm/s, worker's ${(w * 1e3).toFixed(3)} mm/s`,
+    );
+    expect(p).toBeGreaterThan(0);
+    expect(w).toBeCloseTo(p, 9);
   });
 });
