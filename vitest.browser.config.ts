@@ -9,7 +9,7 @@ export default defineConfig({
     include: ['tests/browser/**/*.test.ts'],
     environment: 'node',
     globalSetup: ['tests/browser/global-setup.ts'],
-    testTimeout: 300_000,
+    testTimeout: 480_000,
     hookTimeout: 180_000,
     fileParallelism: true,
     maxWorkers: 2,

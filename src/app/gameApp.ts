@@ -10,7 +10,7 @@ import { Overlay } from '../ui/overlay';
 import type { GameContext } from './gameContext';
 import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
-import { chooseWater } from './waterSetup';
+import { chooseWater, wantsDiffuse } from './waterSetup';
 import { ProgressStore } from './progressStore';
 import { applySettings } from './settingsWiring';
 import { lookOptions } from '../game/save/settingsPresets';
@@ -126,6 +126,7 @@ export class GameApp {
         settings,
         {
           choice: this.ctx.water,
+          diffuse: wantsDiffuse(this.ctx.testMode, window.location.search),
           quality: look.waterQuality,
           render: look.waterRender,
           graphicsQuality: look.graphicsQuality,

@@ -36,6 +36,8 @@ export interface WaterOptions {
   render?: WaterRenderMode;
   /** The graphics preset, for the surface's cost (default 'medium'). */
   graphicsQuality?: 'low' | 'medium' | 'high';
+  /** Whether GPU pools run spray, foam and bubbles (default true; wantsDiffuse). */
+  diffuse?: boolean;
 }
 
 function toVector(v: readonly [number, number, number]): Vector3 {
@@ -132,7 +134,7 @@ export class LevelSession {
           havok,
           level,
           settings,
-          water: waterMode(engine, choice),
+          water: waterMode(engine, choice, water.diffuse ?? true),
           // The worker's CPU carries the low budget whatever the setting says.
           waterQuality: choice === 'worker' ? 'low' : water.quality,
           waterBudget: choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
@@ -265,6 +267,7 @@ export class LevelSession {
       velocities: pool.velocities,
       count: pool.solver.count,
       spacing: pool.spacing,
+      diffuse: pool.diffuseSource,
     }));
     this.waterView = new WaterView(this.scene, sources, {
       mode: this.waterRender,
@@ -307,7 +310,7 @@ export class LevelSession {
   async restoreWater(): Promise<void> {
     this.waterView?.dispose();
     this.waterView = null;
-    const mode = waterMode(this.scene.getEngine(), this.water.choice);
+    const mode = waterMode(this.scene.getEngine(), this.water.choice, this.water.diffuse ?? true);
     if (typeof mode === 'function') await this.simulation.rebuildWater(mode);
     if (this.disposed) return;
     this.latest = this.simulation.snapshot();

@@ -6,7 +6,8 @@ import type { MusicState } from '../audio/music/musicDirector';
 import type { MusicRenderOptions } from '../audio/music/offlineRender';
 import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
-import type { PoolInfo } from '../game/water/fluidPool';
+import { CpuFluidPool, type PoolInfo } from '../game/water/fluidPool';
+import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import { addOccluder, ballOnScreen } from '../render/cameraTestHooks';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 
@@ -104,6 +105,13 @@ export interface EoeTestApi {
    * whether it binds exactly the solvers' own buffers (null without a level or GPU pools).
    */
   setWaterRender(mode: WaterRenderMode): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null;
+  /** Moves the ball and sets its velocity (a body set down by hand); the state after. */
+  placeBall(position: number[], velocity?: number[]): EoeState;
+  /**
+   * Each pool's kinetic energy per kilogram of water, ½·mean(|v|²) (J/kg), read back from its
+   * solver; null for a pool whose particles stay in a worker.
+   */
+  waterEnergy(): Promise<(number | null)[]>;
   /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
   environment(): Promise<EnvironmentReport | null>;
 }
@@ -272,6 +280,33 @@ export function installTestApi(app: GameApp): EoeTestApi {
       return cameraState();
     },
     environment: async () => (ctx.session ? readEnvironment(ctx.session.scene) : null),
+    placeBall: (position, velocity = [0, 0, 0]) => {
+      const session = ctx.session;
+      if (!session) throw new Error('eoe.placeBall: no level loaded');
+      const v3 = (v: number[]): [number, number, number] => [v[0], v[1], v[2]];
+      session.simulation.placeBall(v3(position), v3(velocity));
+      return state();
+    },
+    waterEnergy: async () => {
+      const session = ctx.session;
+      if (!session) throw new Error('eoe.waterEnergy: no level loaded');
+      return Promise.all(
+        session.simulation.fluidPools.map(async (pool) => {
+          const fluid =
+            pool instanceof GpuFluidPool
+              ? await pool.solver.readState()
+              : pool instanceof CpuFluidPool
+                ? pool.solver
+                : null;
+          if (!fluid) return null;
+          const { velocities, count: n } = fluid;
+          let sum = 0;
+          for (let i = 0; i < n; i++)
+            sum += velocities[4 * i] ** 2 + velocities[4 * i + 1] ** 2 + velocities[4 * i + 2] ** 2;
+          return (0.5 * sum) / Math.max(1, n);
+        }),
+      );
+    },
     ballSounds: () => ({ ...ctx.sounds.ballStats }),
     music: () => ctx.music.state(),
     setMusicVolume: (volume) => ctx.music.setVolume(volume),

@@ -28,10 +28,19 @@ export function chooseWater(engine: AbstractEngine, search: string): WaterChoice
   return engine.isWebGPU ? 'gpu' : 'worker';
 }
 
+/**
+ * Whether GPU pools run spray, foam and bubbles (docs/diffuse-particles.md): always in play; under
+ * `?test` only with `?diffuse`, since SwiftShader runs their passes slowly and most tests are about
+ * the water itself (they never act on it).
+ */
+export function wantsDiffuse(testMode: boolean, search: string): boolean {
+  return !testMode || new URLSearchParams(search).has('diffuse');
+}
+
 /** The simulation's water mode for a choice, on the engine's current device. */
-export function waterMode(engine: AbstractEngine, choice: WaterChoice): WaterMode {
+export function waterMode(engine: AbstractEngine, choice: WaterChoice, diffuse = true): WaterMode {
   if (choice === 'worker') return (pool) => WorkerFluidPool.create(pool);
   if (choice !== 'gpu') return choice;
   const ctx = gpuContextFromDevice((engine as WebGPUEngine)._device, browserShaderFiles);
-  return (pool) => GpuFluidPool.create(ctx, pool);
+  return (pool) => GpuFluidPool.create(ctx, pool, undefined, { diffuse });
 }

@@ -22,7 +22,7 @@ import {
   StatsRing,
   type StepStats,
 } from './readback';
-import { PASS_NAMES } from './shaderSources';
+import { SOLVER_PASS_NAMES } from './shaderSources';
 import {
   createSolverBuffers,
   destroySolverBuffers,
@@ -53,8 +53,8 @@ export { MAX_GPU_BODIES };
 /** Emitters per solver on the GPU (the emit pass loops over them per particle). */
 export const MAX_GPU_EMITTERS = 8;
 
-/** The solver uses every pass there is. */
-const PASSES = PASS_NAMES;
+/** The solver's own passes (the diffuse ones belong to GpuDiffuse). */
+const PASSES = SOLVER_PASS_NAMES;
 
 /**
  * The CPU reference's SPH (CpuSolver) in WGSL, resident on the GPU. Passes of one step:

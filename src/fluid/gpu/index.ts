@@ -4,6 +4,7 @@
  * imported directly where needed (tests, CLI, benchmark).
  */
 export { GpuSolver, type GpuSolverOptions, type GpuFluidState } from './gpuSolver';
+export { GpuDiffuse, type DiffuseBuffers } from './gpuDiffuse';
 export { gpuContextFromDevice, requestGpuContext, solverDeviceLimits, type GpuContext } from './context';
 export { GpuLimitError, passNeeds, solverNeeds, storageBufferCount, type PassNeeds } from './limits';
 export { browserShaderFiles } from './browserShaders';

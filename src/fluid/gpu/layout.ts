@@ -163,5 +163,40 @@ export const EMITTER = defineStruct('Emitter', [
   ['spacing', 'f32', 'between successive disks (each one spacing further back)'],
 ]);
 
+/** Uniforms of the diffuse passes (diffuse/diffuseParams.ts's DiffuseParams; GpuDiffuse writes them every step). */
+export const DIFFUSE_PARAMS = defineStruct('DiffuseParams', [
+  ['capacity', 'u32', 'ring slots'],
+  ['step', 'u32', 'diffuse step: a key of the random draws, written every step'],
+  ['seed', 'u32', 'key of the random draws'],
+  ['timeStep', 'f32', 'dt of this step, written every step'],
+  ['trappedAirMin', 'f32', 'clamp range of v_diff (m/s)'],
+  ['trappedAirMax', 'f32', 'v_diff at which I_ta = 1'],
+  ['waveCrestMin', 'f32', 'clamp range of the curvature'],
+  ['waveCrestMax', 'f32', 'curvature at which I_wc = 1'],
+  ['kineticMin', 'f32', 'clamp range of v^2 / 2 (J/kg)'],
+  ['kineticMax', 'f32', 'v^2 / 2 at which I_k = 1'],
+  ['trappedAirRate', 'f32', 'k_ta (1/s)'],
+  ['waveCrestRate', 'f32', 'k_wc (1/s)'],
+  ['sprayMaxNeighbours', 'u32', 'fewer fluid neighbours: spray'],
+  ['bubbleMinNeighbours', 'u32', 'more fluid neighbours: a bubble'],
+  ['buoyancy', 'f32', 'k_b'],
+  [
+    'dragShare',
+    'f32',
+    "share of a bubble's gap to the fluid's velocity closed this step, written every step",
+  ],
+  ['lifetimeMin', 'f32', "foam's lifetime (s) at birth, uniform in [min, max]"],
+  ['lifetimeMax', 'f32', 'longest lifetime at birth (s)'],
+  ['surfaceThreshold', 'f32', 'h |n| from which a fluid particle is on the surface'],
+  ['crestAlignment', 'f32', 'a crest moves outwards: v.n / |v| at least this'],
+  ['spawnRadius', 'f32', "r_V: radius of the spawn cylinder around a fluid particle's velocity (m)"],
+]);
+
 /** Every struct the shaders share, in the order they are emitted. */
-export const SHARED_STRUCTS: readonly StructLayout[] = [SIM_PARAMS, SCAN_LEVEL, BITONIC_STAGE, EMITTER];
+export const SHARED_STRUCTS: readonly StructLayout[] = [
+  SIM_PARAMS,
+  SCAN_LEVEL,
+  BITONIC_STAGE,
+  EMITTER,
+  DIFFUSE_PARAMS,
+];

@@ -8,8 +8,8 @@ import { SHARED_STRUCTS } from './layout';
  */
 export type ShaderFiles = Readonly<Record<string, string>>;
 
-/** Every pass: file name = entry point = pipeline label suffix. */
-export const PASS_NAMES = [
+/** The solver's passes: file name = entry point = pipeline label suffix. */
+export const SOLVER_PASS_NAMES = [
   'cellCount',
   'scanBlocks',
   'scanAddBlockSums',
@@ -29,6 +29,12 @@ export const PASS_NAMES = [
   'emit',
   'neighbourCount',
 ] as const;
+
+/** Spray, foam and bubbles (GpuDiffuse), compiled only by a solver that has them. */
+export const DIFFUSE_PASS_NAMES = ['diffuseSurface', 'diffuseSpawn', 'diffuseAdvect'] as const;
+
+/** Every pass there is (each device is checked against all of them). */
+export const PASS_NAMES = [...SOLVER_PASS_NAMES, ...DIFFUSE_PASS_NAMES] as const;
 
 export type PassName = (typeof PASS_NAMES)[number];
 

@@ -2,6 +2,7 @@ import type { Scene } from '@babylonjs/core/scene';
 import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import { TransformNode } from '@babylonjs/core/Meshes/transformNode';
 import { PhysicsWorld } from '../../physics/physicsWorld';
+import { MovingVelocities } from '../../physics/movingVelocity';
 import { elementsOfType, type LevelData } from '../levels/levelSchema';
 import {
   ballForces,
@@ -131,6 +132,8 @@ export class GameSimulation {
   private readonly rebuilding = new Set<number>();
   /** Per pool: whether it was behind last tick (to report each slow-down once). */
   private readonly waterBehind: boolean[] = [];
+  /** Havok's gravity lead per dynamic body (0: the ball, then the floaters). */
+  private readonly movingVelocities = new MovingVelocities();
   /** The ball's and the floaters' forces from the pools, made implicit (coupling.ts). */
   private readonly coupling: WaterCoupling;
   private readonly waterQuality: WaterQuality | undefined;
@@ -251,6 +254,11 @@ export class GameSimulation {
     this.ball.setVelocity(velocity);
   }
 
+  /** Moves push box or floating plank `index` (floatingBodies order) to `position`, at rest. */
+  placeFloatingBody(index: number, position: Vec3): void {
+    this.floaters[index].place(position);
+  }
+
   /** Exactly one fixed physics + rules step. */
   tick(input: InputFrame): void {
     const rules = this.rules;
@@ -308,9 +316,14 @@ export class GameSimulation {
     const started = performance.now();
     // Body 0 is the ball, then the push boxes, planks and rafts in level order, then the moving
     // platforms and gates in water (PoolScene.bodyIds). Only the first two kinds feel the water.
+    // The ball and the floaters go in at the velocity Havok will move them at (MovingVelocities).
+    const moving = (s: BodyPose, b: number): BodyPose => ({
+      ...s,
+      velocity: this.movingVelocities.of(b, s.position, s.velocity),
+    });
     const states = [
-      this.ball.state(),
-      ...this.floaters.map((b) => b.state()),
+      moving(this.ball.state(), 0),
+      ...this.floaters.map((f, k) => moving(f.state(), 1 + k)),
       ...this.solids.map((b) => b.state()),
     ];
     this.coupling.startTick(states);

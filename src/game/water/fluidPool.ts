@@ -1,5 +1,7 @@
 import type { BodyForce, RigidBodyState } from '../../fluid/bodies';
 import { CpuSolver } from '../../fluid/cpuSolver';
+import { DiffuseParticles } from '../../fluid/diffuse/diffuseParticles';
+import type { DiffuseCounts, DiffuseParams } from '../../fluid/diffuse/diffuseParams';
 import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
 import { buildScene } from '../../fluid/scene';
 import type { Box, Vec3 } from '../../fluid/vec';
@@ -56,6 +58,21 @@ export const NO_FORCE: Readonly<ArrivedForce> = {
  */
 export function handedOut(force: Readonly<ArrivedForce>, compensating: boolean): Readonly<ArrivedForce> {
   return compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
+}
+
+/** What a pool runs beside its fluid. */
+export interface PoolOptions {
+  /**
+   * Spray, foam and bubbles (fluid/diffuse), stepped once a tick after the fluid: true for the
+   * defaults, or parameters to override. Off by default on the CPU (tests, replays), on on the GPU.
+   */
+  diffuse?: boolean | Partial<DiffuseParams>;
+}
+
+/** The diffuse parameters a pool's option asks for, or null for none. */
+export function diffuseOverrides(option: PoolOptions['diffuse']): Partial<DiffuseParams> | null {
+  if (!option) return null;
+  return option === true ? {} : option;
 }
 
 /** One pool's fluid as GameSimulation drives it, whichever solver runs it. */
@@ -282,12 +299,15 @@ export class CpuFluidPool implements FluidPool {
   ballContacts = 0;
   /** The CPU pool runs in the tick's own time: never behind. */
   readonly behind = false;
+  /** Spray, foam and bubbles, when the options ask for them. */
+  readonly diffuse: DiffuseParticles | null;
 
   constructor(
     pool: PoolScene,
     readonly lagTicks = COUPLING_LAG_TICKS,
     /** Lagged: show the fluid the impulses Havok has not applied yet (default true; false: the old plain lag). */
     private readonly useInFlight = true,
+    options: PoolOptions = {},
   ) {
     this.id = pool.id;
     const setup = buildScene(pool.scene);
@@ -301,6 +321,13 @@ export class CpuFluidPool implements FluidPool {
     this.forces = new LaggedForces(lagTicks);
     this.settling = new PoolSettling(pool.residents, this.slots.reach);
     this.inFlight = new InFlightOffsets(this.solver.bodies.length);
+    const diffuse = diffuseOverrides(options.diffuse);
+    this.diffuse = diffuse ? DiffuseParticles.forFluid(pool.scene.spacing, this.solver.count, diffuse) : null;
+  }
+
+  /** Live spray, foam and bubbles after the newest tick (null without them). */
+  diffuseCounts(): DiffuseCounts | null {
+    return this.diffuse?.counts() ?? null;
   }
 
   get settlingResidents(): readonly number[] {
@@ -368,6 +395,8 @@ export class CpuFluidPool implements FluidPool {
       },
     });
     this.ballContacts = contacts;
+    // Once a tick, from the last sub-step's state (it reads the fluid, never writes it).
+    this.diffuse?.step(s, elapsed);
     this.compensating = dynamics !== undefined && (lockStep || this.useInFlight);
     this.forces.record(
       this.tickCount,

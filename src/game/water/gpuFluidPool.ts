@@ -3,9 +3,13 @@ import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { Vec3 } from '../../fluid/vec';
 import type { GpuContext } from '../../fluid/gpu/context';
 import { GpuSolver } from '../../fluid/gpu/gpuSolver';
+import { GpuDiffuse } from '../../fluid/gpu/gpuDiffuse';
+import { resolveDiffuseParams, type DiffuseCounts } from '../../fluid/diffuse/diffuseParams';
 import { buildScene } from '../../fluid/scene';
+import { TICK_SECONDS } from '../rules/tickRate';
 import {
   COUPLING_LAG_TICKS,
+  diffuseOverrides,
   LaggedForces,
   handedOut,
   bodySlots,
@@ -16,6 +20,7 @@ import {
   type BodySlots,
   type FluidPool,
   type PoolInfo,
+  type PoolOptions,
 } from './fluidPool';
 import { BALL_BODY, insideBox, type PoolScene } from './poolScene';
 
@@ -56,6 +61,8 @@ export class GpuFluidPool implements FluidPool {
     pool: PoolScene,
     readonly solver: GpuSolver,
     readonly lagTicks: number,
+    /** Spray, foam and bubbles on the same device, stepped once a tick after the fluid (null: off). */
+    readonly diffuse: GpuDiffuse | null,
   ) {
     this.id = pool.id;
     this.spacingMetres = pool.scene.spacing;
@@ -69,14 +76,37 @@ export class GpuFluidPool implements FluidPool {
     return this.settling.damped;
   }
 
+  /** `options.diffuse` is on unless set false: the game's GPU pools draw their spray, foam and bubbles. */
   static async create(
     ctx: GpuContext,
     pool: PoolScene,
     lagTicks = COUPLING_LAG_TICKS,
+    options: PoolOptions = {},
   ): Promise<GpuFluidPool> {
     const setup = buildScene(pool.scene);
     const solver = await GpuSolver.create(ctx, { ...setup, integrateBodies: false });
-    return new GpuFluidPool(pool, solver, lagTicks);
+    const overrides = diffuseOverrides(options.diffuse ?? true);
+    const diffuse = overrides
+      ? await GpuDiffuse.create(
+          ctx,
+          solver,
+          resolveDiffuseParams(pool.scene.spacing, solver.count, overrides),
+        )
+      : null;
+    return new GpuFluidPool(pool, solver, lagTicks, diffuse);
+  }
+
+  /**
+   * Live spray, foam and bubbles as last read back (a tick or more late, never waited for; null
+   * without them or before the first read-back lands). Each call asks the next tick for newer
+   * ones: only a caller that wants counts (tests, the debug overlay) costs a read-back.
+   */
+  diffuseCounts(): DiffuseCounts | null {
+    this.diffuse?.requestCounts();
+    const counts = this.diffuse?.latestCounts;
+    return counts
+      ? { spray: counts.spray, foam: counts.foam, bubbles: counts.bubbles, spawned: counts.spawned }
+      : null;
   }
 
   /** The solver's particle positions (vec4 per particle), for drawing straight from GPU memory. */
@@ -91,6 +121,23 @@ export class GpuFluidPool implements FluidPool {
   /** The lattice spacing d (m). */
   get spacing(): number {
     return this.spacingMetres;
+  }
+
+  /** Its spray, foam and bubbles (ring buffers, vec4 per slot) for drawing from GPU memory; null without them. */
+  get diffuseSource(): {
+    positions: GPUBuffer;
+    velocities: GPUBuffer;
+    capacity: number;
+    spacing: number;
+  } | null {
+    const d = this.diffuse;
+    if (!d) return null;
+    return {
+      positions: d.buffers.diffusePositions,
+      velocities: d.buffers.diffuseVelocities,
+      capacity: d.capacity,
+      spacing: this.spacingMetres,
+    };
   }
 
   tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void {
@@ -129,6 +176,7 @@ export class GpuFluidPool implements FluidPool {
         this.stepTicks.set(s.stepCount, this.tickCount);
       },
     });
+    this.diffuse?.step(TICK_SECONDS);
     this.tickCount++;
   }
 
@@ -177,6 +225,7 @@ export class GpuFluidPool implements FluidPool {
   }
 
   dispose(): void {
+    this.diffuse?.dispose();
     this.solver.dispose();
   }
 }

@@ -25,6 +25,7 @@ import { PARTICLE_DEPTH_FRAGMENT } from './shaders/particleDepth';
 import { PARTICLE_THICKNESS_FRAGMENT } from './shaders/particleThickness';
 import { DEPTH_SMOOTH_FRAGMENT } from './shaders/depthSmooth';
 import { COMPOSITE_FRAGMENT } from './shaders/composite';
+import { DiffuseSprites, type DiffuseSpriteSource } from './diffuseSprites';
 
 /** The meshes of the sprite passes live on this layer only: the camera's own pass never draws them. */
 export const WATER_SURFACE_LAYER = 0x10000000;
@@ -57,6 +58,11 @@ export interface WaterSurfaceOptions {
   absorption?: Color3;
 }
 
+/** A pool as the surface draws it: its particles, and its spray, foam and bubbles where it has them. */
+export interface WaterSurfaceSource extends WaterParticlesSource {
+  diffuse?: DiffuseSpriteSource | null;
+}
+
 interface SpritePass {
   target: RenderTargetTexture;
   meshes: Mesh[];
@@ -87,6 +93,8 @@ export class WaterSurface {
   private readonly effects: EffectRenderer;
   private readonly sceneDepth: DepthRenderer;
   private readonly composite: PostProcess;
+  /** The pools' diffuse particles (null when none has them). */
+  private readonly diffuse: DiffuseSprites | null = null;
   private readonly resizeObserver: Observer<AbstractEngine>;
   private readonly smoothObserver: Observer<RenderTargetTexture>;
   private readonly environmentObserver: Observer<Scene>;
@@ -100,7 +108,7 @@ export class WaterSurface {
 
   constructor(
     private readonly scene: Scene,
-    readonly sources: readonly WaterParticlesSource[],
+    readonly sources: readonly WaterSurfaceSource[],
     options: WaterSurfaceOptions = {},
     name = 'water',
   ) {
@@ -170,11 +178,28 @@ export class WaterSurface {
       `${name}-sceneDepth`,
     );
     scene.customRenderTargets.push(this.sceneDepth.getDepthMap(), this.depth.target, this.thickness.target);
+    const diffuseSources = sources.flatMap((s) => (s.diffuse ? [s.diffuse] : []));
+    if (diffuseSources.length > 0) {
+      this.diffuse = new DiffuseSprites(
+        scene,
+        camera,
+        diffuseSources,
+        size,
+        {
+          fluidDepth: this.depth.target,
+          sceneDepth: this.sceneDepth.getDepthMap(),
+          layerMask: WATER_SURFACE_LAYER,
+        },
+        name,
+      );
+      // After the water's depth, which its fragments compare against.
+      scene.customRenderTargets.push(this.diffuse.target);
+    }
 
     const environment = scene.environmentTexture;
     this.environment = environment?.isCube ? environment : null;
     this.composite = new PostProcess(name + '-surface', COMPOSITE_SHADER, {
-      defines: this.environment ? '#define ENVIRONMENT' : null,
+      defines: this.compositeDefines(),
       uniforms: [
         'projectionScale',
         'texelSize',
@@ -190,7 +215,13 @@ export class WaterSurface {
         'refractionStrength',
         'minThickness',
       ],
-      samplers: ['fluidDepthSampler', 'thicknessSampler', 'sceneDepthSampler', 'environmentSampler'],
+      samplers: [
+        'fluidDepthSampler',
+        'thicknessSampler',
+        'sceneDepthSampler',
+        'environmentSampler',
+        'diffuseSampler',
+      ],
       size: 1,
       camera: null,
       engine: this.engine,
@@ -202,6 +233,17 @@ export class WaterSurface {
     this.composite.onApplyObservable.add((effect) => this.bindComposite(effect));
     this.resizeObserver = this.engine.onResizeObservable.add(() => this.resize());
     this.environmentObserver = scene.onBeforeRenderObservable.add(() => this.followEnvironment());
+  }
+
+  /** The composite's defines: the environment cube, the diffuse pass. */
+  private compositeDefines(): string | null {
+    const defines = [this.environment ? '#define ENVIRONMENT' : '', this.diffuse ? '#define DIFFUSE' : ''];
+    return defines.filter(Boolean).join('\n') || null;
+  }
+
+  /** The diffuse systems' GPU buffers the diffuse pass binds (empty without one). */
+  boundDiffuseBuffers(): GPUBuffer[] {
+    return this.diffuse?.boundBuffers() ?? [];
   }
 
   /** The solvers' GPU buffers the sprite passes bind (tests check they are the solvers' own). */
@@ -334,6 +376,7 @@ export class WaterSurface {
     effect.setTexture('thicknessSampler', this.thickness.target);
     effect.setTexture('sceneDepthSampler', this.sceneDepth.getDepthMap());
     if (this.environment) effect.setTexture('environmentSampler', this.environment);
+    if (this.diffuse) effect.setTexture('diffuseSampler', this.diffuse.target);
     effect.setFloat2('projectionScale', projection[0], projection[5]);
     effect.setFloat2('texelSize', 1 / width, 1 / height);
     effect.setMatrix('inverseView', this.inverseView);
@@ -367,12 +410,13 @@ export class WaterSurface {
       return;
     }
     this.environment = wanted;
-    this.composite.updateEffect(wanted ? '#define ENVIRONMENT' : null);
+    this.composite.updateEffect(this.compositeDefines());
   }
 
   private resize(): void {
     const size = this.targetSize();
     for (const target of [this.depth.target, this.thickness.target, ...this.smoothed]) target.resize(size);
+    this.diffuse?.resize(size);
     this.sceneDepth
       .getDepthMap()
       .resize({ width: this.engine.getRenderWidth(), height: this.engine.getRenderHeight() });
@@ -382,7 +426,9 @@ export class WaterSurface {
     this.engine.onResizeObservable.remove(this.resizeObserver);
     this.scene.onBeforeRenderObservable.remove(this.environmentObserver);
     this.depth.target.onAfterUnbindObservable.remove(this.smoothObserver);
-    for (const target of [this.sceneDepth.getDepthMap(), this.depth.target, this.thickness.target]) {
+    const targets = [this.sceneDepth.getDepthMap(), this.depth.target, this.thickness.target];
+    if (this.diffuse) targets.push(this.diffuse.target);
+    for (const target of targets) {
       const at = this.scene.customRenderTargets.indexOf(target);
       if (at >= 0) this.scene.customRenderTargets.splice(at, 1);
     }
@@ -397,5 +443,6 @@ export class WaterSurface {
       pass.target.dispose();
     }
     for (const target of this.smoothed) target.dispose();
+    this.diffuse?.dispose();
   }
 }

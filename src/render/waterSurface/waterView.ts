@@ -1,5 +1,6 @@
 import type { Scene } from '@babylonjs/core/scene';
 import { WaterParticles, type WaterParticlesSource } from '../waterParticles';
+import type { DiffuseSpriteSource } from './diffuseSprites';
 import { WaterSurface, type WaterSurfaceOptions } from './waterSurface';
 
 /** How the GPU pools are drawn: a screen-space surface, or one disc per particle (the fallback). */
@@ -8,6 +9,8 @@ export type WaterRenderMode = 'surface' | 'particles';
 export interface WaterViewSource extends WaterParticlesSource {
   /** The pool's id (names its meshes). */
   id: string;
+  /** Its spray, foam and bubbles (drawn by the surface mode only). */
+  diffuse?: DiffuseSpriteSource | null;
 }
 
 /**
@@ -50,6 +53,11 @@ export class WaterView {
     this.mode = mode;
     if (mode === 'particles')
       for (const source of sources) this.particles.push(new WaterParticles(scene, source, source.id));
+  }
+
+  /** The diffuse systems' GPU buffers the surface's diffuse pass binds (none in particles mode). */
+  boundDiffuseBuffers(): GPUBuffer[] {
+    return this.surface?.boundDiffuseBuffers() ?? [];
   }
 
   /** The GPU buffers the view's materials bind (each must be a solver's own `positions` or `velocities`). */

@@ -52,7 +52,7 @@ export function buildFloatingBridge(
       mesh,
       body,
       home: new Vector3(...p.position),
-      coupled: floatingBody(`${el.id}-${i}`, mesh, body, p.mass),
+      coupled: floatingBody(ctx.world, `${el.id}-${i}`, mesh, body, p.mass),
     };
   });
   const halfPitch = (layout[0].size[2] + el.gap) / 2;

@@ -8,6 +8,7 @@ import { TICK_RATE } from '../../rules/tickRate';
 import { lerp } from '../../rules/vec';
 import type { GameRules } from '../../rules/gameRules';
 import { createBody, teleport } from '../../../physics/bodies';
+import type { PhysicsWorld } from '../../../physics/physicsWorld';
 import type { BuildContext, LevelEntity } from './levelEntity';
 import { SURFACE_COLORS } from './looks';
 import { poseAlong } from './staticGeometry';
@@ -152,12 +153,20 @@ export interface FloatingBodyEntity {
   setExtraMass(kg: number): void;
   /** Scales its velocity and spin by `keep` (a pool settling with it in the water: PoolSettling). */
   damp(keep: number): void;
+  /** Moves it to `position`, level and at rest (tests and tools: a body set down by hand). */
+  place(position: [number, number, number]): void;
 }
 
 export type PushBoxEntity = LevelEntity & FloatingBodyEntity;
 
 /** The water-coupling half of a FloatingBodyEntity for a Havok box of `mass` kg. */
-export function floatingBody(id: string, mesh: Mesh, body: PhysicsBody, mass: number): FloatingBodyEntity {
+export function floatingBody(
+  world: PhysicsWorld,
+  id: string,
+  mesh: Mesh,
+  body: PhysicsBody,
+  mass: number,
+): FloatingBodyEntity {
   const force = new Vector3();
   const torque = new Vector3();
   let extraMass = 0;
@@ -178,6 +187,7 @@ export function floatingBody(id: string, mesh: Mesh, body: PhysicsBody, mass: nu
       body.setLinearVelocity(body.getLinearVelocity().scaleInPlace(keep));
       body.setAngularVelocity(body.getAngularVelocity().scaleInPlace(keep));
     },
+    place: (position) => teleport(world, body, new Vector3(...position), Quaternion.Identity()),
   };
 }
 
@@ -216,7 +226,7 @@ export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushB
   const home = new Vector3(...el.position);
   const goHome = () => teleport(ctx.world, body, home, Quaternion.Identity());
   return {
-    ...floatingBody(el.id, mesh, body, el.mass),
+    ...floatingBody(ctx.world, el.id, mesh, body, el.mass),
     // A box pushed off the level or into a corner comes back when the ball respawns, unless it
     // has already opened its gate (then it has done its job and stays on the plate).
     respawned: (rules) => {

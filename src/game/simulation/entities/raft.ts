@@ -49,7 +49,7 @@ export function buildRaft(el: ElementOf<'raft'>, ctx: BuildContext): RaftEntity 
   const torque = new Vector3();
   const home = new Vector3(...start.position);
   return {
-    ...floatingBody(el.id, mesh, body, start.mass),
+    ...floatingBody(ctx.world, el.id, mesh, body, start.mass),
     beforeStep: (tick) => {
       const t = tick / TICK_RATE;
       const [px, pz] = raftCablePoint(el, t);

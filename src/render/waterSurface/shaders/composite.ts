@@ -9,7 +9,9 @@
  *   one, else a gradient from the horizon to the zenith, the ground below the horizon) and the
  *   sun's specular highlight;
  * - foam: fast water at the front (the smoothed depth's second channel) or along the ray
- *   whitens the surface.
+ *   whitens the surface;
+ * - diffuse particles (DIFFUSE, diffuseSprites.ts): those under the surface whiten the water's
+ *   body, those in front of it (and spray in the air) the frame over everything.
  * Thickness is capped by the distance to the opaque scene behind (the ball, the floor).
  */
 export const COMPOSITE_FRAGMENT = /* wgsl */ `
@@ -24,6 +26,10 @@ var sceneDepthSampler : texture_2d<f32>;
 #ifdef ENVIRONMENT
 var environmentSamplerSampler : sampler;
 var environmentSampler : texture_cube<f32>;
+#endif
+#ifdef DIFFUSE
+var diffuseSamplerSampler : sampler;
+var diffuseSampler : texture_2d<f32>;
 #endif
 uniform projectionScale : vec2f;
 uniform texelSize : vec2f;
@@ -86,8 +92,13 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
   let depth = front.r;
   let opaque = opaqueDepthAt(uv);
   let layers = textureSampleLevel(thicknessSampler, thicknessSamplerSampler, uv, 0.0).rg;
+  // Coverage of diffuse particles in front of the water (r) and under its surface (g).
+  var diffuse = vec2f(0.0);
+#ifdef DIFFUSE
+  diffuse = clamp(textureSampleLevel(diffuseSampler, diffuseSamplerSampler, uv, 0.0).rg, vec2f(0.0), vec2f(1.0));
+#endif
   if (depth <= 0.0 || opaque < depth || layers.r < uniforms.minThickness) {
-    fragmentOutputs.color = behind;
+    fragmentOutputs.color = vec4f(mix(behind.rgb, uniforms.foamColour, diffuse.r), behind.a);
     return fragmentOutputs;
   }
   let thickness = min(layers.r, opaque - depth);
@@ -111,7 +122,12 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
   }
   let refracted = textureSampleLevel(textureSampler, textureSamplerSampler, refractedUv, 0.0).rgb;
   let transmitted = exp(-uniforms.absorption * thickness);
-  let body = refracted * transmitted + uniforms.waterColour * (1.0 - transmitted);
+  // Bubbles and sunken foam: seen through the water above them, so dimmer than foam on top.
+  let body = mix(
+    refracted * transmitted + uniforms.waterColour * (1.0 - transmitted),
+    uniforms.foamColour * 0.8,
+    0.7 * diffuse.g,
+  );
 
   // Reflection of the sky (in world space, for its gradient) with Schlick's Fresnel term.
   let reflected = (uniforms.inverseView * vec4f(reflect(-toEye, normal), 0.0)).xyz;
@@ -122,7 +138,7 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
   var colour = mix(body, skyColour(normalize(reflected)), fresnel) + specular;
 
   let lit = 0.55 + 0.45 * max(dot(normal, uniforms.sunDirection), 0.0);
-  colour = mix(colour, uniforms.foamColour * lit, foam);
+  colour = mix(colour, uniforms.foamColour * lit, max(foam, diffuse.r));
   fragmentOutputs.color = vec4f(colour, behind.a);
 }
 `;

@@ -20,7 +20,12 @@ import {
 } from '../../../../src/fluid/gpu/limits';
 import { createNodeGpu, detectSystemGpu } from '../../../../src/fluid/gpu/node';
 import { cachedPassCount } from '../../../../src/fluid/gpu/pipelineCache';
-import { assemblePass, PASS_NAMES, type ShaderFiles } from '../../../../src/fluid/gpu/shaderSources';
+import {
+  assemblePass,
+  PASS_NAMES,
+  SOLVER_PASS_NAMES,
+  type ShaderFiles,
+} from '../../../../src/fluid/gpu/shaderSources';
 import { buildScene } from '../../../../src/fluid/scene';
 import { compareForces, testGpu } from './gpuContext';
 import { damBreakScene } from './scenes';
@@ -187,14 +192,14 @@ describe('pipelines shared per device', () => {
     ];
     const first = await GpuSolver.create(ctx, setups[0], { sort: 'counting' });
     solvers.push(first);
-    expect(counts).toEqual({ modules: PASS_NAMES.length, pipelines: PASS_NAMES.length });
+    expect(counts).toEqual({ modules: SOLVER_PASS_NAMES.length, pipelines: SOLVER_PASS_NAMES.length });
     // Its own context object on the same device, as a second caller would make it.
     const second = await GpuSolver.create(gpuContextFromDevice(ctx.device, ctx.shaders), setups[1], {
       sort: 'bitonic',
     });
     solvers.push(second);
-    expect(counts).toEqual({ modules: PASS_NAMES.length, pipelines: PASS_NAMES.length });
-    expect(cachedPassCount(ctx.device)).toBe(PASS_NAMES.length);
+    expect(counts).toEqual({ modules: SOLVER_PASS_NAMES.length, pipelines: SOLVER_PASS_NAMES.length });
+    expect(cachedPassCount(ctx.device)).toBe(SOLVER_PASS_NAMES.length);
     expect(second.count).not.toBe(first.count);
 
     const cpus = setups.map((s) => new CpuSolver(s));
@@ -218,7 +223,7 @@ describe('pipelines shared per device', () => {
     const setup = buildScene(damBreakScene(0.025));
     const made = await Promise.all([GpuSolver.create(ctx, setup), GpuSolver.create(ctx, setup)]);
     solvers.push(...made);
-    expect(counts).toEqual({ modules: PASS_NAMES.length, pipelines: PASS_NAMES.length });
+    expect(counts).toEqual({ modules: SOLVER_PASS_NAMES.length, pipelines: SOLVER_PASS_NAMES.length });
   });
 });
 

@@ -1,0 +1,41 @@
+import { GRAVITY } from '../game/rules/materials';
+import { TICK_SECONDS } from '../game/rules/tickRate';
+
+type Vec3 = [number, number, number];
+
+/**
+ * Havok moves a free dynamic body through a step by its end-of-step velocity plus 3/8 of that
+ * step's gravity, (v + 3/8·g·Δt)·Δt, while the velocity it reports is v. Measured
+ * (tests/unit/physics/movingVelocity.test.ts): for any mass, a falling or floating body's
+ * displacement per step runs 3/8·g·Δt = 0.031 m/s ahead of its velocity; applied forces move it
+ * by their full Δv; resting on a floor, the contact cancels gravity before the move and the lead
+ * is 0. So a ball floating at rest reports −0.031 m/s.
+ */
+export const HAVOK_GRAVITY_LEAD = (3 / 8) * GRAVITY * TICK_SECONDS;
+
+/**
+ * The velocity at which Havok will move each body through the next step: its reported velocity
+ * plus the lead its last step showed (displacement per step minus velocity, kept between 0 and
+ * HAVOK_GRAVITY_LEAD: a teleport or a landing shows anything). What moves with a body between
+ * Havok's steps (the fluid's body samples) must use it: at the reported velocity a ball at rest
+ * on water would sweep its samples 0.26 mm down through every tick, and its stiff contact
+ * answers that as a 120 Hz kick.
+ */
+export class MovingVelocities {
+  private readonly last = new Map<number, { position: Vec3; velocity: Vec3 }>();
+
+  /** Body `id`'s moving velocity, given Havok's state after the last step. */
+  of(id: number, position: Vec3, velocity: Vec3): Vec3 {
+    const before = this.last.get(id);
+    this.last.set(id, { position: [...position], velocity: [...velocity] });
+    if (!before) return velocity;
+    const shown = (position[1] - before.position[1]) / TICK_SECONDS - velocity[1];
+    const lead = Math.min(HAVOK_GRAVITY_LEAD, Math.max(0, shown));
+    return [velocity[0], velocity[1] + lead, velocity[2]];
+  }
+
+  /** Forgets body `id` (teleported or rebuilt): its next lead starts over. */
+  forget(id: number): void {
+    this.last.delete(id);
+  }
+}
