@@ -5,6 +5,9 @@ import { poolScenes } from '../../../src/game/water/poolScene';
 import { testGpu } from '../fluid/gpu/gpuContext';
 import { poolLevel } from './pools';
 
+/** These tests are about the coupling: spray, foam and bubbles would only cost SwiftShader time. */
+const NO_DIFFUSE = { diffuse: false } as const;
+
 const restingBall = (y: number): BallState => ({
   position: [0, y, 0],
   orientation: [0, 0, 0, 1],
@@ -19,7 +22,7 @@ describe('GpuFluidPool', () => {
   const [scene] = poolScenes(poolLevel('wood', 0, { spacing: 0.125 }));
 
   it('a ball lowered into the water at 0.5 m/s feels the CPU twin’s lift, two ticks late once read-backs are awaited', async () => {
-    const gpu = await GpuFluidPool.create(await testGpu(), scene);
+    const gpu = await GpuFluidPool.create(await testGpu(), scene, undefined, NO_DIFFUSE);
     pools.push(gpu);
     const cpu = new CpuFluidPool(scene);
     const lifts: [number, number][] = [];
@@ -52,7 +55,7 @@ describe('GpuFluidPool', () => {
   });
 
   it('moves the body by its in-flight offset as the CPU twin does: the impulses Havok has not applied yet, on the GPU', async () => {
-    const gpu = await GpuFluidPool.create(await testGpu(), scene);
+    const gpu = await GpuFluidPool.create(await testGpu(), scene, undefined, NO_DIFFUSE);
     pools.push(gpu);
     const cpu = new CpuFluidPool(scene);
     const dynamics = [{ mass: 300, otherAcceleration: [0, -9.81, 0] as [number, number, number] }];
@@ -79,7 +82,7 @@ describe('GpuFluidPool', () => {
   });
 
   it('when the GPU falls behind, ticks hold the water instead of waiting, and it moves again once the GPU catches up', async () => {
-    const gpu = await GpuFluidPool.create(await testGpu(), scene);
+    const gpu = await GpuFluidPool.create(await testGpu(), scene, undefined, NO_DIFFUSE);
     pools.push(gpu);
     const ball = restingBall(2);
     // Ticks as fast as the game would call them, never awaiting the GPU.
