@@ -8,6 +8,7 @@ import type { GameApp } from './gameApp';
 import type { StateName } from './states/gameState';
 import { CpuFluidPool, type PoolInfo } from '../game/water/fluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
+import { kineticEnergy } from '../fluid/diagnostics';
 import { addOccluder, ballOnScreen } from '../render/cameraTestHooks';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 
@@ -298,12 +299,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
               : pool instanceof CpuFluidPool
                 ? pool.solver
                 : null;
-          if (!fluid) return null;
-          const { velocities, count: n } = fluid;
-          let sum = 0;
-          for (let i = 0; i < n; i++)
-            sum += velocities[4 * i] ** 2 + velocities[4 * i + 1] ** 2 + velocities[4 * i + 2] ** 2;
-          return (0.5 * sum) / Math.max(1, n);
+          // Every particle has the same mass: a unit mass over the count is the energy per kg.
+          return fluid ? kineticEnergy(fluid, 1) / Math.max(1, fluid.count) : null;
         }),
       );
     },

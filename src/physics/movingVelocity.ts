@@ -33,9 +33,4 @@ export class MovingVelocities {
     const lead = Math.min(HAVOK_GRAVITY_LEAD, Math.max(0, shown));
     return [velocity[0], velocity[1] + lead, velocity[2]];
   }
-
-  /** Forgets body `id` (teleported or rebuilt): its next lead starts over. */
-  forget(id: number): void {
-    this.last.delete(id);
-  }
 }

@@ -103,10 +103,10 @@ export class GpuFluidPool implements FluidPool {
    */
   diffuseCounts(): DiffuseCounts | null {
     this.diffuse?.requestCounts();
-    const counts = this.diffuse?.latestCounts;
-    return counts
-      ? { spray: counts.spray, foam: counts.foam, bubbles: counts.bubbles, spawned: counts.spawned }
-      : null;
+    const latest = this.diffuse?.latestCounts;
+    if (!latest) return null;
+    const { step: _step, ...counts } = latest;
+    return counts;
   }
 
   /** The solver's particle positions (vec4 per particle), for drawing straight from GPU memory. */
