@@ -15,6 +15,12 @@ import { decorateLevel } from '../render/levelDecor';
 import { NatureLayer, natureOptionsFrom } from '../render/nature/natureLayer';
 import { surfaceQuality, WaterView, type WaterRenderMode } from '../render/waterSurface/waterView';
 import { WaterInstances } from '../render/waterInstances';
+import { JetStreams } from '../render/waterSurface/jetStreams';
+import type { JetShape } from '../render/waterSurface/jetParticles';
+import type { WebGPUEngine } from '@babylonjs/core/Engines/webgpuEngine';
+import type { AbstractMesh } from '@babylonjs/core/Meshes/abstractMesh';
+import { GRAVITY } from '../game/rules/materials';
+import { TICK_SECONDS } from '../game/rules/tickRate';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import type { WaterQuality } from '../game/water/poolScene';
@@ -63,6 +69,9 @@ export class LevelSession {
   private readonly events: GameEvent[] = [];
   private readonly ballLook: BallLook;
   private waterView: WaterView | null = null;
+  /** The dry-land geysers drawn as water with the pools (WebGPU only), and the stand-ins they hide. */
+  private jets: JetStreams | null = null;
+  private jetStandIns: AbstractMesh[] = [];
   private waterRenderMode: WaterRenderMode;
   private workerLooks: { pool: WorkerFluidPool; look: WaterInstances }[] = [];
   private readonly restoreObserver: { remove(): void } | null;
@@ -244,6 +253,7 @@ export class LevelSession {
       Quaternion.SlerpToRef(this.previousSpin, this.currentSpin, Math.min(1, Math.max(0, alpha)), spin);
     }
     this.ballLook.update(this.latest.ball.opacity);
+    this.jets?.update(this.latest.tick * TICK_SECONDS);
     if (this.ghostLook) this.ghostAt = this.ghostLook.update(this.levelTick());
     for (const { pool, look } of this.workerLooks) if (pool.positions) look.update(pool.positions);
     try {
@@ -254,9 +264,18 @@ export class LevelSession {
     }
   }
 
+  /** Takes the jets away and shows their stand-ins again (the view is rebuilt, or the device lost). */
+  private hideJets(): void {
+    this.jets?.dispose();
+    this.jets = null;
+    for (const mesh of this.jetStandIns) if (!mesh.isDisposed()) mesh.setEnabled(true);
+    this.jetStandIns = [];
+  }
+
   /** Draws every GPU pool from its own buffers (surface or particles), and the worker pools' as instances. */
   private showWater(): void {
     this.waterView?.dispose();
+    this.hideJets();
     for (const { look } of this.workerLooks) look.dispose();
     this.workerLooks = this.simulation.fluidPools
       .filter((pool): pool is WorkerFluidPool => pool instanceof WorkerFluidPool)
@@ -269,6 +288,19 @@ export class LevelSession {
       spacing: pool.spacing,
       diffuse: pool.diffuseSource,
     }));
+    const engine = this.scene.getEngine() as WebGPUEngine;
+    if (engine.isWebGPU && sources.length > 0) {
+      this.jetStandIns = this.simulation.levelRoot
+        .getChildMeshes(false)
+        .filter((mesh) => (mesh.metadata as { dryGeyser?: JetShape } | null)?.dryGeyser);
+      const shapes = this.jetStandIns.map((mesh) => (mesh.metadata as { dryGeyser: JetShape }).dryGeyser);
+      if (shapes.length > 0) {
+        this.jets = new JetStreams(engine._device, shapes, GRAVITY);
+        this.jets.update(this.latest.tick * TICK_SECONDS);
+        for (const mesh of this.jetStandIns) mesh.setEnabled(false);
+        sources.push(...this.jets.sources.map((source) => ({ ...source, diffuse: null })));
+      }
+    }
     this.waterView = new WaterView(this.scene, sources, {
       mode: this.waterRender,
       surface: surfaceQuality(this.water.graphicsQuality ?? 'medium'),
@@ -299,6 +331,7 @@ export class LevelSession {
   waterViewInfo(): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null {
     if (!this.waterView) return null;
     const own = new Set(this.gpuPools().flatMap((pool) => [pool.positions, pool.velocities]));
+    for (const jet of this.jets?.sources ?? []) own.add(jet.positions).add(jet.velocities);
     const bound = this.waterView.boundBuffers();
     return {
       mode: this.waterView.mode,
@@ -309,6 +342,7 @@ export class LevelSession {
   /** After a device loss: every pool re-seeded at rest on the new device; the ball keeps its state. */
   async restoreWater(): Promise<void> {
     this.waterView?.dispose();
+    this.hideJets();
     this.waterView = null;
     const mode = waterMode(this.scene.getEngine(), this.water.choice, this.water.diffuse ?? true);
     if (typeof mode === 'function') await this.simulation.rebuildWater(mode);
@@ -326,6 +360,7 @@ export class LevelSession {
     this.disposed = true;
     this.restoreObserver?.remove();
     this.waterView?.dispose();
+    this.jets?.dispose();
     for (const { look } of this.workerLooks) look.dispose();
     this.ghostLook?.dispose();
     this.simulation.dispose();

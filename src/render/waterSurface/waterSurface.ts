@@ -40,8 +40,16 @@ ShaderStore.ShadersStoreWGSL[`${COMPOSITE_SHADER}PixelShader`] = COMPOSITE_FRAGM
 export interface WaterSurfaceOptions {
   /** Sphere radius of a particle in the depth pass, in lattice spacings (default 1). */
   radiusScale?: number;
-  /** Speed (m/s) from which a particle counts as foam (default 3). */
+  /**
+   * Speed (m/s) at which a fluid particle counts as foam (default 12: whitening starts at a fifth of
+   * it). Spray, foam and bubbles are their own particles now (DiffuseSprites); a jet at 6 m/s is
+   * water, and only water faster than any geyser here turns white by speed alone.
+   */
   foamSpeed?: number;
+  /** A sprite is drawn out along its screen velocity by the way it moves in this time (s, default 1/60). */
+  streakSeconds?: number;
+  /** Longest streak, in sprite radii (default 3). */
+  maxStretch?: number;
   /** The targets' size as a share of the render size (default 1). */
   resolution?: number;
   /** Smoothing iterations of the depth (x then y, default 2). */
@@ -119,7 +127,9 @@ export class WaterSurface {
     this.camera = camera;
     this.options = {
       radiusScale: 1,
-      foamSpeed: 3,
+      foamSpeed: 12,
+      streakSeconds: 1 / 60,
+      maxStretch: 3,
       resolution: 1,
       smoothIterations: 2,
       maxSmoothRadius: 16,
@@ -127,7 +137,8 @@ export class WaterSurface {
       absorption: new Color3(2, 0.9, 0.35),
       ...options,
     };
-    const spacing = Math.max(...sources.map((s) => s.spacing));
+    // The finest water sets the smoothing's reach; coarser sources (the jets) are drawn with their own radius.
+    const spacing = Math.min(...sources.map((s) => s.spacing));
     this.radius = spacing * this.options.radiusScale;
     const size = this.targetSize();
 
@@ -285,8 +296,8 @@ export class WaterSurface {
     target.renderSprites = false;
     const meshes: Mesh[] = [];
     const materials: ShaderMaterial[] = [];
-    const spacing = Math.max(...this.sources.map((s) => s.spacing));
     for (const [i, source] of this.sources.entries()) {
+      const spacing = source.spacing;
       const mesh = new Mesh(`${name}-${i}`, this.scene);
       const data = new VertexData();
       data.positions = cornerPositions(source.count);
@@ -301,7 +312,7 @@ export class WaterSurface {
         { vertexSource: PARTICLE_SPRITE_VERTEX, fragmentSource: fragment },
         {
           attributes: ['position'],
-          uniforms: ['radius', 'foamSpeed', 'thicknessScale'],
+          uniforms: ['radius', 'foamSpeed', 'streakSeconds', 'maxStretch', 'thicknessScale'],
           uniformBuffers: ['Scene'],
           storageBuffers: ['particles', 'particleVelocities'],
           shaderLanguage: ShaderLanguage.WGSL,
@@ -310,9 +321,11 @@ export class WaterSurface {
       );
       material.backFaceCulling = false;
       // The thickness splats reach farther (a wide Gaussian sums flat over the lattice).
-      const radius = kind.additive ? THICKNESS_SPREAD * this.radius : this.radius;
+      const radius = (kind.additive ? THICKNESS_SPREAD : 1) * spacing * this.options.radiusScale;
       material.setFloat('radius', radius);
       material.setFloat('foamSpeed', this.options.foamSpeed);
+      material.setFloat('streakSeconds', this.options.streakSeconds);
+      material.setFloat('maxStretch', this.options.maxStretch);
       // e^(−4.5 r²) over the disc integrates to π R² (1 − e^−4.5) / 4.5: scaled to hold d³ of water.
       material.setFloat(
         'thicknessScale',

@@ -92,6 +92,8 @@ export function buildGeyser(el: ElementOf<'geyser'>, ctx: BuildContext): LevelEn
   );
   column.position.set(el.position[0], el.position[1] + el.height / 2, el.position[2]);
   column.material = ctx.looks.get([0.85, 0.92, 1], 0.25, 0.2, 0.4);
+  // Where the renderer can, it hides this stand-in and draws the jet as water (render/waterSurface/jetStreams).
+  column.metadata = { dryGeyser: el };
   return { dispose: owned(ctx, column) };
 }
 

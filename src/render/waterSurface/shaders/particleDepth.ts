@@ -9,6 +9,7 @@ uniform radius : f32;
 varying vCorner : vec2f;
 varying vCentre : vec3f;
 varying vFoam : f32;
+varying vStretch : f32;
 
 @fragment
 fn main(input : FragmentInputs) -> FragmentOutputs {

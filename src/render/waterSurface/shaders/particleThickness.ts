@@ -4,7 +4,8 @@
  * share of fast water along the ray. The share is a Gaussian across the disc, e^(−4.5 r²) (σ a
  * third of the sprite's radius, which is 1.8 particle radii: σ = 0.6 d), scaled so that it holds
  * one lattice cell's volume d³: a lattice of them sums flat to 0.2 %, where spheres' chords would
- * leave the lattice's stripes in the absorption.
+ * leave the lattice's stripes in the absorption. A sprite drawn out along its velocity spreads it
+ * over its longer disc.
  */
 export const PARTICLE_THICKNESS_FRAGMENT = /* wgsl */ `
 uniform radius : f32;
@@ -12,6 +13,7 @@ uniform thicknessScale : f32;
 varying vCorner : vec2f;
 varying vCentre : vec3f;
 varying vFoam : f32;
+varying vStretch : f32;
 
 @fragment
 fn main(input : FragmentInputs) -> FragmentOutputs {
@@ -19,7 +21,8 @@ fn main(input : FragmentInputs) -> FragmentOutputs {
   if (r2 > 1.0) {
     discard;
   }
-  let chord = exp(-4.5 * r2) * uniforms.thicknessScale;
+  // A streaked sprite spreads the same volume over a disc vStretch times longer.
+  let chord = exp(-4.5 * r2) * uniforms.thicknessScale / fragmentInputs.vStretch;
   fragmentOutputs.color = vec4f(chord, chord * fragmentInputs.vFoam, 0.0, 1.0);
 }
 `;

@@ -1,0 +1,109 @@
+/**
+ * The water of a geyser on dry land, where no fluid runs: the game pushes the ball with a column of
+ * air (levelSchema's `acceleration`), and this draws that column as water. Particles leave the
+ * nozzle in discs at √(2·g·height), fly ballistically (no fluid forces: a jet in air is ballistic
+ * until it breaks), fan out a little, and fall back just past the top. Every position is a function
+ * of the time alone, so a frame, a fixed test step and a rewind all draw the same jet. Pure
+ * TypeScript: the surface pass uploads the two arrays as one more of its sources.
+ */
+export interface JetShape {
+  /** The nozzle: the centre of the geyser's base (m). */
+  position: readonly [number, number, number];
+  radius: number;
+  /** How high the core's water rises (m). */
+  height: number;
+  /** Seconds of one on/off cycle; absent: always on. */
+  period?: number;
+  /** Share of each period that it is on (default 0.5 with a period, as the fluid's emitters). */
+  duty?: number;
+}
+
+/** Particles per jet at most: a column drawn from 3k spheres reads as water at any quality. */
+export const JET_PARTICLE_BUDGET = 3072;
+/** Sideways speed at the rim, as a share of the jet's speed: the column widens as it rises. */
+const SPREAD = 0.08;
+/** The water falls back for this share of its rise time past the top before it is taken away. */
+const FALL_SHARE = 0.35;
+/** Vogel's golden angle: a disc of points that is even at any count. */
+const GOLDEN_ANGLE = Math.PI * (3 - Math.sqrt(5));
+/** Where hidden particles wait: far below the jet, out of every view. */
+const HIDDEN_DEPTH = 1e4;
+
+export class JetParticles {
+  /** Spacing of the particles at the nozzle (m): the sprites' radius. */
+  readonly spacing: number;
+  readonly count: number;
+  /** vec4 per particle, as the solvers' buffers. */
+  readonly positions: Float32Array<ArrayBuffer>;
+  readonly velocities: Float32Array<ArrayBuffer>;
+  /** Speed at the nozzle (m/s). */
+  readonly speed: number;
+  private readonly rings: number;
+  private readonly perRing: number;
+  private readonly ringInterval: number;
+
+  constructor(
+    readonly jet: JetShape,
+    readonly gravity = 9.81,
+    budget = JET_PARTICLE_BUDGET,
+  ) {
+    if (!(jet.radius > 0 && jet.height > 0 && gravity > 0))
+      throw new RangeError('a jet needs a positive radius, height and gravity');
+    this.speed = Math.sqrt(2 * gravity * jet.height);
+    const lifetime = (1 + FALL_SHARE) * (this.speed / gravity);
+    const area = Math.PI * jet.radius ** 2;
+    // Discs of area/s² points every s of travel for the lifetime: budget = (lifetime·v/s)·(area/s²).
+    this.spacing = Math.cbrt((lifetime * this.speed * area) / budget);
+    this.perRing = Math.max(1, Math.floor(area / this.spacing ** 2));
+    this.ringInterval = this.spacing / this.speed;
+    this.rings = Math.max(1, Math.floor(budget / this.perRing));
+    this.count = this.rings * this.perRing;
+    this.positions = new Float32Array(4 * this.count);
+    this.velocities = new Float32Array(4 * this.count);
+  }
+
+  isOn(seconds: number): boolean {
+    const { period } = this.jet;
+    if (period === undefined) return true;
+    const duty = this.jet.duty ?? 0.5;
+    return (((seconds % period) + period) % period) / period < duty;
+  }
+
+  /** Fills positions and velocities for the jet at `seconds`. */
+  update(seconds: number): void {
+    const { positions: pos, velocities: vel, perRing, ringInterval, rings, speed, gravity } = this;
+    const [nx, ny, nz] = this.jet.position;
+    const cycle = rings * ringInterval;
+    for (let ring = 0; ring < rings; ring++) {
+      // Each ring's slot is reused once a cycle: its newest disc left the nozzle at `emitted`.
+      const emitted = ring * ringInterval + Math.floor((seconds - ring * ringInterval) / cycle) * cycle;
+      const age = seconds - emitted;
+      const visible = emitted >= 0 && this.isOn(emitted);
+      const vy = speed - gravity * age;
+      const y = ny + speed * age - 0.5 * gravity * age * age;
+      const turn = ring * 1.3;
+      for (let j = 0; j < perRing; j++) {
+        const k = 4 * (ring * perRing + j);
+        if (!visible || y < ny) {
+          pos[k] = nx;
+          pos[k + 1] = ny - HIDDEN_DEPTH;
+          pos[k + 2] = nz;
+          vel[k] = vel[k + 1] = vel[k + 2] = 0;
+          continue;
+        }
+        const share = Math.sqrt((j + 0.5) / perRing);
+        const angle = j * GOLDEN_ANGLE + turn;
+        const cos = Math.cos(angle);
+        const sin = Math.sin(angle);
+        const rho = share * this.jet.radius;
+        const out = SPREAD * speed * share;
+        pos[k] = nx + (rho + out * age) * cos;
+        pos[k + 1] = y;
+        pos[k + 2] = nz + (rho + out * age) * sin;
+        vel[k] = out * cos;
+        vel[k + 1] = vy;
+        vel[k + 2] = out * sin;
+      }
+    }
+  }
+}
