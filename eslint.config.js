@@ -8,6 +8,22 @@ const noBabylon = {
   ],
 };
 
+/** The folders above physics/ in the layering (ARCHITECTURE.md). */
+const ABOVE_PHYSICS = ['game', 'render', 'audio', 'ui', 'input', 'app', 'fluidCheck'];
+
+/** `base`'s restrictions plus "no import from these src/ folders". */
+function layer(base, folders) {
+  return {
+    patterns: [
+      ...base.patterns,
+      ...folders.map((folder) => ({
+        group: [`**/${folder}/**`, `**/${folder}`],
+        message: `A lower layer must not import src/${folder}: pass what it needs in instead.`,
+      })),
+    ],
+  };
+}
+
 export default tseslint.config(
   {
     ignores: [
@@ -30,7 +46,15 @@ export default tseslint.config(
     },
   },
   // The fluid engine and the game rules import nothing from Babylon (ARCHITECTURE.md).
-  { files: ['src/fluid/**/*.ts'], rules: { 'no-restricted-imports': ['error', noBabylon] } },
+  // The layers point one way: fluid ← physics ← game ← render/audio/ui ← app.
+  {
+    files: ['src/fluid/**/*.ts'],
+    rules: { 'no-restricted-imports': ['error', layer(noBabylon, ['physics', ...ABOVE_PHYSICS])] },
+  },
+  {
+    files: ['src/physics/**/*.ts'],
+    rules: { 'no-restricted-imports': ['error', layer({ patterns: [] }, ABOVE_PHYSICS)] },
+  },
   {
     files: [
       'src/game/rules/**/*.ts',

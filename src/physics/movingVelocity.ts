@@ -1,6 +1,3 @@
-import { GRAVITY } from '../game/rules/materials';
-import { TICK_SECONDS } from '../game/rules/tickRate';
-
 type Vec3 = [number, number, number];
 
 /**
@@ -11,26 +8,37 @@ type Vec3 = [number, number, number];
  * by their full Δv; resting on a floor, the contact cancels gravity before the move and the lead
  * is 0. So a ball floating at rest reports −0.031 m/s.
  */
-export const HAVOK_GRAVITY_LEAD = (3 / 8) * GRAVITY * TICK_SECONDS;
+export function havokGravityLead(gravity: number, stepSeconds: number): number {
+  return (3 / 8) * gravity * stepSeconds;
+}
 
 /**
  * The velocity at which Havok will move each body through the next step: its reported velocity
  * plus the lead its last step showed (displacement per step minus velocity, kept between 0 and
- * HAVOK_GRAVITY_LEAD: a teleport or a landing shows anything). What moves with a body between
+ * havokGravityLead: a teleport or a landing shows anything). What moves with a body between
  * Havok's steps (the fluid's body samples) must use it: at the reported velocity a ball at rest
  * on water would sweep its samples 0.26 mm down through every tick, and its stiff contact
  * answers that as a 120 Hz kick.
  */
 export class MovingVelocities {
   private readonly last = new Map<number, { position: Vec3; velocity: Vec3 }>();
+  private readonly lead: number;
+
+  /** `gravity` (m/s², magnitude) and `stepSeconds` are the world's (PhysicsWorld's options). */
+  constructor(
+    gravity: number,
+    private readonly stepSeconds: number,
+  ) {
+    this.lead = havokGravityLead(gravity, stepSeconds);
+  }
 
   /** Body `id`'s moving velocity, given Havok's state after the last step. */
   of(id: number, position: Vec3, velocity: Vec3): Vec3 {
     const before = this.last.get(id);
     this.last.set(id, { position: [...position], velocity: [...velocity] });
     if (!before) return velocity;
-    const shown = (position[1] - before.position[1]) / TICK_SECONDS - velocity[1];
-    const lead = Math.min(HAVOK_GRAVITY_LEAD, Math.max(0, shown));
+    const shown = (position[1] - before.position[1]) / this.stepSeconds - velocity[1];
+    const lead = Math.min(this.lead, Math.max(0, shown));
     return [velocity[0], velocity[1] + lead, velocity[2]];
   }
 }

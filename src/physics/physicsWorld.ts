@@ -5,12 +5,18 @@ import type { PhysicsEngine } from '@babylonjs/core/Physics/v2/physicsEngine';
 // Side effects: Scene.enablePhysics / getPhysicsEngine for Physics V2.
 import '@babylonjs/core/Physics/v2/physicsEngineComponent';
 import '@babylonjs/core/Physics/joinedPhysicsEngineComponent';
-import { GRAVITY } from '../game/rules/materials';
-import { TICK_SECONDS } from '../game/rules/tickRate';
+
+/** The world's constants, given by the game (physics knows no game rules). */
+export interface PhysicsWorldOptions {
+  /** Magnitude of gravity along −y (m/s²). */
+  gravity: number;
+  /** The one fixed step Havok takes per step() (s). */
+  stepSeconds: number;
+}
 
 /**
- * Havok on a scene, stepped by us at the fixed TICK_RATE (see tickRate.ts for
- * why 120 Hz). `useDeltaForWorldStep = false` makes Havok always integrate
+ * Havok on a scene, stepped by us at a fixed step (the game's TICK_RATE: see
+ * game/rules/tickRate.ts for why 120 Hz). `useDeltaForWorldStep = false` makes Havok always integrate
  * exactly one fixed step, and `scene.physicsEnabled = false` stops
  * `scene.render()` from stepping it with the frame time: rendering stays
  * decoupled from physics and replays are independent of the frame rate.
@@ -22,18 +28,19 @@ export class PhysicsWorld {
   constructor(
     readonly scene: Scene,
     havok: unknown,
+    readonly options: PhysicsWorldOptions,
   ) {
     this.plugin = new HavokPlugin(false, havok);
-    scene.enablePhysics(new Vector3(0, -GRAVITY, 0), this.plugin);
+    scene.enablePhysics(new Vector3(0, -options.gravity, 0), this.plugin);
     scene.physicsEnabled = false;
     this.engine = scene.getPhysicsEngine() as PhysicsEngine;
-    this.engine.setTimeStep(TICK_SECONDS);
+    this.engine.setTimeStep(options.stepSeconds);
   }
 
   /** Exactly one fixed step. */
   step(): void {
     this.scene.onBeforePhysicsObservable.notifyObservers(this.scene);
-    this.plugin.executeStep(TICK_SECONDS, this.engine.getBodies());
+    this.plugin.executeStep(this.options.stepSeconds, this.engine.getBodies());
     this.scene.onAfterPhysicsObservable.notifyObservers(this.scene);
   }
 

@@ -35,6 +35,7 @@ import type { CoupledShape } from '../water/addedMass';
 import { WaterCoupling, type CouplingOptions } from '../water/coupling';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
 import { TICK_SECONDS } from '../rules/tickRate';
+import { GAME_WORLD } from '../rules/world';
 
 export { TICK_RATE } from '../rules/tickRate';
 
@@ -133,7 +134,7 @@ export class GameSimulation {
   /** Per pool: whether it was behind last tick (to report each slow-down once). */
   private readonly waterBehind: boolean[] = [];
   /** Havok's gravity lead per dynamic body (0: the ball, then the floaters). */
-  private readonly movingVelocities = new MovingVelocities();
+  private readonly movingVelocities = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
   /** The ball's and the floaters' forces from the pools, made implicit (coupling.ts). */
   private readonly coupling: WaterCoupling;
   private readonly waterQuality: WaterQuality | undefined;
@@ -168,7 +169,7 @@ export class GameSimulation {
   ) {
     const { scene, level } = opts;
     const settings = { ...DEFAULT_SETTINGS, ...opts.settings };
-    this.world = new PhysicsWorld(scene, opts.havok);
+    this.world = new PhysicsWorld(scene, opts.havok, GAME_WORLD);
     this.looks = new LookCache(scene);
     this.levelRoot = new TransformNode(`level-${level.id}`, scene);
     const fluidElements = new Set<object>(

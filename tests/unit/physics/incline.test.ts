@@ -9,13 +9,14 @@ import { loadHavokNode } from '../../../src/physics/havokNode';
 import { PhysicsWorld } from '../../../src/physics/physicsWorld';
 import { GRAVITY } from '../../../src/game/rules/materials';
 import { TICK_RATE } from '../../../src/game/rules/tickRate';
+import { GAME_WORLD } from '../../../src/game/rules/world';
 
 describe('Havok at the fixed step', () => {
   it('a solid sphere rolling without slipping down a 10° incline accelerates at 5/7·g·sinθ (within 5 %)', async () => {
     const havok = await loadHavokNode();
     const engine = new NullEngine();
     const scene = new Scene(engine);
-    const world = new PhysicsWorld(scene, havok);
+    const world = new PhysicsWorld(scene, havok, GAME_WORLD);
     const theta = (10 * Math.PI) / 180;
     const tilt = Quaternion.RotationAxis(Vector3.Right(), theta);
     const slab = CreateBox('incline', { width: 6, height: 1, depth: 60 }, scene);

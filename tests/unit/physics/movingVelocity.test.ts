@@ -7,16 +7,20 @@ import { describe, expect, it } from 'vitest';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { PhysicsWorld } from '../../../src/physics/physicsWorld';
 import { createBody } from '../../../src/physics/bodies';
-import { HAVOK_GRAVITY_LEAD, MovingVelocities } from '../../../src/physics/movingVelocity';
+import { havokGravityLead, MovingVelocities } from '../../../src/physics/movingVelocity';
+
 import { GRAVITY } from '../../../src/game/rules/materials';
 import { TICK_SECONDS } from '../../../src/game/rules/tickRate';
+import { GAME_WORLD } from '../../../src/game/rules/world';
+
+const HAVOK_GRAVITY_LEAD = havokGravityLead(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
 
 type Vec3 = [number, number, number];
 
 /** Havok's world with one ball of `mass` (and a floor under it when `floor`), stepped by hand. */
 async function world(mass: number, floor: boolean) {
   const scene = new Scene(new NullEngine());
-  const physics = new PhysicsWorld(scene, await loadHavokNode());
+  const physics = new PhysicsWorld(scene, await loadHavokNode(), GAME_WORLD);
   if (floor) {
     const slab = CreateBox('floor', { width: 10, height: 1, depth: 10 }, scene);
     slab.position.y = -0.5;
@@ -40,7 +44,7 @@ describe("Havok's gravity lead: what moves with a body between steps moves at it
   it('a falling body moves 3/8·g·Δt faster than it reports, for any mass, and MovingVelocities predicts each step', async () => {
     for (const mass of [1, 366, 5000]) {
       const w = await world(mass, false);
-      const moving = new MovingVelocities();
+      const moving = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
       let before = w.state();
       let predicted: Vec3 | null = null;
       for (let t = 1; t <= 30; t++) {
@@ -66,7 +70,7 @@ describe("Havok's gravity lead: what moves with a body between steps moves at it
 
   it('a body resting on a floor has no lead: the contact takes gravity before the move', async () => {
     const w = await world(366, true);
-    const moving = new MovingVelocities();
+    const moving = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
     let v: Vec3 = [1, 1, 1];
     for (let t = 0; t < 120; t++) {
       w.physics.step();
@@ -78,7 +82,7 @@ describe("Havok's gravity lead: what moves with a body between steps moves at it
   });
 
   it('a teleport shows any displacement; the lead it takes stays between 0 and 3/8·g·Δt', () => {
-    const moving = new MovingVelocities();
+    const moving = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
     moving.of(0, [0, 0, 0], [0, 0, 0]);
     expect(moving.of(0, [0, 50, 0], [0, 0, 0])[1]).toBeCloseTo(HAVOK_GRAVITY_LEAD, 12);
     expect(moving.of(0, [0, -50, 0], [0, 0, 0])[1]).toBe(0);
