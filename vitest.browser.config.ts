@@ -1,12 +1,17 @@
-import { defineConfig } from 'vitest/config';
+import { configDefaults, defineConfig } from 'vitest/config';
+import { FULL_SUITE_BROWSER, suiteFiles } from './tests/suites';
+
+const files = suiteFiles(['tests/browser/**/*.test.ts'], FULL_SUITE_BROWSER);
 
 // Browser tests: each file drives Debian's Chromium through playwright-core against the production
 // build, served once by globalSetup. Two files run side by side: much of a file's time is page
 // loads and waits, not SwiftShader's rendering. Back to back on the two-core machine, the suite
-// took 211 s this way and 260 s one file at a time.
+// took 211 s this way and 260 s one file at a time. The GPU pools' file runs only under EOE_SUITE=full
+// (`npm run test:full`, tests/suites.ts).
 export default defineConfig({
   test: {
-    include: ['tests/browser/**/*.test.ts'],
+    include: files.include,
+    exclude: [...configDefaults.exclude, ...files.exclude],
     environment: 'node',
     globalSetup: ['tests/browser/global-setup.ts'],
     testTimeout: 480_000,

@@ -1,9 +1,14 @@
-import { defineConfig } from 'vitest/config';
+import { configDefaults, defineConfig } from 'vitest/config';
+import { FULL_SUITE_UNIT, suiteFiles } from './tests/suites';
 
-// Unit tests: Node only, no browser. Browser tests live in vitest.browser.config.ts.
+const files = suiteFiles(['tests/unit/**/*.test.ts'], FULL_SUITE_UNIT);
+
+// Unit tests: Node only, no browser. Browser tests live in vitest.browser.config.ts. The long
+// physics files run only under EOE_SUITE=full (`npm run test:full`, tests/suites.ts).
 export default defineConfig({
   test: {
-    include: ['tests/unit/**/*.test.ts'],
+    include: files.include,
+    exclude: [...configDefaults.exclude, ...files.exclude],
     environment: 'node',
     testTimeout: 600_000,
     hookTimeout: 120_000,
