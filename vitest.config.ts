@@ -1,10 +1,15 @@
 import { configDefaults, defineConfig } from 'vitest/config';
-import { FULL_SUITE_UNIT, suiteFiles } from './tests/suites';
+import suites from './tests/suites.json' with { type: 'json' };
 
-const files = suiteFiles(['tests/unit/**/*.test.ts'], FULL_SUITE_UNIT);
+// EOE_SUITE=full runs only the long files (tests/suites.json); by default every other one.
+const full = Object.keys(suites.unit);
+const files =
+  process.env.EOE_SUITE === 'full'
+    ? { include: full, exclude: [] }
+    : { include: ['tests/unit/**/*.test.ts'], exclude: full };
 
 // Unit tests: Node only, no browser. Browser tests live in vitest.browser.config.ts. The long
-// physics files run only under EOE_SUITE=full (`npm run test:full`, tests/suites.ts).
+// physics files run only under EOE_SUITE=full (`npm run test:full`, tests/suites.json).
 export default defineConfig({
   test: {
     include: files.include,

@@ -147,6 +147,8 @@ export class LevelSession {
           // The worker's CPU carries the low budget whatever the setting says.
           waterQuality: choice === 'worker' ? 'low' : water.quality,
           waterBudget: choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
+          // A GPU pool that cannot be rebuilt goes on in the CPU worker (at the worker's budget).
+          fallbackWater: (pool) => WorkerFluidPool.create(pool),
         });
       let used = water;
       let simulation: GameSimulation;

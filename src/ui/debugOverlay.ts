@@ -13,12 +13,14 @@ export interface DebugInfo {
     subSteps: number;
     heldTicks: number;
     simulatedSeconds: number;
+    failure?: string;
   }[];
 }
 
 /**
- * F3: fps, the device, and per pool its solver, particles, sub-steps and held ticks, with the
- * fluid's milliseconds per tick. Plain text in a <pre>, rewritten only while shown.
+ * F3: fps, the device, and per pool its solver, particles, sub-steps, held ticks and why it has no
+ * water if its rebuild failed, with the fluid's milliseconds per tick. Plain text in a <pre>,
+ * rewritten only while shown.
  */
 export class DebugOverlay {
   readonly element: HTMLElement;
@@ -46,7 +48,8 @@ export class DebugOverlay {
       ...info.pools.map(
         (p) =>
           `${p.id}: ${p.solver}, ${p.particles.toLocaleString('en')} particles, ${p.subSteps} sub-steps` +
-          `, ${p.simulatedSeconds.toFixed(1)} s simulated${p.heldTicks ? `, ${p.heldTicks} ticks held` : ''}`,
+          `, ${p.simulatedSeconds.toFixed(1)} s simulated${p.heldTicks ? `, ${p.heldTicks} ticks held` : ''}` +
+          (p.failure ? `, no water: ${p.failure}` : ''),
       ),
     ];
     const text = lines.join('\n');

@@ -50,6 +50,15 @@ export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTra
       case 'waterReset':
         ctx.hud.flash('The water went unstable and was reset', now, 2);
         break;
+      case 'waterFailed':
+        ctx.hud.flash(
+          event.fallback === 'cpu'
+            ? `The water could not be rebuilt on its solver (${event.reason}): it runs on the CPU now`
+            : `The water could not be rebuilt (${event.reason}): this pool's water is gone`,
+          now,
+          3,
+        );
+        break;
       case 'gameOver':
         ctx.sounds.play('game-over');
         transition = { kind: 'gameOver' };

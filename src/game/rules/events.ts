@@ -28,6 +28,11 @@ export type GameEvent =
   | { type: 'viewRotated'; tick: number; heading: number }
   /** A pool's fluid went unstable and was rebuilt at rest (the ball keeps its state). */
   | { type: 'waterReset'; tick: number; pool: string }
+  /**
+   * A pool could not be rebuilt by its water mode (`reason`): it runs on the fallback now ('cpu'),
+   * or, where that failed too, the pool's water is gone for this attempt ('none').
+   */
+  | { type: 'waterFailed'; tick: number; pool: string; reason: string; fallback: 'cpu' | 'none' }
   /** A pool's GPU fell behind: its water slows down until it catches up (the game does not wait). */
   | { type: 'waterSlowed'; tick: number; pool: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };

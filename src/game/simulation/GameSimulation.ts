@@ -102,6 +102,11 @@ export interface GameSimulationOptions {
   coupling?: CouplingOptions;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
   waterBudget?: number;
+  /**
+   * What rebuilds a pool when `water`'s factory rejects (a lost or refused GPU): the app passes its
+   * CPU worker; default a CPU pool in this thread.
+   */
+  fallbackWater?: PoolFactory;
 }
 
 /**
@@ -129,6 +134,9 @@ export class GameSimulation {
   private readonly poolScenes: PoolScene[];
   private readonly pools: FluidPool[];
   private makePool: PoolFactory;
+  private readonly fallbackPool: PoolFactory;
+  /** Why pool k has no water (its rebuild and the fallback's both failed), for the overlay. */
+  private readonly failures = new Map<number, string>();
   /** Pools being rebuilt after going unstable: they sit out until ready. */
   private readonly rebuilding = new Set<number>();
   /** Per pool: whether it was behind last tick (to report each slow-down once). */
@@ -196,6 +204,7 @@ export class GameSimulation {
     this.poolScenes = scenes;
     this.pools = pools;
     this.makePool = makePool;
+    this.fallbackPool = opts.fallbackWater ?? cpuPools;
     this.waters = fluid
       ? []
       : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
@@ -403,11 +412,28 @@ export class GameSimulation {
     this.rebuilding.add(k);
     this.events.push({ type: 'waterReset', tick: this.rules.tick + 1, pool: old.id });
     old.dispose();
-    void this.makePool(this.scenesNow()[k]).then((pool) => {
-      if (this.disposed) return pool.dispose();
-      this.pools[k] = pool;
-      this.rebuilding.delete(k);
-    });
+    const scene = this.scenesNow()[k];
+    const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {
+      const reason = error instanceof Error ? error.message : String(error);
+      this.events.push({ type: 'waterFailed', tick: this.rules.tick + 1, pool: old.id, reason, fallback });
+      if (fallback === 'none') this.failures.set(k, reason);
+    };
+    // Each step's failure is reported; a pool that nothing can rebuild sits out (no water force)
+    // while the level goes on.
+    void this.makePool(scene)
+      .catch((error: unknown) => {
+        failed(error, 'cpu');
+        return this.fallbackPool(scene);
+      })
+      .then(
+        (pool) => {
+          if (this.disposed) return pool.dispose();
+          this.pools[k] = pool;
+          this.rebuilding.delete(k);
+          this.failures.delete(k);
+        },
+        (error: unknown) => failed(error, 'none'),
+      );
   }
 
   /**
@@ -420,6 +446,7 @@ export class GameSimulation {
     for (const pool of this.pools) pool.dispose();
     fresh.forEach((pool, k) => (this.pools[k] = pool));
     this.rebuilding.clear();
+    this.failures.clear();
   }
 
   private get level(): LevelData {
@@ -472,7 +499,11 @@ export class GameSimulation {
   }
 
   private waterInfo(): PoolInfo[] {
-    if (this.pools.length > 0) return this.pools.map((p) => p.info());
+    if (this.pools.length > 0)
+      return this.pools.map((p, k) => {
+        const failure = this.failures.get(k);
+        return failure === undefined ? p.info() : { ...p.info(), particles: 0, failure };
+      });
     return elementsOfType(this.level, 'water').map((w, i) => ({
       id: w.id ?? `water-${i}`,
       solver: 'analytic',

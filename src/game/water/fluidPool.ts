@@ -29,6 +29,8 @@ export interface PoolInfo {
   subSteps: number;
   /** Ticks the water stood still because its GPU was behind (it slows down; the game never waits). */
   heldTicks: number;
+  /** Why the pool has no water: its rebuild failed, on its solver and on the fallback. */
+  failure?: string;
 }
 
 /** A coupled body as the fluid sees it each tick (from Havok). */
