@@ -41,9 +41,10 @@ export interface WaterSurfaceOptions {
   /** Sphere radius of a particle in the depth pass, in lattice spacings (default 1). */
   radiusScale?: number;
   /**
-   * Speed (m/s) at which a fluid particle counts as foam (default 12: whitening starts at a fifth of
-   * it). Spray, foam and bubbles are their own particles now (DiffuseSprites); a jet at 6 m/s is
-   * water, and only water faster than any geyser here turns white by speed alone.
+   * Speed (m/s) at which a fluid particle counts as foam (default 6: whitening starts at a fifth of
+   * it, full from 0.8 of it). Spray, foam and bubbles are their own particles (DiffuseSprites); this
+   * is the aerated white of a jet's fast core, which was 3 m/s when it stood in for all of them. At 12
+   * m/s (tried) a pool geyser's jet drew as clear water, barely seen against the sky.
    */
   foamSpeed?: number;
   /** A sprite is drawn out along its screen velocity by the way it moves in this time (s, default 1/60). */
@@ -127,7 +128,7 @@ export class WaterSurface {
     this.camera = camera;
     this.options = {
       radiusScale: 1,
-      foamSpeed: 12,
+      foamSpeed: 6,
       streakSeconds: 1 / 60,
       maxStretch: 3,
       resolution: 1,
