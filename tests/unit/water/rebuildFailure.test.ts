@@ -47,7 +47,12 @@ async function play(fallbackWater?: PoolFactory) {
     events.push(...sim.drainEvents());
     await Promise.resolve();
   }
-  const result = { events, info: sim.snapshot().water, ball: sim.snapshot().ball, status: sim.snapshot().status };
+  const result = {
+    events,
+    info: sim.snapshot().water,
+    ball: sim.snapshot().ball,
+    status: sim.snapshot().status,
+  };
   sim.dispose();
   scene.dispose();
   engine.dispose();
