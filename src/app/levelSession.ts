@@ -51,6 +51,17 @@ function toVector(v: readonly [number, number, number]): Vector3 {
 }
 
 /**
+ * What draws the water (tests): its mode, whether it binds only the solvers' and the jets' own
+ * buffers, how many dry-land jets it draws as water, and how many of their stand-in cylinders show.
+ */
+export interface WaterViewInfo {
+  mode: WaterRenderMode;
+  bindsSolverBuffers: boolean;
+  jets: number;
+  jetStandInsShown: number;
+}
+
+/**
  * One level being played: its own scene (disposed as a whole when the level
  * ends), the simulation that owns the rules and physics, and what the player
  * sees around it: light, camera, the ball's look. `tick` is the fixed step;
@@ -330,7 +341,7 @@ export class LevelSession {
   }
 
   /** What draws the GPU pools, and whether it binds exactly the solvers' own buffers (tests). */
-  waterViewInfo(): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null {
+  waterViewInfo(): WaterViewInfo | null {
     if (!this.waterView) return null;
     const own = new Set(this.gpuPools().flatMap((pool) => [pool.positions, pool.velocities]));
     for (const jet of this.jets?.sources ?? []) own.add(jet.positions).add(jet.velocities);
@@ -338,6 +349,11 @@ export class LevelSession {
     return {
       mode: this.waterView.mode,
       bindsSolverBuffers: bound.length > 0 && bound.length >= own.size && bound.every((b) => own.has(b)),
+      jets: this.jets?.sources.length ?? 0,
+      jetStandInsShown: this.simulation.levelRoot
+        .getChildMeshes(false)
+        .filter((mesh) => (mesh.metadata as { dryGeyser?: unknown } | null)?.dryGeyser && mesh.isEnabled())
+        .length,
     };
   }
 

@@ -27,6 +27,7 @@ export interface EoeCamera {
   ballScreen: { x: number; y: number; radius: number };
 }
 import type { WaterRenderMode } from '../render/waterSurface/waterView';
+import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
@@ -105,7 +106,7 @@ export interface EoeTestApi {
    * Draws the GPU pools as a surface or as particles from now on; returns what draws them and
    * whether it binds exactly the solvers' own buffers (null without a level or GPU pools).
    */
-  setWaterRender(mode: WaterRenderMode): { mode: WaterRenderMode; bindsSolverBuffers: boolean } | null;
+  setWaterRender(mode: WaterRenderMode): WaterViewInfo | null;
   /** Moves the ball and sets its velocity (a body set down by hand); the state after. */
   placeBall(position: number[], velocity?: number[]): EoeState;
   /**

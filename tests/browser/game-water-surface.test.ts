@@ -209,13 +209,18 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
     await stepWith(page, 24);
 
     const particlesView = await page.evaluate(() => window.eoe!.setWaterRender('particles'));
-    expect(particlesView).toEqual({ mode: 'particles', bindsSolverBuffers: true });
+    expect(particlesView).toEqual({
+      mode: 'particles',
+      bindsSolverBuffers: true,
+      jets: 0,
+      jetStandInsShown: 0,
+    });
     const particles = await shot(page, 'surface-test-particles');
     const particleMs = await msPerFrame(page, 3);
 
     const surfaceView = await page.evaluate(() => window.eoe!.setWaterRender('surface'));
     // Its sprite passes bind the solver's own positions and velocities GPUBuffers: no copy.
-    expect(surfaceView).toEqual({ mode: 'surface', bindsSolverBuffers: true });
+    expect(surfaceView).toEqual({ mode: 'surface', bindsSolverBuffers: true, jets: 0, jetStandInsShown: 0 });
     const surface = await shot(page, 'surface-test-surface');
     const surfaceMs = await msPerFrame(page, 3);
     console.log(
@@ -265,6 +270,26 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
     expect(s.holes).toBeLessThan(0.8 * p.holes);
     expect(p.holes - s.holes).toBeGreaterThan(0.01 * area);
     expect(s.largest).toBeGreaterThan(0.995);
+    expect(errors).toEqual([]);
+  });
+
+  it('draws a geyser on dry land as water from buffers of its own, and hides its stand-in', async () => {
+    const withGeyser = JSON.parse(level(true)) as { elements: unknown[] };
+    withGeyser.elements.push(
+      { type: 'box', position: [0, -0.25, 5], size: [3, 0.5, 3] },
+      { type: 'geyser', position: [0, 0, 5], radius: 0.4, height: 2 },
+    );
+    await page.evaluate(
+      (t) => window.eoe!.loadLevelText(t, 'levels/surface-jet.json'),
+      JSON.stringify(withGeyser),
+    );
+    await stepWith(page, 12);
+    for (const mode of ['particles', 'surface'] as const) {
+      const view = await page.evaluate((m) => window.eoe!.setWaterRender(m), mode);
+      // One jet beside the pool, bound with the solver's buffers, and no cylinder left showing.
+      expect(view).toEqual({ mode, bindsSolverBuffers: true, jets: 1, jetStandInsShown: 0 });
+    }
+    await shot(page, 'surface-test-jet');
     expect(errors).toEqual([]);
   });
 });
