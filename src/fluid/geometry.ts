@@ -11,25 +11,9 @@ export function yawQuat(degrees: number): Quat {
   return [0, Math.sin(half), 0, Math.cos(half)];
 }
 
-/** Rotation about a unit axis by `radians`. */
-export function axisAngleQuat(axis: Vec3, radians: number): Quat {
-  const s = Math.sin(radians / 2);
-  return [axis[0] * s, axis[1] * s, axis[2] * s, Math.cos(radians / 2)];
-}
-
 export function normalizeQuat(q: readonly number[]): Quat {
   const n = Math.hypot(q[0], q[1], q[2], q[3]) || 1;
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
-}
-
-/** a·b (apply b first, then a). */
-export function multiplyQuat(a: Quat, b: Quat): Quat {
-  return [
-    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
-  ];
 }
 
 /** Row-major 3×3 rotation matrix of a unit quaternion. */

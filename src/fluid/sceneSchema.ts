@@ -130,7 +130,6 @@ const emitter = z
     sink: box.optional(),
   })
   .strict();
-export type EmitterDescription = z.infer<typeof emitter>;
 
 export const sceneSchema = z
   .object({

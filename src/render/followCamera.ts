@@ -41,15 +41,6 @@ const CAST_RADIUS = 0.25;
 const UNDERWATER_TINT = 'rgb(20, 80, 130)';
 const UNDERWATER_FOG = new Color3(0.1, 0.32, 0.48);
 
-/**
- * The direction "forward" points for a view heading (quarter turns, 0..3).
- * Heading 0 looks along +z; each +1 turns the view 90° to the right, seen from above.
- */
-export function headingForward(heading: number): Vector3 {
-  const angle = (heading * Math.PI) / 2;
-  return new Vector3(Math.sin(angle), 0, Math.cos(angle));
-}
-
 /** Exponential smoothing factor for `dt` seconds at `rate` per second: frame-rate independent. */
 function damp(rate: number, dt: number): number {
   return 1 - Math.exp(-rate * dt);

@@ -48,8 +48,3 @@ export function cachedPass(
 export function cachedPassCount(device: GPUDevice): number {
   return passes.get(device)?.size ?? 0;
 }
-
-/** Forgets `device`'s pipelines (they stay valid for kernels that hold them). */
-export function clearPipelineCache(device: GPUDevice): void {
-  passes.delete(device);
-}

@@ -8,9 +8,6 @@ import { BALL_MATERIAL_NAMES } from '../rules/materials';
  */
 export const LEVEL_SCHEMA_VERSION = 2;
 
-/** Versions parseLevel reads: a version-1 file is migrated (migrateLevel in parseLevel.ts). */
-export const READABLE_LEVEL_VERSIONS = [1, 2] as const;
-
 const finite = z.number().finite();
 const positive = z.number().finite().positive();
 export const vec3 = z.tuple([finite, finite, finite]);

@@ -47,16 +47,6 @@ export function lookOptions(settings: GameSettings): LookOptions {
   return { graphicsQuality, shadows, postProcess, trees, waterRender, waterQuality, reducedMotion };
 }
 
-/** Music and effect gains, 0..1. */
-export interface AudioOptions {
-  musicVolume: number;
-  sfxVolume: number;
-}
-
-export function audioOptions(settings: GameSettings): AudioOptions {
-  return { musicVolume: settings.musicVolume, sfxVolume: settings.sfxVolume };
-}
-
 /** How the view answers the player: turn and rise speed, inverted directions, reduced motion. */
 export interface CameraOptions {
   sensitivity: number;

@@ -49,14 +49,6 @@ export interface InputFrame {
   restart: boolean;
 }
 
-export const NO_INPUT: Readonly<InputFrame> = {
-  moveX: 0,
-  moveY: 0,
-  rotateView: 0,
-  raiseView: false,
-  restart: false,
-};
-
 export interface GameSnapshot {
   ball: { position: Vec3; velocity: Vec3; material: BallMaterialName; radius: number; opacity: number };
   lives: number;

@@ -19,7 +19,6 @@ import { BALL_MATERIALS, GRAVITY } from '../rules/materials';
  */
 
 export type WaterQuality = 'low' | 'medium' | 'high';
-export const WATER_QUALITIES: readonly WaterQuality[] = ['low', 'medium', 'high'];
 
 /** Spacing factor per quality: low has about half the particles of medium (1.25³ ≈ 2), high about twice. */
 export const QUALITY_SPACING_SCALE: Readonly<Record<WaterQuality, number>> = {

@@ -1,2 +1,0 @@
-export * from './physicsWorld';
-export * from './bodies';
