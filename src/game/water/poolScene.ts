@@ -10,7 +10,7 @@ import {
   movingSolids,
   type MovingSolid,
 } from '../levels/floatingBodies';
-import { BALL_MATERIALS, GRAVITY } from '../rules/materials';
+import { BALL_MATERIALS, GRAVITY, WATER_DENSITY } from '../rules/materials';
 
 /**
  * Level → fluid: each `water` element becomes one SPH scene (the engine's scene format), with
@@ -301,6 +301,8 @@ export function poolScenes(
       name: `${level.id} pool ${index}`,
       domain: { ...domain, open: ['+y'] },
       spacing: d,
+      // The rules' own gravity and water, so Havok and the SPH agree by construction, not by two literals.
+      params: { gravity: [0, -GRAVITY, 0], restDensity: WATER_DENSITY },
       fluid: [water],
       obstacles,
       bodies: [
