@@ -48,7 +48,13 @@ export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTra
         ctx.hud.flash('The GPU is behind: the water slows down (try a lower water quality)', now, 2.5);
         break;
       case 'waterReset':
-        ctx.hud.flash('The water went unstable and was reset', now, 2);
+        ctx.hud.flash(
+          event.reason
+            ? `The water stopped (${event.reason}) and was reset`
+            : 'The water went unstable and was reset',
+          now,
+          2,
+        );
         break;
       case 'waterFailed':
         ctx.hud.flash(

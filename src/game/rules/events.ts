@@ -26,8 +26,8 @@ export type GameEvent =
   | { type: 'gateOpened'; tick: number; id: string }
   | { type: 'bridgeCollapsed'; tick: number; id: string }
   | { type: 'viewRotated'; tick: number; heading: number }
-  /** A pool's fluid went unstable and was rebuilt at rest (the ball keeps its state). */
-  | { type: 'waterReset'; tick: number; pool: string }
+  /** A pool's fluid went unstable, or its solver failed (`reason`), and was rebuilt at rest (the ball keeps its state). */
+  | { type: 'waterReset'; tick: number; pool: string; reason?: string }
   /**
    * A pool could not be rebuilt by its water mode (`reason`): it runs on the fallback now ('cpu'),
    * or, where that failed too, the pool's water is gone for this attempt ('none').

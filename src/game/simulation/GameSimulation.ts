@@ -29,7 +29,7 @@ import type {
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
-import { CpuFluidPool, NO_FORCE, type FluidPool, type PoolInfo } from '../water/fluidPool';
+import { CpuFluidPool, FluidPoolError, NO_FORCE, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import type { ArrivedForce } from '../water/coupling';
 import type { CoupledShape } from '../water/addedMass';
 import { WaterCoupling, type CouplingOptions } from '../water/coupling';
@@ -337,8 +337,8 @@ export class GameSimulation {
         try {
           pool.tick(states, dynamics);
         } catch (error) {
-          if (!(error instanceof FluidUnstableError)) throw error;
-          this.rebuildPool(k);
+          if (!(error instanceof FluidUnstableError || error instanceof FluidPoolError)) throw error;
+          this.rebuildPool(k, error);
         }
       }
       // A pool sitting out (rebuilding) adds nothing; its place keeps the pools' order.
@@ -398,11 +398,16 @@ export class GameSimulation {
     return poolScenes(this.level, this.waterQuality, at, this.waterBudget);
   }
 
-  /** Replaces pool k by a new one at rest (after it went unstable); the ball keeps its state. */
-  private rebuildPool(k: number): void {
+  /** Replaces pool k by a new one at rest (after it went unstable or failed); the ball keeps its state. */
+  private rebuildPool(k: number, cause: FluidUnstableError | FluidPoolError): void {
     const old = this.pools[k];
     this.rebuilding.add(k);
-    this.events.push({ type: 'waterReset', tick: this.rules.tick + 1, pool: old.id });
+    this.events.push({
+      type: 'waterReset',
+      tick: this.rules.tick + 1,
+      pool: old.id,
+      ...(cause instanceof FluidPoolError ? { reason: cause.message } : {}),
+    });
     old.dispose();
     const scene = this.scenesNow()[k];
     const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {

@@ -33,6 +33,14 @@ export interface PoolInfo {
   failure?: string;
 }
 
+/** A pool's solver failed for a reason other than instability (its worker threw): it is rebuilt the same way. */
+export class FluidPoolError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'FluidPoolError';
+  }
+}
+
 /** A coupled body as the fluid sees it each tick (from Havok). */
 export type BallState = RigidBodyState;
 

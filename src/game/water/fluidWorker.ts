@@ -33,7 +33,13 @@ export type WorkerReply =
       ms: number;
       settlingResidents: number[];
     }
-  | { type: 'failed'; tick: number; unstable: boolean; message: string };
+  /** `unstable`: the solver's FluidUnstableError, field by field (an Error does not survive postMessage). */
+  | {
+      type: 'failed';
+      tick: number;
+      unstable: { step: number; nonFiniteValues: number } | null;
+      message: string;
+    };
 
 let pool: CpuFluidPool | null = null;
 
@@ -52,8 +58,11 @@ self.onmessage = (event: MessageEvent<WorkerRequest>) => {
     post({
       type: 'failed',
       tick: request.tick,
-      unstable: error instanceof FluidUnstableError,
-      message: String(error),
+      unstable:
+        error instanceof FluidUnstableError
+          ? { step: error.step, nonFiniteValues: error.nonFiniteValues }
+          : null,
+      message: error instanceof Error ? error.message : String(error),
     });
     return;
   }

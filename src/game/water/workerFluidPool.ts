@@ -2,6 +2,7 @@ import type { ArrivedForce } from './coupling';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import {
   COUPLING_LAG_TICKS,
+  FluidPoolError,
   LaggedForces,
   handedOut,
   type BallState,
@@ -12,6 +13,12 @@ import {
 import type { Vec3 } from '../../fluid/vec';
 import type { WorkerReply, WorkerRequest } from './fluidWorker';
 import type { PoolScene } from './poolScene';
+
+/** The error a worker's failure stands for on the page: its instability as it was, or any other failure with its message. */
+export function failureFrom(reply: Extract<WorkerReply, { type: 'failed' }>): Error {
+  if (reply.unstable) return new FluidUnstableError(reply.unstable.step, reply.unstable.nonFiniteValues);
+  return new FluidPoolError(`the fluid worker failed at tick ${reply.tick}: ${reply.message}`);
+}
 
 /**
  * A pool on the CPU solver in a Web Worker: the WebGL2 fallback. One tick is in flight at a time;
@@ -36,7 +43,7 @@ export class WorkerFluidPool implements FluidPool {
   private inFlight: number | null = null;
   private readonly forces: LaggedForces;
   private latestInfo: PoolInfo;
-  private failure: FluidUnstableError | null = null;
+  private failure: Error | null = null;
   private waiters: (() => void)[] = [];
 
   private constructor(
@@ -80,8 +87,8 @@ export class WorkerFluidPool implements FluidPool {
       this.workerMs = reply.ms;
       this.settlingResidents = reply.settlingResidents;
       this.latestInfo = { ...reply.info, heldTicks: this.heldTicks };
-    } else if (reply.type === 'failed' && reply.unstable) {
-      this.failure = new FluidUnstableError(reply.tick, 1);
+    } else if (reply.type === 'failed') {
+      this.failure = failureFrom(reply);
     }
     this.inFlight = null;
     for (const resolve of this.waiters.splice(0)) resolve();

@@ -4,18 +4,19 @@ import { describe, expect, it } from 'vitest';
 import { FluidUnstableError } from '../../../src/fluid/cpuSolver';
 import type { GameEvent } from '../../../src/game/rules/events';
 import { GameSimulation, type PoolFactory } from '../../../src/game/simulation/GameSimulation';
-import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
+import { CpuFluidPool, FluidPoolError, type BallState } from '../../../src/game/water/fluidPool';
+import { failureFrom } from '../../../src/game/water/workerFluidPool';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { poolLevel } from './pools';
 
 const NEUTRAL = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false } as const;
 
-/** A CPU pool that goes unstable at its `failAt`-th tick, as a GPU pool's non-finite values would. */
+/** A CPU pool that fails at its fifth tick: unstable, as a GPU pool's non-finite values would be, or as a worker that threw. */
 class FailingPool extends CpuFluidPool {
   private ticks = 0;
-  failAt = 5;
+  static failure: () => Error = () => new FluidUnstableError(5, 1);
   override tick(bodies: readonly BallState[], ...rest: unknown[]): void {
-    if (++this.ticks === this.failAt) throw new FluidUnstableError(this.ticks, 1);
+    if (++this.ticks === 5) throw FailingPool.failure();
     super.tick(bodies, ...(rest as []));
   }
 }
@@ -58,6 +59,36 @@ async function play(fallbackWater?: PoolFactory) {
   engine.dispose();
   return result;
 }
+
+describe('a worker’s failure on the page', () => {
+  it('is the solver’s instability as it was, or a pool error that keeps the worker’s message', () => {
+    const unstable = failureFrom({
+      type: 'failed',
+      tick: 40,
+      unstable: { step: 812, nonFiniteValues: 96 },
+      message: 'x',
+    });
+    expect(unstable).toBeInstanceOf(FluidUnstableError);
+    expect(unstable).toMatchObject({ step: 812, nonFiniteValues: 96 });
+    const other = failureFrom({ type: 'failed', tick: 40, unstable: null, message: 'out of memory' });
+    expect(other).toBeInstanceOf(FluidPoolError);
+    expect(other.message).toBe('the fluid worker failed at tick 40: out of memory');
+  });
+
+  it('rebuilds the pool and says why, as instability does', async () => {
+    FailingPool.failure = () => new FluidPoolError('the fluid worker failed at tick 4: out of memory');
+    try {
+      const { events, info, status } = await play();
+      expect(events.find((e) => e.type === 'waterReset')).toMatchObject({
+        reason: 'the fluid worker failed at tick 4: out of memory',
+      });
+      expect(info[0].simulatedSeconds).toBeGreaterThan(1);
+      expect(status).toBe('playing');
+    } finally {
+      FailingPool.failure = () => new FluidUnstableError(5, 1);
+    }
+  });
+});
 
 describe('a pool whose rebuild fails', () => {
   it('goes on in the fallback, and the player is told why', async () => {
