@@ -33,6 +33,13 @@ export function collectErrors(page: Page): string[] {
   page.on('response', (r) => {
     if (r.status() >= 400) errors.push(`http ${r.status()}: ${r.url()}`);
   });
+  // A request that never got an answer (refused, blocked, cut off) is an error too, except an
+  // object URL (blob:) the page revoked while it still loaded: the offline test's run has one.
+  page.on('requestfailed', (r) => {
+    const reason = r.failure()?.errorText ?? 'unknown';
+    if (r.url().startsWith('blob:') && reason === 'net::ERR_ABORTED') return;
+    errors.push(`request failed (${reason}): ${r.url()}`);
+  });
   page.on('console', (m) => {
     if (m.type() === 'error' && !m.text().startsWith('Failed to load resource'))
       errors.push(`console: ${m.text()}`);

@@ -53,8 +53,10 @@ describe('shipped replays reach the goal in the browser', () => {
       expect(result.drift.firstTickOver).toBeNull();
       expect(result.level).toBe(levelId);
       expect(result.screen).toBe('levelComplete');
+      // Every shipped replay records its result: the playback must finish in the recorded time.
       const recorded = (replay as { result?: { elapsedSeconds: number } }).result;
-      if (recorded) expect(result.elapsedSeconds).toBeCloseTo(recorded.elapsedSeconds, 1);
+      expect(recorded, `${levelId}'s replay records no result`).toBeDefined();
+      expect(result.elapsedSeconds).toBeCloseTo(recorded!.elapsedSeconds, 1);
       expect(errors).toEqual([]);
     });
   }

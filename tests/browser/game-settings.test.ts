@@ -17,7 +17,12 @@ describe('settings and saved data', () => {
     const { page, errors } = await openTestPage(browser);
     await page.evaluate(() => window.eoe!.loadLevel('level-1'));
     let s = await stepWith(page, 0, { moveY: 1 });
-    while (s.activeCheckpoint !== 'cp-1') s = await stepWith(page, 30, { moveY: 1 });
+    // Bounded: level 1's first checkpoint is about 4 s of rolling ahead; 40 × 30 ticks is 10 s.
+    for (let chunk = 0; s.activeCheckpoint !== 'cp-1'; chunk++) {
+      if (chunk === 40)
+        throw new Error(`no checkpoint after 10 s of rolling forward: ${JSON.stringify(s.ball)}`);
+      s = await stepWith(page, 30, { moveY: 1 });
+    }
     s = await stepWith(page, 40, { moveY: 1 });
     expect(s.ball!.position[2]).toBeGreaterThan(27);
 

@@ -42,7 +42,11 @@ describe('GameSimulation rules with physics', () => {
       const start = events.find((e) => e.type === 'dissolving')!.tick;
       s = tick(NONE, DISSOLVE_TICKS / 2);
       expect(s.ball.opacity).toBeCloseTo(0.5, 1);
-      while (s.status === 'dying') s = tick(NONE);
+      // Bounded: the dissolve takes DISSOLVE_TICKS; twice that is a hang, not a slow death.
+      for (let i = 0; s.status === 'dying'; i++) {
+        if (i === 2 * DISSOLVE_TICKS) throw new Error(`still dying ${i} ticks after half the dissolve`);
+        s = tick(NONE);
+      }
       const lost = events.find((e) => e.type === 'lifeLost')!;
       expect(lost).toMatchObject({ cause: 'water', livesLeft: 2 });
       expect((lost.tick - start) / TICK_RATE).toBeCloseTo(1, 1);
