@@ -26,6 +26,11 @@ const SPREAD = 0.08;
 const FALL_SHARE = 0.35;
 /** Vogel's golden angle: a disc of points that is even at any count. */
 const GOLDEN_ANGLE = Math.PI * (3 - Math.sqrt(5));
+/**
+ * Each particle leaves a little slower than the jet, by up to this share, as water does whose
+ * column breaks up: the top frays into drops instead of ending in a flat cap.
+ */
+export const JET_BREAK_UP = 0.2;
 /** Where hidden particles wait: far below the jet, out of every view. */
 const HIDDEN_DEPTH = 1e4;
 
@@ -46,6 +51,7 @@ export class JetParticles {
     readonly jet: JetShape,
     readonly gravity = 9.81,
     budget = JET_PARTICLE_BUDGET,
+    readonly breakUp = JET_BREAK_UP,
   ) {
     if (!(jet.radius > 0 && jet.height > 0 && gravity > 0))
       throw new RangeError('a jet needs a positive radius, height and gravity');
@@ -79,11 +85,14 @@ export class JetParticles {
       const emitted = ring * ringInterval + Math.floor((seconds - ring * ringInterval) / cycle) * cycle;
       const age = seconds - emitted;
       const visible = emitted >= 0 && this.isOn(emitted);
-      const vy = speed - gravity * age;
-      const y = ny + speed * age - 0.5 * gravity * age * age;
       const turn = ring * 1.3;
       for (let j = 0; j < perRing; j++) {
         const k = 4 * (ring * perRing + j);
+        // A fixed share per slot (a hash, squared so most of the column keeps nearly full speed).
+        const share0 = fract(Math.sin((ring + 1) * 12.9898 + (j + 1) * 78.233) * 43758.5453);
+        const up = speed * (1 - this.breakUp * share0 * share0);
+        const vy = up - gravity * age;
+        const y = ny + up * age - 0.5 * gravity * age * age;
         if (!visible || y < ny) {
           pos[k] = nx;
           pos[k + 1] = ny - HIDDEN_DEPTH;
@@ -106,4 +115,8 @@ export class JetParticles {
       }
     }
   }
+}
+
+function fract(x: number): number {
+  return x - Math.floor(x);
 }

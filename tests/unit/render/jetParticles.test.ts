@@ -48,7 +48,8 @@ describe('a dry-land geyser drawn as a jet of water', () => {
   });
 
   it('carries the nozzle’s volume flux π r² v, each particle standing for a spacing cubed', () => {
-    const jet = new JetParticles(LEVEL4, G);
+    // At one speed (no break-up), so a particle's age is told by its vertical speed.
+    const jet = new JetParticles(LEVEL4, G, undefined, 0);
     expect(jet.count).toBeLessThanOrEqual(JET_PARTICLE_BUDGET);
     // Count the discs that leave the nozzle in one second: particles whose age is under 1/v·s.
     jet.update(5);
