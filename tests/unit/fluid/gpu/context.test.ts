@@ -129,6 +129,10 @@ describe('GPU context: limits', () => {
     const { adapter, shaders } = await testGpu();
     const adapterMax = adapter?.limits.maxStorageBuffersPerShaderStage ?? 0;
     const files = withWideScatter(shaders, 9);
+    // The path depends on the adapter: say which one ran.
+    console.log(
+      `adapter allows ${adapterMax} storage buffers per stage: checking ${adapterMax < 9 ? 'the refusal' : 'the raised limit'}`,
+    );
     if (adapterMax < 9) {
       await expect(freshContext(files)).rejects.toThrow(GpuLimitError);
       return;
@@ -273,7 +277,11 @@ describe('Node adapter selection', () => {
   });
 
   it('auto falls back to SwiftShader, saying why, when the system adapter is missing or emulated', async () => {
-    if (detectSystemGpu().found) return; // here the system adapter may well be a real GPU
+    if (detectSystemGpu().found) {
+      // Here the system adapter may well be a real GPU: the fallback cannot be forced.
+      console.log('a system GPU is present: the SwiftShader fallback path was not exercised');
+      return;
+    }
     const messages: string[] = [];
     const ctx = await createNodeGpu({
       adapter: 'auto',
@@ -302,6 +310,7 @@ describe('Node adapter selection', () => {
     try {
       expect(auto.selection.requested).toBe('auto');
       expect(auto.selection.reason).toMatch(/^auto: /);
+      console.log(`auto chose ${auto.selection.used}: ${auto.selection.reason}`);
       if (!detectSystemGpu().found) {
         expect(auto.selection.used).toBe('swiftshader');
         expect(messages).toEqual([]);
