@@ -28,7 +28,8 @@ describe('materials table', () => {
     const m = (n: 'paper' | 'wood' | 'rock') => ballMass(BALL_MATERIALS[n]);
     expect(m('paper')).toBeLessThan(m('wood'));
     expect(m('wood')).toBeLessThan(m('rock'));
-    expect(BALL_MATERIAL_NAMES).toHaveLength(4);
+    // The seed's four materials, by name (a count alone would pass a renamed or swapped one).
+    expect([...BALL_MATERIAL_NAMES].sort()).toEqual(['paper', 'rock', 'rubber', 'wood']);
   });
 });
 

@@ -1,11 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import {
-  DISSOLVE_TICKS,
-  GAME_OVER_TICKS,
-  GameRules,
-  START_LIVES,
-  medalFor,
-} from '../../../src/game/rules/gameRules';
+import { DISSOLVE_TICKS, GAME_OVER_TICKS, GameRules, medalFor } from '../../../src/game/rules/gameRules';
 import type { GameEvent } from '../../../src/game/rules/events';
 import type { Vec3 } from '../../../src/game/rules/vec';
 import { testLevel } from './testLevels';
@@ -45,8 +39,8 @@ describe('GameRules', () => {
   it('starts playing at the spawn with 3 lives and no checkpoint', () => {
     const rules = make();
     expect(rules.status).toBe('playing');
-    expect(rules.lives).toBe(START_LIVES);
-    expect(START_LIVES).toBe(3);
+    // The seed's three lives, as the player gets them (not START_LIVES against itself).
+    expect(rules.lives).toBe(3);
     expect(rules.activeCheckpoint).toBeNull();
     expect(rules.material).toBe('wood');
   });
@@ -114,7 +108,7 @@ describe('GameRules', () => {
     );
     expect(rules.status).toBe('playing');
     expect(rules.opacity).toBe(1);
-    expect(DISSOLVE_TICKS / 120).toBeCloseTo(1, 9); // "about a second"
+    // That it takes about a second of play is checked on the clock in simulationRules.test.ts.
   });
 
   it('where a fluid runs, paper dissolves on fluid contact, not on entering the water box', () => {
