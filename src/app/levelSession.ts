@@ -13,7 +13,12 @@ import { BallLook } from '../render/ballLook';
 import { highlightMaterial } from '../render/cameraTestHooks';
 import { decorateLevel } from '../render/levelDecor';
 import { NatureLayer, natureOptionsFrom } from '../render/nature/natureLayer';
-import { surfaceQuality, WaterView, type WaterRenderMode } from '../render/waterSurface/waterView';
+import {
+  surfaceQuality,
+  WaterView,
+  type WaterRenderMode,
+  type WaterViewSource,
+} from '../render/waterSurface/waterView';
 import { WaterInstances } from '../render/waterInstances';
 import { JetStreams } from '../render/waterSurface/jetStreams';
 import type { JetShape } from '../render/waterSurface/jetParticles';
@@ -277,6 +282,13 @@ export class LevelSession {
     }
   }
 
+  /** The cylinders the level built for its dry-land geysers (markers.ts tags them with their element). */
+  private dryGeyserStandIns(): AbstractMesh[] {
+    return this.simulation.levelRoot
+      .getChildMeshes(false)
+      .filter((mesh) => (mesh.metadata as { dryGeyser?: JetShape } | null)?.dryGeyser);
+  }
+
   /** Takes the jets away and shows their stand-ins again (the view is rebuilt, or the device lost). */
   private hideJets(): void {
     this.jets?.dispose();
@@ -293,7 +305,7 @@ export class LevelSession {
     this.workerLooks = this.simulation.fluidPools
       .filter((pool): pool is WorkerFluidPool => pool instanceof WorkerFluidPool)
       .map((pool) => ({ pool, look: new WaterInstances(this.scene, pool.particles, pool.spacing, pool.id) }));
-    const sources = this.gpuPools().map((pool) => ({
+    const sources: WaterViewSource[] = this.gpuPools().map((pool) => ({
       id: pool.id,
       positions: pool.positions,
       velocities: pool.velocities,
@@ -303,15 +315,13 @@ export class LevelSession {
     }));
     const engine = this.scene.getEngine() as WebGPUEngine;
     if (engine.isWebGPU && sources.length > 0) {
-      this.jetStandIns = this.simulation.levelRoot
-        .getChildMeshes(false)
-        .filter((mesh) => (mesh.metadata as { dryGeyser?: JetShape } | null)?.dryGeyser);
+      this.jetStandIns = this.dryGeyserStandIns();
       const shapes = this.jetStandIns.map((mesh) => (mesh.metadata as { dryGeyser: JetShape }).dryGeyser);
       if (shapes.length > 0) {
         this.jets = new JetStreams(engine._device, shapes, GRAVITY);
         this.jets.update(this.latest.tick * TICK_SECONDS);
         for (const mesh of this.jetStandIns) mesh.setEnabled(false);
-        sources.push(...this.jets.sources.map((source) => ({ ...source, diffuse: null })));
+        sources.push(...this.jets.sources);
       }
     }
     this.waterView = new WaterView(this.scene, sources, {
@@ -350,10 +360,7 @@ export class LevelSession {
       mode: this.waterView.mode,
       bindsSolverBuffers: bound.length > 0 && bound.length >= own.size && bound.every((b) => own.has(b)),
       jets: this.jets?.sources.length ?? 0,
-      jetStandInsShown: this.simulation.levelRoot
-        .getChildMeshes(false)
-        .filter((mesh) => (mesh.metadata as { dryGeyser?: unknown } | null)?.dryGeyser && mesh.isEnabled())
-        .length,
+      jetStandInsShown: this.dryGeyserStandIns().filter((mesh) => mesh.isEnabled()).length,
     };
   }
 

@@ -17,7 +17,7 @@ export interface EmitterSetup {
 }
 
 /** Offsets in the nozzle's disk, n = round(πr²/d²) of them on a sunflower (Vogel) spiral: even area per point. */
-function nozzleDisk(radius: number, spacing: number, direction: Vec3): Vec3[] {
+export function nozzleDisk(radius: number, spacing: number, direction: Vec3): Vec3[] {
   const n = Math.max(1, Math.round((Math.PI * radius * radius) / (spacing * spacing)));
   // Two unit vectors across the jet.
   const helper: Vec3 = Math.abs(direction[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0];
@@ -42,6 +42,13 @@ function cross(a: Vec3, b: Vec3): Vec3 {
 function normalize(a: Vec3): Vec3 {
   const n = Math.hypot(...a) || 1;
   return [a[0] / n, a[1] / n, a[2] / n];
+}
+
+/** Whether a nozzle with this on/off cycle is on at `time` (s): always without a period. */
+export function dutyCycleOn(time: number, period: number | null, duty: number): boolean {
+  if (period === null) return true;
+  const phase = time % period;
+  return (phase < 0 ? phase + period : phase) / period < duty;
 }
 
 /**
@@ -85,9 +92,7 @@ export class Emitter {
   }
 
   isOn(time: number): boolean {
-    if (this.period === null) return true;
-    const phase = (time % this.period) / this.period;
-    return phase < this.duty;
+    return dutyCycleOn(time, this.period, this.duty);
   }
 
   /**

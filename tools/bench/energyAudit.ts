@@ -10,6 +10,7 @@
  *   2. A still pool (4.5 × 1.2 × 3 m, d = 0.125 m) under gravity, damped for 1.5 s, then released.
  */
 import { CpuSolver, type FluidSetup } from '../../src/fluid/cpuSolver';
+import { kineticEnergy } from '../../src/fluid/diagnostics';
 import { xorshift32 } from '../../src/fluid/random';
 import { buildScene } from '../../src/fluid/scene';
 import { describeMachine, printTable } from './machine';
@@ -20,20 +21,18 @@ const SPACING = 0.125;
 function energies(solver: CpuSolver): { kinetic: number; potential: number; internal: number } {
   solver.updateForces();
   const { stiffness: k, restDensity: rho0, gravity, pressureGradientCorrection: c } = solver.params;
-  let kinetic = 0;
   let potential = 0;
   let internal = 0;
-  const v = solver.velocities;
   const x = solver.positions;
   for (let i = 0; i < solver.count; i++) {
-    kinetic += 0.5 * (v[4 * i] ** 2 + v[4 * i + 1] ** 2 + v[4 * i + 2] ** 2);
     potential -= gravity[0] * x[4 * i] + gravity[1] * x[4 * i + 1] + gravity[2] * x[4 * i + 2];
     const rho = solver.densities[i];
     if (rho > rho0 || !solver.params.clampNegativePressure)
       internal += k * (Math.log(rho / rho0) + rho0 / rho - 1);
   }
   const n = solver.count;
-  return { kinetic: kinetic / n, potential: potential / n, internal: (c * internal) / n };
+  // Every particle has the same mass: a unit mass over the count is the energy per kg.
+  return { kinetic: kineticEnergy(solver, 1) / n, potential: potential / n, internal: (c * internal) / n };
 }
 
 function audit(name: string, solver: CpuSolver, seconds: number, every: number): (string | number)[][] {

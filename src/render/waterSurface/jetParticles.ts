@@ -1,3 +1,5 @@
+import { dutyCycleOn, nozzleDisk } from '../../fluid/emitters';
+
 /**
  * The water of a geyser on dry land, where no fluid runs: the game pushes the ball with a column of
  * air (levelSchema's `acceleration`), and this draws that column as water. Particles leave the
@@ -24,8 +26,6 @@ export const JET_PARTICLE_BUDGET = 3072;
 const SPREAD = 0.08;
 /** The water falls back for this share of its rise time past the top before it is taken away. */
 const FALL_SHARE = 0.35;
-/** Vogel's golden angle: a disc of points that is even at any count. */
-const GOLDEN_ANGLE = Math.PI * (3 - Math.sqrt(5));
 /**
  * Each particle leaves a little slower than the jet, by up to this share, as water does whose
  * column breaks up: the top frays into drops instead of ending in a flat cap.
@@ -46,6 +46,8 @@ export class JetParticles {
   private readonly rings: number;
   private readonly perRing: number;
   private readonly ringInterval: number;
+  /** Per slot, fixed for its life: the offset from the nozzle's axis (x, z), the sideways velocity (x, z) and the upward speed. */
+  private readonly slots: Float64Array;
 
   constructor(
     readonly jet: JetShape,
@@ -60,24 +62,40 @@ export class JetParticles {
     const area = Math.PI * jet.radius ** 2;
     // Discs of area/s² points every s of travel for the lifetime: budget = (lifetime·v/s)·(area/s²).
     this.spacing = Math.cbrt((lifetime * this.speed * area) / budget);
-    this.perRing = Math.max(1, Math.floor(area / this.spacing ** 2));
+    // The fluid's own nozzle disc (a sunflower spiral, even area per point), turned a little each ring.
+    const disk = nozzleDisk(jet.radius, this.spacing, [0, 1, 0]);
+    this.perRing = disk.length;
     this.ringInterval = this.spacing / this.speed;
     this.rings = Math.max(1, Math.floor(budget / this.perRing));
     this.count = this.rings * this.perRing;
     this.positions = new Float32Array(4 * this.count);
     this.velocities = new Float32Array(4 * this.count);
+    this.slots = new Float64Array(5 * this.count);
+    for (let ring = 0; ring < this.rings; ring++) {
+      const cos = Math.cos(ring * 1.3);
+      const sin = Math.sin(ring * 1.3);
+      disk.forEach(([dx, , dz], j) => {
+        const k = 5 * (ring * this.perRing + j);
+        const x = cos * dx - sin * dz;
+        const z = sin * dx + cos * dz;
+        // A fixed share per slot (a hash, squared so most of the column keeps nearly full speed).
+        const slower = fract(Math.sin((ring + 1) * 12.9898 + (j + 1) * 78.233) * 43758.5453);
+        this.slots.set(
+          [x, z, (SPREAD * this.speed * x) / jet.radius, (SPREAD * this.speed * z) / jet.radius],
+          k,
+        );
+        this.slots[k + 4] = this.speed * (1 - breakUp * slower * slower);
+      });
+    }
   }
 
   isOn(seconds: number): boolean {
-    const { period } = this.jet;
-    if (period === undefined) return true;
-    const duty = this.jet.duty ?? 0.5;
-    return (((seconds % period) + period) % period) / period < duty;
+    return dutyCycleOn(seconds, this.jet.period ?? null, this.jet.duty ?? 0.5);
   }
 
   /** Fills positions and velocities for the jet at `seconds`. */
   update(seconds: number): void {
-    const { positions: pos, velocities: vel, perRing, ringInterval, rings, speed, gravity } = this;
+    const { positions: pos, velocities: vel, slots, perRing, ringInterval, rings, gravity } = this;
     const [nx, ny, nz] = this.jet.position;
     const cycle = rings * ringInterval;
     for (let ring = 0; ring < rings; ring++) {
@@ -85,13 +103,10 @@ export class JetParticles {
       const emitted = ring * ringInterval + Math.floor((seconds - ring * ringInterval) / cycle) * cycle;
       const age = seconds - emitted;
       const visible = emitted >= 0 && this.isOn(emitted);
-      const turn = ring * 1.3;
       for (let j = 0; j < perRing; j++) {
-        const k = 4 * (ring * perRing + j);
-        // A fixed share per slot (a hash, squared so most of the column keeps nearly full speed).
-        const share0 = fract(Math.sin((ring + 1) * 12.9898 + (j + 1) * 78.233) * 43758.5453);
-        const up = speed * (1 - this.breakUp * share0 * share0);
-        const vy = up - gravity * age;
+        const slot = ring * perRing + j;
+        const k = 4 * slot;
+        const up = slots[5 * slot + 4];
         const y = ny + up * age - 0.5 * gravity * age * age;
         if (!visible || y < ny) {
           pos[k] = nx;
@@ -100,18 +115,16 @@ export class JetParticles {
           vel[k] = vel[k + 1] = vel[k + 2] = 0;
           continue;
         }
-        const share = Math.sqrt((j + 0.5) / perRing);
-        const angle = j * GOLDEN_ANGLE + turn;
-        const cos = Math.cos(angle);
-        const sin = Math.sin(angle);
-        const rho = share * this.jet.radius;
-        const out = SPREAD * speed * share;
-        pos[k] = nx + (rho + out * age) * cos;
+        const x = slots[5 * slot];
+        const z = slots[5 * slot + 1];
+        const vx = slots[5 * slot + 2];
+        const vz = slots[5 * slot + 3];
+        pos[k] = nx + x + vx * age;
         pos[k + 1] = y;
-        pos[k + 2] = nz + (rho + out * age) * sin;
-        vel[k] = out * cos;
-        vel[k + 1] = vy;
-        vel[k + 2] = out * sin;
+        pos[k + 2] = nz + z + vz * age;
+        vel[k] = vx;
+        vel[k + 1] = up - gravity * age;
+        vel[k + 2] = vz;
       }
     }
   }
