@@ -1,7 +1,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { deflateSync } from 'node:zlib';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
+import { PNG } from 'pngjs';
 import { launchChromium, saveScreenshot } from './chromium';
 import { openTestPage, stepWith } from './gameHelpers';
 import { decodePng } from './image';
@@ -116,45 +116,10 @@ function coverage(mask: Uint8Array, region: Uint8Array, width: number): { holes:
 
 /** Writes an RGB PNG (for the holes picture under test-results/). */
 function writePng(path: string, width: number, height: number, rgb: (i: number) => number[]): void {
-  const raw = Buffer.alloc((width * 3 + 1) * height);
-  for (let y = 0; y < height; y++)
-    for (let x = 0; x < width; x++) {
-      const c = rgb(y * width + x);
-      for (let k = 0; k < 3; k++) raw[y * (width * 3 + 1) + 1 + 3 * x + k] = c[k];
-    }
-  const table = Array.from({ length: 256 }, (_, n) => {
-    let c = n;
-    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
-    return c >>> 0;
-  });
-  const crc = (data: Buffer) => {
-    let c = 0xffffffff;
-    for (const byte of data) c = table[(c ^ byte) & 0xff] ^ (c >>> 8);
-    return (c ^ 0xffffffff) >>> 0;
-  };
-  const chunk = (type: string, data: Buffer) => {
-    const out = Buffer.alloc(12 + data.length);
-    out.writeUInt32BE(data.length, 0);
-    out.write(type, 4, 'ascii');
-    data.copy(out, 8);
-    out.writeUInt32BE(crc(out.subarray(4, 8 + data.length)), 8 + data.length);
-    return out;
-  };
-  const header = Buffer.alloc(13);
-  header.writeUInt32BE(width, 0);
-  header.writeUInt32BE(height, 4);
-  header[8] = 8;
-  header[9] = 2;
+  const png = new PNG({ width, height });
+  for (let i = 0; i < width * height; i++) png.data.set([...rgb(i).slice(0, 3), 255], 4 * i);
   mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync(
-    path,
-    Buffer.concat([
-      Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]),
-      chunk('IHDR', header),
-      chunk('IDAT', deflateSync(raw)),
-      chunk('IEND', Buffer.alloc(0)),
-    ]),
-  );
+  writeFileSync(path, PNG.sync.write(png, { colorType: 2 }));
 }
 
 /** Counts read-backs (mapAsync) and uploads of at least `bytes` (queue.writeBuffer) on the page. */

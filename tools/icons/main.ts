@@ -1,5 +1,5 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { encodePng } from './png';
+import { PNG } from 'pngjs';
 
 /**
  * Draws the app icons procedurally (no art files): a wooden ball resting on a plank above
@@ -50,13 +50,14 @@ function shade(u: number, v: number, scale: number, pixel: number): Rgb {
 }
 
 function icon(size: number, scale: number): Buffer {
-  const rgba = new Uint8Array(size * size * 4);
+  const png = new PNG({ width: size, height: size });
   for (let py = 0; py < size; py++)
     for (let px = 0; px < size; px++) {
       const c = shade((px + 0.5) / size, (py + 0.5) / size, scale, 1 / size);
-      rgba.set([...c.map((v) => Math.round(v)), 255], (py * size + px) * 4);
+      png.data.set([...c.map((v) => Math.round(v)), 255], (py * size + px) * 4);
     }
-  return encodePng(size, size, rgba);
+  // RGBA, no row filter, zlib's default strategy at level 9: the bytes the icons were first written with.
+  return PNG.sync.write(png, { colorType: 6, filterType: 0, deflateLevel: 9, deflateStrategy: 0 });
 }
 
 mkdirSync('public/icons', { recursive: true });
