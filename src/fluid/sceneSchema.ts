@@ -172,12 +172,6 @@ export class SceneError extends Error {
   }
 }
 
-function pathToField(path: readonly PropertyKey[]): string {
-  let out = '';
-  for (const key of path) out += typeof key === 'number' ? `[${key}]` : out ? `.${String(key)}` : String(key);
-  return out || '(root)';
-}
-
 function hasPath(json: unknown, path: readonly PropertyKey[]): boolean {
   let node: unknown = json;
   for (const key of path) {
@@ -201,7 +195,8 @@ function parseOrThrow<T>(schema: z.ZodType<T>, json: unknown, prefix: PropertyKe
   if (issue.code === 'unrecognized_keys')
     reason = `unknown field(s) ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
   if (issue.code === 'invalid_type' && !hasPath(json, issue.path)) reason = 'is required';
-  throw new SceneError(pathToField([...prefix, ...issue.path]), reason);
+  // zod's own path text: `fluid[0].min`; the empty path is the root.
+  throw new SceneError(z.core.toDotPath([...prefix, ...issue.path]) || '(root)', reason);
 }
 
 /** Validates parsed JSON as a scene; throws SceneError with the first problem. */

@@ -1,3 +1,4 @@
+import { z } from 'zod';
 import { LEVEL_SCHEMA_VERSION, levelSchema, type LevelData } from './levelSchema';
 import { floatingBodies, MAX_FLOATING_BODIES } from './floatingBodies';
 
@@ -11,16 +12,6 @@ export class LevelError extends Error {
     super(`${file}: ${path}: ${reason}`);
     this.name = 'LevelError';
   }
-}
-
-/** Formats a path as JSON-ish text: `elements[3].size[1]`; the empty path is `(root)`. */
-export function formatJsonPath(path: readonly PropertyKey[]): string {
-  let out = '';
-  for (const key of path) {
-    if (typeof key === 'number') out += `[${key}]`;
-    else out += out.length === 0 ? String(key) : `.${String(key)}`;
-  }
-  return out.length === 0 ? '(root)' : out;
 }
 
 /**
@@ -40,7 +31,8 @@ export function parseLevel(json: unknown, fileName: string): LevelData {
   const result = levelSchema.safeParse(migrateLevel(value));
   if (!result.success) {
     const issue = result.error.issues[0];
-    throw new LevelError(fileName, formatJsonPath(issue.path), issue.message);
+    // zod's own path text: `elements[3].size[1]`; the empty path is the root.
+    throw new LevelError(fileName, z.core.toDotPath(issue.path) || '(root)', issue.message);
   }
   checkReferences(result.data, fileName);
   return result.data;

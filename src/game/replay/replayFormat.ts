@@ -194,7 +194,7 @@ export function parseReplay(json: unknown): Replay {
     throw new Error(`replay: states: expected ${STATE_STRIDE} integers per tick`);
   if (!result.success) {
     const issue = result.error.issues[0];
-    throw new Error(`replay: ${issue.path.join('.') || '(root)'}: ${issue.message}`);
+    throw new Error(`replay: ${z.core.toDotPath(issue.path) || '(root)'}: ${issue.message}`);
   }
   return result.data;
 }

@@ -126,7 +126,7 @@ export interface LoadedSave {
 
 function describe(error: z.ZodError): string {
   const issue = error.issues[0];
-  return `${issue.path.join('.') || '(root)'}: ${issue.message}`;
+  return `${z.core.toDotPath(issue.path) || '(root)'}: ${issue.message}`;
 }
 
 /** Loads every part; a missing part silently takes its default, a corrupt one is reported and reset. */
@@ -216,7 +216,7 @@ function readSettings(raw: unknown, data: SaveData): PartProblem | null {
         if (!(key in fields)) continue;
         delete fields[key];
         dropped.push(
-          `${issue.path.concat(issue.code === 'unrecognized_keys' ? [key] : []).join('.')}: ${issue.message}`,
+          `${z.core.toDotPath(issue.path.concat(issue.code === 'unrecognized_keys' ? [key] : []))}: ${issue.message}`,
         );
       }
     }

@@ -1,6 +1,6 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { LevelError, formatJsonPath, parseLevel } from '../../../src/game/levels/parseLevel';
+import { LevelError, parseLevel } from '../../../src/game/levels/parseLevel';
 import { levelJson } from './testLevels';
 
 const box = { type: 'box', position: [0, -0.5, 0], size: [4, 1, 4] };
@@ -35,9 +35,11 @@ describe('parseLevel', () => {
     expect(level.elements[0]).toMatchObject({ type: 'box', rotationY: 0, surface: 'stone' });
   });
 
-  it('formats paths like JSON', () => {
-    expect(formatJsonPath(['elements', 3, 'size', 1])).toBe('elements[3].size[1]');
-    expect(formatJsonPath([])).toBe('(root)');
+  it("formats paths like JSON (zod's own path text)", () => {
+    const error = errorOf(levelJson([box, box, box, { ...box, size: [4, -1, 4] }]));
+    expect(error.path).toBe('elements[3].size[1]');
+    expect(error.reason).toMatch(/Too small/);
+    expect(errorOf([]).path).toBe('(root)');
   });
 
   // Each malformed level names the file, the JSON path, and its own reason.
