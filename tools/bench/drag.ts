@@ -6,9 +6,13 @@
  * so Re is the nominal Re of water (ν = 1e-6 m²/s), and the wake is resolved by a few spacings only.
  */
 import { dragAt, REPORT_CHANNEL, TEST_CHANNEL } from './dragExperiment';
+import { parseCli } from '../cli';
 import { describeMachine, printTable } from './machine';
 
-const quick = process.argv.includes('--quick');
+const { values } = parseCli('usage: npm run bench:drag [-- --quick]', {
+  options: { quick: { type: 'boolean', default: false } },
+});
+const quick = values.quick;
 console.log(`command: npm run bench:drag -- ${process.argv.slice(2).join(' ')}`.trimEnd());
 console.log(`machine: ${describeMachine()}`);
 const rows: (string | number)[][] = [];

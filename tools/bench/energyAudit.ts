@@ -13,9 +13,13 @@ import { CpuSolver, type FluidSetup } from '../../src/fluid/cpuSolver';
 import { kineticEnergy } from '../../src/fluid/diagnostics';
 import { xorshift32 } from '../../src/fluid/random';
 import { buildScene } from '../../src/fluid/scene';
+import { parseCli } from '../cli';
 import { describeMachine, printTable } from './machine';
 
-const quick = process.argv.includes('--quick');
+const { values } = parseCli('usage: npm run bench:energy [-- --quick]', {
+  options: { quick: { type: 'boolean', default: false } },
+});
+const quick = values.quick;
 const SPACING = 0.125;
 
 function energies(solver: CpuSolver): { kinetic: number; potential: number; internal: number } {

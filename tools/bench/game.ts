@@ -12,9 +12,11 @@ import { build, preview } from 'vite';
 import { CHROMIUM_ARGS } from '../../tests/browser/chromium';
 import { describeMachine, printTable } from './machine';
 
-function option(args: string[], name: string): string | undefined {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
+/** The flags of `npm run bench -- --game` (tools/bench/main.ts reads them), as given. */
+export interface GameBenchOptions {
+  frames?: string;
+  levels?: string;
+  qualities?: string;
 }
 
 interface FrameStats {
@@ -27,9 +29,9 @@ interface FrameStats {
   solver: string;
 }
 
-export async function runGameBenchmark(args: string[]): Promise<void> {
-  const frames = Number(option(args, '--frames') ?? 20);
-  const qualities = (option(args, '--qualities') ?? 'low,medium,high').split(',');
+export async function runGameBenchmark(options: GameBenchOptions): Promise<void> {
+  const frames = Number(options.frames ?? 20);
+  const qualities = (options.qualities ?? 'low,medium,high').split(',');
   const waterLevels = readdirSync('levels')
     .filter((f) => f.endsWith('.json'))
     .map(
@@ -37,7 +39,7 @@ export async function runGameBenchmark(args: string[]): Promise<void> {
     )
     .filter((l) => l.elements.some((e) => e.type === 'water'))
     .map((l) => l.id);
-  const levels = option(args, '--levels')?.split(',') ?? waterLevels;
+  const levels = options.levels?.split(',') ?? waterLevels;
   await build({ logLevel: 'error', build: { outDir: 'dist-bench', emptyOutDir: true } });
   const server = await preview({
     logLevel: 'error',

@@ -25,9 +25,12 @@ const SIZE_NAMES: Record<string, number> = {
   '4M': 4_194_304,
 };
 
-function option(args: string[], name: string): string | undefined {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
+/** The flags of `npm run bench -- --gpu` (tools/bench/main.ts reads them), as given. */
+export interface GpuBenchOptions {
+  adapter?: string;
+  sizes?: string;
+  steps?: string;
+  sort?: string;
 }
 
 /** A dam-break block of about `target` particles at spacing 1 cm. */
@@ -101,8 +104,9 @@ async function latency(ctx: GpuContext): Promise<{ smallMs: number; stateMs: num
   }
 }
 
-export async function runGpuBenchmark(args: string[]): Promise<void> {
-  const adapterArg = option(args, '--adapter') ?? 'auto';
+/** `args`: the command line after --gpu, printed with the results. */
+export async function runGpuBenchmark(options: GpuBenchOptions, args: readonly string[]): Promise<void> {
+  const adapterArg = options.adapter ?? 'auto';
   const adapter = ADAPTER_CHOICES.find((c) => c === adapterArg);
   if (!adapter) throw new Error(`--adapter: expected ${ADAPTER_CHOICES.join(', ')}; got "${adapterArg}"`);
   const ctx = await createNodeGpu({ adapter });
@@ -119,11 +123,11 @@ export async function runGpuBenchmark(args: string[]): Promise<void> {
       `~${GPU_BYTES_PER_PARTICLE} B/particle (+8 B padded keys for bitonic)`,
   );
   const defaultSizes = ctx.emulated ? '16k,65k,262k' : '16k,65k,262k,1M,4M';
-  const sizes = (option(args, '--sizes') ?? defaultSizes).split(',').map((s) => SIZE_NAMES[s] ?? Number(s));
-  const steps = Number(option(args, '--steps') ?? (ctx.emulated ? 3 : 20));
-  const sortArg = option(args, '--sort') ?? 'both';
+  const sizes = (options.sizes ?? defaultSizes).split(',').map((s) => SIZE_NAMES[s] ?? Number(s));
+  const steps = Number(options.steps ?? (ctx.emulated ? 3 : 20));
+  const sortArg = options.sort ?? 'both';
   const sorts: SortMethod[] = sortArg === 'both' ? ['counting', 'bitonic'] : [sortArg as SortMethod];
-  if (ctx.emulated && !option(args, '--sizes'))
+  if (ctx.emulated && !options.sizes)
     console.log('1M and 4M skipped on CPU emulation (tens of seconds per step); pass --sizes 1M to force.');
 
   const rows: Row[] = [];

@@ -6,29 +6,66 @@
  */
 import { readFileSync } from 'node:fs';
 import { parseScene } from '../../src/fluid/scene';
+import { exitWithUsageError, parseCli } from '../cli';
 import { runBodiesBenchmark, runCpuBenchmark, runWarpComparison } from './cpu';
+import type { GpuBenchOptions } from './gpu';
 import { describeMachine } from './machine';
 
+const USAGE = `usage: npm run bench [-- --quick]
+       npm run bench -- --gpu [--sizes 16k,65k,262k,1M] [--steps N] [--sort counting|bitonic|both] [--adapter auto|swiftshader|system]
+       npm run bench -- --game [--frames N] [--levels a,b] [--qualities low,medium,high]`;
+
+/** Each benchmark's own flags: one given to another benchmark is an error. */
+const FLAGS_OF = {
+  cpu: ['quick'],
+  gpu: ['adapter', 'sizes', 'steps', 'sort'],
+  game: ['frames', 'levels', 'qualities'],
+} as const;
+const FOR_WHICH = { cpu: 'the CPU benchmark (no --gpu or --game)', gpu: '--gpu', game: '--game' };
+
 async function main(args: string[]): Promise<void> {
+  const { values } = parseCli(USAGE, {
+    args,
+    options: {
+      quick: { type: 'boolean' },
+      gpu: { type: 'boolean' },
+      game: { type: 'boolean' },
+      adapter: { type: 'string' },
+      sizes: { type: 'string' },
+      steps: { type: 'string' },
+      sort: { type: 'string' },
+      frames: { type: 'string' },
+      levels: { type: 'string' },
+      qualities: { type: 'string' },
+    },
+  });
+  if (values.gpu && values.game) exitWithUsageError(`--gpu and --game: choose one\n${USAGE}`);
+  const mode = values.gpu ? 'gpu' : values.game ? 'game' : 'cpu';
+  for (const [other, flags] of Object.entries(FLAGS_OF)) {
+    const given = other === mode ? undefined : flags.find((f) => values[f] !== undefined);
+    if (given)
+      exitWithUsageError(`--${given} applies to ${FOR_WHICH[other as keyof typeof FLAGS_OF]} only\n${USAGE}`);
+  }
   console.log(`command: npm run bench -- ${args.join(' ')}`.trimEnd());
   console.log(`machine: ${describeMachine()}`);
-  if (args.includes('--adapter') && !args.includes('--gpu'))
-    throw new Error('--adapter applies to --gpu only');
-  if (args.includes('--game')) {
+  if (mode === 'game') {
     const { runGameBenchmark } = await import('./game');
-    await runGameBenchmark(args.filter((a) => a !== '--game'));
+    await runGameBenchmark(values);
     return;
   }
-  if (args.includes('--gpu')) {
+  if (mode === 'gpu') {
     // Loaded only here, so the CPU benchmark never touches WebGPU.
     const gpuModule = './gpu';
     const { runGpuBenchmark } = (await import(gpuModule)) as {
-      runGpuBenchmark: (args: string[]) => Promise<void>;
+      runGpuBenchmark: (options: GpuBenchOptions, args: readonly string[]) => Promise<void>;
     };
-    await runGpuBenchmark(args.filter((a) => a !== '--gpu'));
+    await runGpuBenchmark(
+      values,
+      args.filter((a) => a !== '--gpu'),
+    );
     return;
   }
-  const quick = args.includes('--quick');
+  const quick = values.quick === true;
   runCpuBenchmark(quick);
   runBodiesBenchmark(quick);
   const warp = parseScene(

@@ -11,12 +11,14 @@ import { parseLevel } from '../../src/game/levels/parseLevel';
 import { parseReplay } from '../../src/game/replay/replayFormat';
 import { loadHavokNode } from '../../src/physics/havokNode';
 import { playReplay } from './playRoute';
+import { parseCli } from '../cli';
 import { ROUTES } from './routes';
 
 const TOLERANCE = 1e-3;
-const args = process.argv.slice(2);
-const sph = args.includes('--sph');
-const ids = args.filter((a) => a !== '--sph');
+const USAGE = 'usage: npm run replays:check -- [--sph] [level-id…]';
+const cli = parseCli(USAGE, { allowPositionals: true, options: { sph: { type: 'boolean', default: false } } });
+const sph = cli.values.sph;
+const ids = cli.positionals;
 const dir = sph ? 'replays/sph' : 'replays';
 const havok = await loadHavokNode();
 let failed = false;

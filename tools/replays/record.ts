@@ -1,5 +1,5 @@
 /**
- * Records the shipped replays: `npx tsx tools/replays/record.ts [--water cpu[:low|medium|high]] [level-id…]`.
+ * Records the shipped replays: `npx tsx tools/replays/record.ts [--water analytic|cpu[:low|medium|high]] [level-id…]`.
  * Runs each level's autopilot route in Node (NullEngine + Havok) and writes
  * replays/<level-id>.json when the route reaches the goal; fails otherwise.
  * With `--water cpu` the pools are the CPU SPH solver (low quality unless named), not the
@@ -12,18 +12,24 @@ import type { WaterQuality } from '../../src/game/water/poolScene';
 import { parseLevel } from '../../src/game/levels/parseLevel';
 import { loadHavokNode } from '../../src/physics/havokNode';
 import { recordRoute } from './playRoute';
+import { exitWithUsageError, parseCli } from '../cli';
 import { ROUTES } from './routes';
 
-const args = process.argv.slice(2);
-const waterAt = args.indexOf('--water');
-const waterArg = waterAt >= 0 ? args.splice(waterAt, 2)[1] : 'analytic';
-const [waterMode, waterQuality = 'low'] = (waterArg ?? '').split(':');
-if (waterMode !== 'analytic' && waterMode !== 'cpu') throw new Error(`--water: expected analytic or cpu, got "${waterArg}"`);
-if (!['low', 'medium', 'high'].includes(waterQuality)) throw new Error(`--water cpu:<quality>: expected low, medium or high`);
+const USAGE = 'usage: npm run replays:record -- [--water analytic|cpu[:low|medium|high]] [level-id…]';
+const cli = parseCli(USAGE, {
+  allowPositionals: true,
+  options: { water: { type: 'string', default: 'analytic' } },
+});
+const waterArg = cli.values.water;
+const [waterMode, waterQuality = 'low'] = waterArg.split(':');
+if (waterMode !== 'analytic' && waterMode !== 'cpu')
+  exitWithUsageError(`--water: expected analytic or cpu, got "${waterArg}"\n${USAGE}`);
+if (!['low', 'medium', 'high'].includes(waterQuality))
+  exitWithUsageError(`--water cpu:<quality>: expected low, medium or high\n${USAGE}`);
 const water =
   waterMode === 'cpu' ? { mode: 'cpu' as const, quality: waterQuality as WaterQuality } : { mode: 'analytic' as const };
 const outDir = water.mode === 'cpu' ? 'replays/sph' : 'replays';
-const ids = args.length > 0 ? args : Object.keys(ROUTES);
+const ids = cli.positionals.length > 0 ? cli.positionals : Object.keys(ROUTES);
 const verbose = process.env.VERBOSE === '1';
 const havok = await loadHavokNode();
 let failed = false;

@@ -6,6 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../../tests/browser/chromium';
 import { shippedLevelIds } from '../../tests/browser/shippedLevels';
 import type { EoeState } from '../../src/app/testApi';
+import { parseCli } from '../cli';
 
 /**
  * `npm run screenshots`: the README's pictures, made from the game itself. Builds the game,
@@ -117,6 +118,8 @@ async function main(): Promise<void> {
   }
 }
 
+// No flags and no arguments: anything on the command line is an error, not silently ignored.
+parseCli('usage: npm run screenshots', {});
 main().then(
   () => process.exit(0),
   (error: unknown) => {

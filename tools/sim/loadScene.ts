@@ -1,9 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { totalmem } from 'node:os';
 import { parseScene, SceneError, type SceneDescription } from '../../src/fluid/scene';
-
-/** A problem with the user's input: printed as one line, exit code 2. */
-export class UsageError extends Error {}
+import { UsageError } from '../cli';
 
 /** Reads and validates a scene file; every failure becomes a UsageError naming the file, the field and the reason. */
 export function loadSceneFile(file: string): SceneDescription {

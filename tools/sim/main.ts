@@ -4,13 +4,13 @@
  * Bad input: one line on stderr naming the file, the field and the reason, exit code 2.
  */
 import { writeFileSync } from 'node:fs';
-import { parseArgs } from 'node:util';
 import { Presets, SingleBar } from 'cli-progress';
 import type { GpuContext } from '../../src/fluid/gpu/context';
 import type { AdapterChoice } from '../../src/fluid/gpu/node';
 import { runSceneOnCpu, type RunOptions, type SimulationResult } from '../../src/fluid/run';
 import { buildScene, SceneError, type SceneDescription } from '../../src/fluid/scene';
-import { UsageError, loadSceneFile, memoryBudgetBytes } from './loadScene';
+import { exitIfUsageError, parseCli, UsageError } from '../cli';
+import { loadSceneFile, memoryBudgetBytes } from './loadScene';
 
 const USAGE =
   'usage: npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu] [--adapter auto|swiftshader|system]';
@@ -40,20 +40,15 @@ async function runOn(
 }
 
 async function main(argv: string[]): Promise<void> {
-  let parsed;
-  try {
-    parsed = parseArgs({
-      args: argv,
-      allowPositionals: true,
-      options: {
-        out: { type: 'string' },
-        solver: { type: 'string', default: 'cpu' },
-        adapter: { type: 'string' },
-      },
-    });
-  } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${USAGE}`);
-  }
+  const parsed = parseCli(USAGE, {
+    args: argv,
+    allowPositionals: true,
+    options: {
+      out: { type: 'string' },
+      solver: { type: 'string', default: 'cpu' },
+      adapter: { type: 'string' },
+    },
+  });
   const [file, ...extra] = parsed.positionals;
   if (!file || extra.length > 0) throw new UsageError(USAGE);
   const solver = parsed.values.solver ?? 'cpu';
@@ -128,10 +123,7 @@ async function main(argv: string[]): Promise<void> {
 }
 
 main(process.argv.slice(2)).catch((e: unknown) => {
-  if (e instanceof UsageError) {
-    process.stderr.write(`error: ${e.message}\n`);
-    process.exit(2);
-  }
+  exitIfUsageError(e);
   process.stderr.write(`internal error: ${(e as Error).stack ?? e}\n`);
   process.exit(1);
 });
