@@ -14,9 +14,9 @@ fn scanAddBlockSums(
   @builtin(num_workgroups) nwg: vec3u,
   @builtin(local_invocation_index) lid: u32,
 ) {
-  let block = wid.x + wid.y * nwg.x;
-  let first = block * SCAN_BLOCK + lid;
-  let offset = blockSums[block];
+  let blockIndex = wid.x + wid.y * nwg.x;
+  let first = blockIndex * SCAN_BLOCK + lid;
+  let offset = blockSums[blockIndex];
   if (first < level.length) {
     data[first] += offset;
   }

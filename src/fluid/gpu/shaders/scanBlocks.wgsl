@@ -17,8 +17,8 @@ fn scanBlocks(
   @builtin(num_workgroups) nwg: vec3u,
   @builtin(local_invocation_index) lid: u32,
 ) {
-  let block = wid.x + wid.y * nwg.x;
-  let first = 2u * (block * SCAN_THREADS + lid);
+  let blockIndex = wid.x + wid.y * nwg.x;
+  let first = 2u * (blockIndex * SCAN_THREADS + lid);
   var a = 0u;
   var b = 0u;
   if (first < level.length) {
@@ -47,7 +47,7 @@ fn scanBlocks(
   if (first + 1u < level.length) {
     data[first + 1u] = before + a;
   }
-  if (lid == SCAN_THREADS - 1u && 2u * block * SCAN_THREADS < level.length) {
-    blockSums[block] = sums[lid];
+  if (lid == SCAN_THREADS - 1u && 2u * blockIndex * SCAN_THREADS < level.length) {
+    blockSums[blockIndex] = sums[lid];
   }
 }

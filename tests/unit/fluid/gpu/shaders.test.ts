@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
+import { WgslReflect } from 'wgsl_reflect/wgsl_reflect.module.js';
 import { browserShaderFiles } from '../../../../src/fluid/gpu/browserShaders';
 import { loadShaderFilesFromDisk } from '../../../../src/fluid/gpu/nodeShaders';
+import { passNeeds, storageBufferCount } from '../../../../src/fluid/gpu/limits';
 import { PASS_NAMES, assemblePass, bindingNames } from '../../../../src/fluid/gpu/shaderSources';
 
 describe('WGSL sources', () => {
@@ -21,5 +23,33 @@ describe('WGSL sources', () => {
       expect(bindingNames(assemblePass(files, name)).length).toBeGreaterThan(0);
     }
     expect(files.common).not.toMatch(/@compute/);
+  });
+
+  // The solver reads bindings with regular expressions at run time (shaderSources.ts, limits.ts):
+  // a WGSL parser would double the GPU chunk of the bundle. wgsl_reflect, a real WGSL parser,
+  // checks here that they read every pass as it does.
+  it('the binding readers agree with a WGSL parser (wgsl_reflect) on every pass', () => {
+    const files = loadShaderFilesFromDisk();
+    for (const name of PASS_NAMES) {
+      const code = assemblePass(files, name);
+      const reflect = new WgslReflect(code);
+      const groups = reflect.getBindGroups();
+      expect(groups.length, `${name}: bind groups`).toBe(1);
+      const parsed: string[] = [];
+      for (const v of groups[0]) parsed[v.binding] = v.name;
+      expect(bindingNames(code), name).toEqual(parsed);
+      const needs = passNeeds(code);
+      expect(storageBufferCount(code), name).toBe(reflect.storage.length);
+      expect(needs.maxStorageBuffersPerShaderStage, name).toBe(reflect.storage.length);
+      expect(needs.maxUniformBuffersPerShaderStage, name).toBe(reflect.uniforms.length);
+      const entry = reflect.entry.compute.find((f) => f.name === name);
+      expect(entry?.workgroupSize, `${name}: @workgroup_size`).toBeTruthy();
+      const [x, y, z] = entry?.workgroupSize ?? [0, 0, 0];
+      expect(
+        [needs.maxComputeWorkgroupSizeX, needs.maxComputeWorkgroupSizeY, needs.maxComputeWorkgroupSizeZ],
+        name,
+      ).toEqual([x, y, z]);
+      expect(needs.maxComputeInvocationsPerWorkgroup, name).toBe(x * y * z);
+    }
   });
 });
