@@ -24,15 +24,13 @@ import { JetStreams } from '../render/waterSurface/jetStreams';
 import type { JetShape } from '../render/waterSurface/jetParticles';
 import type { WebGPUEngine } from '@babylonjs/core/Engines/webgpuEngine';
 import type { AbstractMesh } from '@babylonjs/core/Meshes/abstractMesh';
-import { GRAVITY } from '../game/rules/materials';
-import { TICK_SECONDS } from '../game/rules/tickRate';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import type { WaterQuality } from '../game/water/poolScene';
 import { WORKER_POOL_BUDGET, waterMode, type WaterChoice } from './waterSetup';
 import { GhostRecorder, type GhostTrack } from '../game/replay/ghost';
-import { TICK_RATE } from '../game/rules/tickRate';
 import { GhostLook } from '../render/ghostLook';
+import { TICK_SECONDS, TICK_RATE, GRAVITY } from '../core/constants';
 
 export interface GhostOptions {
   /** The level's best run, if one was kept. */

@@ -1,7 +1,9 @@
 import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../game/rules/materials';
-import { sphereOverlapsBox, type Aabb, type Vec3 } from '../game/rules/vec';
 import { elementsOfType, type LevelData } from '../game/levels';
 import { surfaceUnder, type GroundSurface } from './surfaces';
+import { boxAround, sphereOverlapsBox, type Box } from '../core/box';
+import { GRAVITY } from '../core/constants';
+import type { Vec3 } from '../core/vec';
 
 /**
  * What the ball sounds like, as plain numbers (no Web Audio, tested in Node): the rolling noise's
@@ -99,7 +101,6 @@ export interface BallObservation {
 export type BallCue =
   { kind: 'impact'; gain: number; material: BallMaterialName } | { kind: 'splash'; gain: number };
 
-const GRAVITY = 9.81;
 /** A velocity change per tick beyond gravity above this (m/s) is an impact, not rolling over seams. */
 const IMPACT_DV = 0.7;
 /** A downward acceleration beyond this fraction of g means nothing holds the ball up: it flies. */
@@ -122,16 +123,14 @@ export class BallSoundTracker {
   private readonly cues: BallCue[] = [];
   rolling: RollingParams = { gain: 0, frequency: 200, q: 1 };
 
-  private readonly waterBoxes: Aabb[];
+  private readonly waterBoxes: Box[];
 
   /** `level`: its water boxes and the surfaces of its geometry (without one: no water, all stone). */
   constructor(
     private readonly dt: number,
     private readonly level?: LevelData,
   ) {
-    this.waterBoxes = level
-      ? elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }))
-      : [];
+    this.waterBoxes = level ? elementsOfType(level, 'water').map((w) => boxAround(w.position, w.size)) : [];
   }
 
   /** True when the ball overlaps one of the level's water boxes (for the analytic water, which has no particles). */

@@ -1,5 +1,5 @@
 import type { LevelData, LevelElement } from '../game/levels';
-import type { Vec3 } from '../game/rules/vec';
+import type { Vec3 } from '../core/vec';
 
 /** What the ball rolls on, as the level names its looks (bridges are wooden planks). */
 export type GroundSurface = 'stone' | 'wood' | 'grass' | 'metal';

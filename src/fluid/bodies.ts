@@ -1,14 +1,8 @@
 import { BODY_SAMPLES_PER_SPACING, boundarySheetInset, createBoundaryParticles } from './boundary';
-import {
-  normalizeQuat,
-  quatToMatrix,
-  rotate,
-  rotateInverse,
-  sampleLocalBoxSurface,
-  sampleSphereSurface,
-  type Quat,
-} from './geometry';
-import type { Box, Vec3 } from './vec';
+import type { Box } from '../core/box';
+import { normalizeQuat, quatToMatrix, rotate, rotateInverse, type Quat } from '../core/quat';
+import type { Vec3 } from '../core/vec';
+import { sampleLocalBoxSurface, sampleSphereSurface } from './geometry';
 
 /** A rigid body as the solver receives it (scene bodies, or the game's ball and boxes). */
 export interface RigidBodySetup {

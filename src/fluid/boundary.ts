@@ -1,6 +1,6 @@
 import { CellSort, GridGeometry } from './grid';
 import { SphKernels } from './kernels';
-import type { Vec3 } from './vec';
+import type { Vec3 } from '../core/vec';
 
 /**
  * Boundary particles in the manner of Akinci et al. 2012: one layer of samples on every

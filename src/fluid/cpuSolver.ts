@@ -10,7 +10,8 @@ import { openFaceMask, respawnDims, respawnSlot, respawnVelocity, type OpenDomai
 import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
 import { nextSubStep, setupSpacing, type FluidParams } from './params';
-import type { Box, Vec3 } from './vec';
+import type { Box } from '../core/box';
+import type { Vec3 } from '../core/vec';
 
 /** Everything a solver needs to start: the same input for the CPU and the GPU solver. */
 export interface FluidSetup {

@@ -1,5 +1,5 @@
 import type { GridGeometry } from './grid';
-import type { Vec3 } from './vec';
+import type { Vec3 } from '../core/vec';
 
 /** What the reference solver exposes for measuring: the CPU solver, or a GPU solver's read-back. */
 export interface FluidSnapshot {

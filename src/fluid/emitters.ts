@@ -1,4 +1,5 @@
-import type { Box, Vec3 } from './vec';
+import type { Box } from '../core/box';
+import type { Vec3 } from '../core/vec';
 
 /** A nozzle that injects fluid (the game's geysers), as the solver receives it. */
 export interface EmitterSetup {

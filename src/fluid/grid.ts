@@ -1,4 +1,4 @@
-import type { Vec3 } from './vec';
+import type { Vec3 } from '../core/vec';
 
 /**
  * A uniform grid over the domain box with cells at least h wide, indexed linearly

@@ -11,16 +11,13 @@ export {
   boundaryPressureCorrection,
   wallRestOffset,
 } from './boundary';
-export {
-  sampleOrientedBoxSurface,
-  sampleSphereSurface,
-  rampBox,
-  type OrientedBox,
-  type Quat,
-} from './geometry';
+export { sampleOrientedBoxSurface, sampleSphereSurface, rampBox, type OrientedBox } from './geometry';
 export { RigidBody, type RigidBodySetup, type RigidBodyState, type BodyForce } from './bodies';
 export { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
 export * from './diagnostics';
 export * from './scene';
 export * from './run';
-export type { Vec3, Box } from './vec';
+// The shared vocabulary, re-exported for the engine's users.
+export type { Vec3 } from '../core/vec';
+export type { Box } from '../core/box';
+export type { Quat } from '../core/quat';

@@ -1,3 +1,5 @@
+import { GRAVITY, WATER_DENSITY } from '../core/constants';
+
 /** Solver parameters in SI units (m, kg, s). */
 export interface FluidParams {
   /** Kernel support radius h (m). */
@@ -152,8 +154,8 @@ export interface ParamContext {
 
 /** Fills every parameter the caller did not give from the physical defaults above. */
 export function resolveParams(overrides: Partial<FluidParams>, context: ParamContext): FluidParams {
-  const restDensity = overrides.restDensity ?? 1000;
-  const gravity = overrides.gravity ?? [0, -9.81, 0];
+  const restDensity = overrides.restDensity ?? WATER_DENSITY;
+  const gravity = overrides.gravity ?? [0, -GRAVITY, 0];
   const smoothingRadius = overrides.smoothingRadius ?? defaultSmoothingRadius(context.spacing);
   const g = Math.hypot(gravity[0], gravity[1], gravity[2]);
   const stiffness = overrides.stiffness ?? speedOfSoundFor(context.fluidHeight, g) ** 2;

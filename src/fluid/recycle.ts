@@ -1,5 +1,6 @@
 import type { FaceName } from './geometry';
-import type { Box, Vec3 } from './vec';
+import type { Box } from '../core/box';
+import type { Vec3 } from '../core/vec';
 
 /**
  * Open faces of a domain: no wall there. A particle that leaves through one is recycled, never

@@ -10,7 +10,7 @@ import {
 } from './diagnostics';
 import type { GridGeometry } from './grid';
 import type { FluidParams } from './params';
-import type { Vec3 } from './vec';
+import type { Vec3 } from '../core/vec';
 import { buildScene, type BuildOptions, type SceneDescription } from './scene';
 
 /** The result format of `npm run sim` (docs/scene-format.md). */

@@ -2,20 +2,19 @@ import { boundarySheetInset, BOUNDARY_SAMPLES_PER_SPACING, createBoundaryParticl
 import type { FluidSetup } from './cpuSolver';
 import {
   boxDistanceFunction,
-  normalizeQuat,
   orientedFromBox,
   rampBox,
   sampleOrientedBoxSurface,
-  yawQuat,
   type OrientedBox,
-  type Quat,
 } from './geometry';
 import { balanceDensityAtWalls, settleFluid } from './initialBalance';
 import { defaultSmoothingRadius, resolveParams, type FluidParams } from './params';
-import { xorshift32 } from './random';
 import { SceneError, type BodyDescription, type Obstacle, type SceneDescription } from './sceneSchema';
 import type { RigidBodySetup } from './bodies';
-import type { Box, Vec3 } from './vec';
+import type { Box } from '../core/box';
+import { normalizeQuat, yawQuat, type Quat } from '../core/quat';
+import { xorshift32 } from '../core/random';
+import type { Vec3 } from '../core/vec';
 
 export { parseScene, sceneSchema, SceneError, type SceneDescription } from './sceneSchema';
 

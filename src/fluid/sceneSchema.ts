@@ -1,6 +1,6 @@
 import { z } from 'zod';
 import type { FaceName } from './geometry';
-import type { Box } from './vec';
+import { insideBox, type Box } from '../core/box';
 
 /**
  * The scene format of `npm run sim` (documented in docs/scene-format.md).
@@ -241,10 +241,6 @@ export function parseScene(json: unknown): SceneDescription {
   if (scene.recordEvery > scene.duration)
     throw new SceneError('recordEvery', `must not exceed duration (${scene.duration} s)`);
   return scene;
-}
-
-function insideBox(p: readonly number[], b: Box): boolean {
-  return [0, 1, 2].every((a) => p[a] >= b.min[a] && p[a] <= b.max[a]);
 }
 
 function checkBox(b: Box, field: string): void {

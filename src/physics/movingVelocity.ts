@@ -1,4 +1,4 @@
-type Vec3 = [number, number, number];
+import type { Vec3 } from '../core/vec';
 
 /**
  * Havok moves a free dynamic body through a step by its end-of-step velocity plus 3/8 of that

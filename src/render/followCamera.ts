@@ -5,6 +5,7 @@ import { Ray } from '@babylonjs/core/Culling/ray';
 import '@babylonjs/core/Culling/ray';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { Color3 } from '@babylonjs/core/Maths/math.color';
+import { boxAround, strictlyInsideBox, type Box } from '../core/box';
 import type { LevelData } from '../game/levels';
 import { FallWatch } from './nature/fallWatch';
 import { ScreenVeil } from './screenVeil';
@@ -44,11 +45,6 @@ const UNDERWATER_FOG = new Color3(0.1, 0.32, 0.48);
 /** Exponential smoothing factor for `dt` seconds at `rate` per second: frame-rate independent. */
 function damp(rate: number, dt: number): number {
   return 1 - Math.exp(-rate * dt);
-}
-
-interface Box {
-  min: Vector3;
-  max: Vector3;
 }
 
 /**
@@ -120,13 +116,7 @@ export class FollowCamera {
   setCourse(level: LevelData, ball: AbstractMesh): void {
     this.ball = ball;
     this.fall = new FallWatch(level);
-    this.waters = level.elements
-      .filter((e) => e.type === 'water')
-      .map((e) => {
-        const half = new Vector3(e.size[0] / 2, e.size[1] / 2, e.size[2] / 2);
-        const centre = new Vector3(...e.position);
-        return { min: centre.subtract(half), max: centre.add(half) };
-      });
+    this.waters = level.elements.filter((e) => e.type === 'water').map((e) => boxAround(e.position, e.size));
   }
 
   /** Every fixed tick, with the ball's position after it: watches for a fall off the course. */
@@ -235,10 +225,8 @@ export class FollowCamera {
   /** The fall's black and the water's blue, and the scene's fog under water. */
   private updateVeil(): void {
     const p = this.camera.position;
-    this.underwater = this.waters.some(
-      (w) =>
-        p.x > w.min.x && p.x < w.max.x && p.y > w.min.y && p.y < w.max.y && p.z > w.min.z && p.z < w.max.z,
-    );
+    // Strictly inside: a camera exactly on the water's surface is still above it.
+    this.underwater = this.waters.some((w) => strictlyInsideBox([p.x, p.y, p.z], w));
     this.setUnderwaterFog(this.underwater);
     const fadeSeconds = this.reducedMotion ? 0.2 : 0.6;
     const sinceRespawn = (performance.now() - this.fadeInFrom) / 1000;

@@ -11,9 +11,9 @@
  */
 import { CpuSolver, type FluidSetup } from '../../src/fluid/cpuSolver';
 import { kineticEnergy } from '../../src/fluid/diagnostics';
-import { xorshift32 } from '../../src/fluid/random';
 import { buildScene } from '../../src/fluid/scene';
 import { describeMachine, printTable } from './machine';
+import { xorshift32 } from '../../src/core/random';
 
 const quick = process.argv.includes('--quick');
 const SPACING = 0.125;

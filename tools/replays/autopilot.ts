@@ -1,6 +1,6 @@
 import type { GameSnapshot, InputFrame } from '../../src/game/simulation/GameSimulation';
 import { quantizeAxis } from '../../src/game/replay/replayFormat';
-import { TICK_RATE } from '../../src/game/rules/tickRate';
+import { TICK_RATE } from '../../src/core/constants';
 
 /**
  * A scripted player: follows a route of waypoints by steering the ball's

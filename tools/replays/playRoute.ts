@@ -4,6 +4,7 @@ import type { GameSnapshot } from '../../src/game/simulation/GameSimulation';
 import type { LevelData } from '../../src/game/levels/levelSchema';
 import { createHeadlessSimulation } from '../../src/game/simulation/headless';
 import type { WaterQuality } from '../../src/game/water/poolScene';
+import { TICK_RATE } from '../../src/core/constants';
 import { Autopilot, type RouteStep } from './autopilot';
 
 /** Drives the autopilot through a level in Node and records every tick's input. */
@@ -11,7 +12,7 @@ export async function recordRoute(
   level: LevelData,
   route: RouteStep[],
   havok: unknown,
-  maxTicks = 120 * 180,
+  maxTicks = TICK_RATE * 180,
   log?: (line: string) => void,
   /** The pools' water: the labelled analytic fallback (default), or the CPU SPH solver at a quality. */
   water: { mode: 'analytic' } | { mode: 'cpu'; quality: WaterQuality } = { mode: 'analytic' },

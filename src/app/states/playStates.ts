@@ -1,4 +1,4 @@
-import { medalFor, TICK_RATE } from '../../game/rules';
+import { medalFor } from '../../game/rules';
 import { FixedStepLoop } from '../fixedStepLoop';
 import { gameOverScreen, levelCompleteScreen, pauseScreen } from '../../ui/screens';
 import type { GameContext } from '../gameContext';
@@ -6,6 +6,7 @@ import { showSettings } from '../settingsWiring';
 import type { LevelSession } from '../levelSession';
 import type { GameState } from './gameState';
 import { reactToEvents, refreshHud, type SessionTransition } from './sessionEvents';
+import { TICK_RATE } from '../../core/constants';
 
 /**
  * States with a level loaded. Ticks come from the wall clock through the

@@ -1,5 +1,6 @@
-import { TICK_RATE, type GameEvent } from '../../game/rules';
+import { type GameEvent } from '../../game/rules';
 import type { GameContext } from '../gameContext';
+import { TICK_RATE } from '../../core/constants';
 
 export type SessionTransition =
   | { kind: 'gameOver' }

@@ -1,6 +1,6 @@
 import type { GridGeometry } from '../grid';
 import type { FluidParams } from '../params';
-import type { Box } from '../vec';
+import type { Box } from '../../core/box';
 import { clampMap, type DiffuseParams } from './diffuseParams';
 
 /**

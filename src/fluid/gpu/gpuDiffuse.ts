@@ -1,5 +1,5 @@
 import { dragShare, type DiffuseCounts, type DiffuseParams } from '../diffuse/diffuseParams';
-import type { Vec3 } from '../vec';
+import type { Vec3 } from '../../core/vec';
 import type { GpuContext } from './context';
 import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import type { GpuSolver } from './gpuSolver';

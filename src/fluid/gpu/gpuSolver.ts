@@ -7,7 +7,7 @@ import type { FluidSnapshot } from '../diagnostics';
 import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
 import { nextSubStep, setupSpacing, type FluidParams } from '../params';
-import type { Box } from '../vec';
+import type { Box } from '../../core/box';
 import { GpuBitonicSort, GpuCountingSort, type GpuSort, type SortMethod } from './cellSorts';
 import type { GpuContext } from './context';
 import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';

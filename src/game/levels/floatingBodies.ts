@@ -1,6 +1,5 @@
+import type { Vec3 } from '../../core/vec';
 import type { ElementOf, LevelData } from './levelSchema';
-
-type Vec3 = [number, number, number];
 
 /** Push boxes and planks a level with water may have: the GPU solver's 16 bodies, less the ball. */
 export const MAX_FLOATING_BODIES = 15;

@@ -1,5 +1,5 @@
 import { z } from 'zod';
-import { TICK_RATE } from '../rules/tickRate';
+import { TICK_RATE } from '../../core/constants';
 
 /**
  * The ghost of a best run: the ball's centre every GHOST_EVERY level ticks, in millimetres, from

@@ -1,5 +1,5 @@
 import { z } from 'zod';
-import { TICK_RATE } from '../rules/tickRate';
+import { TICK_RATE } from '../../core/constants';
 
 /**
  * Input replays: the input of every physics tick, run-length encoded as

@@ -1,13 +1,8 @@
-import { quatToMatrix, rotate, type Quat } from '../../fluid/geometry';
-import {
-  BALL_MATERIALS,
-  GRAVITY,
-  WATER_DENSITY,
-  ballMass,
-  ballVolume,
-  type BallMaterialName,
-} from './materials';
-import type { Aabb, Vec3 } from './vec';
+import { BALL_MATERIALS, ballMass, ballVolume, type BallMaterialName } from './materials';
+import { insideFootprint, type Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
+import { GRAVITY, WATER_DENSITY } from '../../core/constants';
+import { quatToMatrix, rotate, type Quat } from '../../core/quat';
 
 /** Extra linear drag in water, 1/s, scaled by the submerged fraction: the ball floats, it doesn't skate. */
 export const WATER_DRAG = 2.0;
@@ -46,24 +41,18 @@ export function submergedVolume(radius: number, depth: number): number {
   return (Math.PI * h * h * (3 * radius - h)) / 3;
 }
 
-function inFootprint(p: Vec3, box: Aabb): boolean {
-  return (
-    Math.abs(p[0] - box.center[0]) <= box.size[0] / 2 && Math.abs(p[2] - box.center[2]) <= box.size[2] / 2
-  );
-}
-
 /** The fraction of the ball below the surface of any water volume (0..1). */
 export function submergedFraction(
   materialName: BallMaterialName,
   position: Vec3,
-  waters: readonly Aabb[],
+  waters: readonly Box[],
 ): number {
   const material = BALL_MATERIALS[materialName];
   let best = 0;
   for (const water of waters) {
-    if (!inFootprint(position, water)) continue;
-    const top = water.center[1] + water.size[1] / 2;
-    const bottom = water.center[1] - water.size[1] / 2;
+    if (!insideFootprint(position, water)) continue;
+    const top = water.max[1];
+    const bottom = water.min[1];
     if (position[1] + material.radius < bottom) continue;
     const depth = top - (position[1] - material.radius);
     best = Math.max(best, submergedVolume(material.radius, depth) / ballVolume(material));
@@ -77,7 +66,7 @@ export interface BallForceInput {
   velocity: Vec3;
   /** World push direction from pushDirection(), or [0, 0] when the player has no control. */
   push: [number, number];
-  waters: readonly Aabb[];
+  waters: readonly Box[];
   geysers: readonly GeyserZone[];
 }
 
@@ -137,15 +126,15 @@ export function boxWaterForce(
   position: Vec3,
   velocity: Vec3,
   angularVelocity: Vec3,
-  waters: readonly Aabb[],
+  waters: readonly Box[],
   orientation: readonly number[] = [0, 0, 0, 1],
 ): { force: Vec3; torque: Vec3 } {
   const force: Vec3 = [0, 0, 0];
   const torque: Vec3 = [0, 0, 0];
   // Every water box under the box's centre; each column floats in the one it is deepest in.
   const under = waters
-    .filter((w) => inFootprint(position, w))
-    .map((w) => ({ top: w.center[1] + w.size[1] / 2, bottom: w.center[1] - w.size[1] / 2 }));
+    .filter((w) => insideFootprint(position, w))
+    .map((w) => ({ top: w.max[1], bottom: w.min[1] }));
   if (under.length === 0) return { force, torque };
   const [hx, hy, hz] = [size[0] / 2, size[1] / 2, size[2] / 2];
   const turn = quatToMatrix(orientation as Quat);

@@ -1,5 +1,5 @@
 import type { BallMaterialName } from './materials';
-import type { Vec3 } from './vec';
+import type { Vec3 } from '../../core/vec';
 
 export type GameStatus = 'playing' | 'dying' | 'gameOver' | 'complete';
 export type Medal = 'gold' | 'silver' | 'bronze' | null;

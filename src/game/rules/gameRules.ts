@@ -1,8 +1,9 @@
 import { elementsOfType, type ElementOf, type LevelData } from '../levels/levelSchema';
 import type { GameEvent, GameStatus, Medal } from './events';
 import { BALL_MATERIALS, ballMass, type BallMaterialName } from './materials';
-import { TICK_RATE } from './tickRate';
-import { pointInBox, sphereOverlapsBox, spheresOverlap, type Aabb, type Vec3 } from './vec';
+import { boxAround, insideBox, sphereOverlapsBox, type Box } from '../../core/box';
+import { spheresOverlap, type Vec3 } from '../../core/vec';
+import { TICK_RATE } from '../../core/constants';
 
 export const START_LIVES = 3;
 export const MAX_LIVES = 9;
@@ -36,10 +37,6 @@ export function medalFor(seconds: number, medals: LevelData['medals']): Medal {
   return null;
 }
 
-function boxOf(position: Vec3, size: Vec3): Aabb {
-  return { center: position, size };
-}
-
 /**
  * The game rules as a state machine advanced once per physics tick:
  * checkpoints, lives, switchers, pickups, gates, bridges, the goal, and the
@@ -69,7 +66,7 @@ export class GameRules {
   private readonly extraLives: ElementOf<'extraLife'>[];
   private readonly gates: ElementOf<'gate'>[];
   private readonly bridges: ElementOf<'bridge'>[];
-  private readonly waters: Aabb[];
+  private readonly waters: Box[];
 
   constructor(
     readonly level: LevelData,
@@ -80,7 +77,7 @@ export class GameRules {
     this.extraLives = elementsOfType(level, 'extraLife');
     this.gates = elementsOfType(level, 'gate');
     this.bridges = elementsOfType(level, 'bridge');
-    this.waters = elementsOfType(level, 'water').map((w) => boxOf(w.position, w.size));
+    this.waters = elementsOfType(level, 'water').map((w) => boxAround(w.position, w.size));
     this.material = level.spawn.material;
     this.respawnPosition = level.spawn.position;
     this.respawnMaterial = level.spawn.material;
@@ -158,7 +155,7 @@ export class GameRules {
     }
     this.stepGates(obs, events);
     this.stepBridges(p, events);
-    if (pointInBox(p, boxOf(this.level.goal.position, this.level.goal.size))) {
+    if (insideBox(p, boxAround(this.level.goal.position, this.level.goal.size))) {
       this.status = 'complete';
       const seconds = this.elapsedSeconds;
       events.push({
@@ -175,13 +172,13 @@ export class GameRules {
     for (const gate of this.gates) {
       if (this.openGates.has(gate.id)) continue;
       const t = gate.trigger;
-      const zone = boxOf(t.position, t.size);
+      const zone = boxAround(t.position, t.size);
       let fired = false;
       if (t.by === 'ball') {
         fired = sphereOverlapsBox(obs.ballPosition, this.radius, zone) && mass >= (t.minMass ?? 0);
       } else {
         const block = obs.blockPositions?.get(t.blockId as string);
-        fired = block !== undefined && pointInBox(block, zone);
+        fired = block !== undefined && insideBox(block, zone);
       }
       if (fired) {
         this.openGates.add(gate.id);

@@ -93,9 +93,6 @@ export const BALL_MATERIALS: Readonly<Record<BallMaterialName, BallMaterial>> = 
   },
 };
 
-export const WATER_DENSITY = 1000;
-export const GRAVITY = 9.81;
-
 export function ballVolume(material: BallMaterial): number {
   return (4 / 3) * Math.PI * material.radius ** 3;
 }

@@ -1,5 +1,4 @@
-import { GRAVITY } from './materials';
-import { TICK_SECONDS } from './tickRate';
+import { TICK_SECONDS, GRAVITY } from '../../core/constants';
 
 /** The game's physical world as physics/ takes it (PhysicsWorldOptions): the rules' gravity, one Havok step per tick. */
 export const GAME_WORLD = { gravity: GRAVITY, stepSeconds: TICK_SECONDS } as const;

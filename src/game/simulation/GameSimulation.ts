@@ -14,7 +14,6 @@ import {
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
 import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../rules/materials';
-import type { Aabb, Vec3 } from '../rules/vec';
 import { DEFAULT_SETTINGS, type GameSettings } from '../save/saveData';
 import { BallEntity } from './entities/ballEntity';
 import { buildLevel } from './entities/buildLevel';
@@ -34,10 +33,10 @@ import type { ArrivedForce } from '../water/coupling';
 import type { CoupledShape } from '../water/addedMass';
 import { WaterCoupling, type CouplingOptions } from '../water/coupling';
 import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
-import { TICK_SECONDS } from '../rules/tickRate';
 import { GAME_WORLD } from '../rules/world';
-
-export { TICK_RATE } from '../rules/tickRate';
+import { boxAround, type Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
+import { TICK_RATE, TICK_SECONDS } from '../../core/constants';
 
 /** One tick of player input. Stick values in [-1, 1], camera-relative: +x right, +y forward. */
 export interface InputFrame {
@@ -77,7 +76,7 @@ export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
 export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
 
 /** A GPU that keeps falling behind is reported at most this often (ticks). */
-const SLOW_REPORT_TICKS = 10 * 120;
+const SLOW_REPORT_TICKS = 10 * TICK_RATE;
 
 const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
 
@@ -121,7 +120,7 @@ export class GameSimulation {
   /** Moving platforms and gates that reach into a pool: the pools' last bodies, moved by script. */
   private readonly solids: MovingSolidEntity[];
   /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
-  private readonly waters: Aabb[];
+  private readonly waters: Box[];
   private readonly geysers: GeyserZone[];
   private readonly poolScenes: PoolScene[];
   private readonly pools: FluidPool[];
@@ -197,9 +196,7 @@ export class GameSimulation {
     this.pools = pools;
     this.makePool = makePool;
     this.fallbackPool = opts.fallbackWater ?? cpuPools;
-    this.waters = fluid
-      ? []
-      : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
+    this.waters = fluid ? [] : elementsOfType(level, 'water').map((w) => boxAround(w.position, w.size));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
     this.waterQuality = opts.waterQuality;
     this.waterBudget = opts.waterBudget;

@@ -1,4 +1,5 @@
-import type { Box, Vec3 } from '../../fluid/vec';
+import type { Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
 
 /**
  * The shapes the coupling knows, how much of each is under a water box's rest surface, and the

@@ -1,9 +1,9 @@
 import type { BodyForce } from '../../fluid/bodies';
-import type { Box, Vec3 } from '../../fluid/vec';
-import { GRAVITY, WATER_DENSITY } from '../rules/materials';
-import { TICK_SECONDS } from '../rules/tickRate';
 import { ADDED_MASS_COEFFICIENT, bodyVolume, submergedShare, type CoupledShape } from './addedMass';
 import type { BallState, BodyDynamics } from './fluidPool';
+import { TICK_SECONDS, GRAVITY, WATER_DENSITY } from '../../core/constants';
+import type { Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
 
 /**
  * The two-way coupling of Havok's bodies (the ball, push boxes, planks, rafts) to the pools'

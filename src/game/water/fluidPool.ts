@@ -4,11 +4,12 @@ import { DiffuseParticles } from '../../fluid/diffuse/diffuseParticles';
 import type { DiffuseCounts, DiffuseParams } from '../../fluid/diffuse/diffuseParams';
 import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
 import { buildScene } from '../../fluid/scene';
-import type { Box, Vec3 } from '../../fluid/vec';
-import { TICK_SECONDS } from '../rules/tickRate';
 import { nextSubStep } from '../../fluid/params';
-import { BALL_BODY, insideBox, type PoolScene } from './poolScene';
+import { BALL_BODY, type PoolScene } from './poolScene';
 import { InFlightOffsets, type ArrivedForce } from './coupling';
+import { TICK_SECONDS } from '../../core/constants';
+import { strictlyInsideBox, type Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
 
 /**
  * The coupling's fixed lag: the force applied to the ball at tick t is the fluid's force computed
@@ -182,7 +183,7 @@ export function runTick(
     bodyAt?: (k: number, elapsed: number) => BallState;
   } = {},
 ): number {
-  const present = solver.bodies.map((_, k) => insideBox(bodies[k].position, slots.reach[k]));
+  const present = solver.bodies.map((_, k) => strictlyInsideBox(bodies[k].position, slots.reach[k]));
   const bodyAt =
     hooks.bodyAt ?? ((k: number, elapsed: number) => bodyInFluid(bodies[k], elapsed, true, slots.parked[k]));
   let remaining = TICK_SECONDS;
@@ -233,7 +234,9 @@ export class PoolSettling {
       !this.settled &&
       // (A microsecond's slack: the pool's clock is a sum of sub-steps, rounded.)
       (poolSeconds >= POOL_SETTLE_SECONDS - 1e-6 ||
-        this.reaches.some((reach, k) => !this.residents.includes(k) && insideBox(bodies[k].position, reach)))
+        this.reaches.some(
+          (reach, k) => !this.residents.includes(k) && strictlyInsideBox(bodies[k].position, reach),
+        ))
     )
       this.settled = true;
     return this.settled ? 0 : SETTLE_DAMPING_RATE;
@@ -373,7 +376,7 @@ export class CpuFluidPool implements FluidPool {
     const carried =
       lockStep && dynamics ? bodies.map((b) => ({ ...b, velocity: [...b.velocity] as Vec3 })) : null;
     const offsets = lockStep || !dynamics || !this.useInFlight ? null : this.inFlight;
-    const present = bodies.map((b, k) => insideBox(b.position, this.slots.reach[k]));
+    const present = bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k]));
     present.forEach((inReach, k) => !inReach && this.inFlight.reset(k));
     // Where the fluid sees each body at the tick's start: moved by its in-flight offset when it has one.
     const seen = bodies.map((b, k) => (offsets && dynamics?.[k] ? offsets.shifted(k, b) : b));

@@ -1,9 +1,9 @@
 /// <reference lib="webworker" />
 import { CpuFluidPool, type BallState, type BodyDynamics, type PoolInfo } from './fluidPool';
-import type { Vec3 } from '../../fluid/vec';
 import type { BodyForce } from '../../fluid/bodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { PoolScene } from './poolScene';
+import type { Vec3 } from '../../core/vec';
 
 /**
  * One pool on the CPU reference solver in a Web Worker (the WebGL2 fallback). The page posts each

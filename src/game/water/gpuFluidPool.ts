@@ -1,12 +1,10 @@
 import { IN_FLIGHT_SECONDS, type ArrivedForce } from './coupling';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
-import type { Vec3 } from '../../fluid/vec';
 import type { GpuContext } from '../../fluid/gpu/context';
 import { GpuSolver } from '../../fluid/gpu/gpuSolver';
 import { GpuDiffuse } from '../../fluid/gpu/gpuDiffuse';
 import { resolveDiffuseParams, type DiffuseCounts } from '../../fluid/diffuse/diffuseParams';
 import { buildScene } from '../../fluid/scene';
-import { TICK_SECONDS } from '../rules/tickRate';
 import {
   COUPLING_LAG_TICKS,
   diffuseOverrides,
@@ -22,7 +20,10 @@ import {
   type PoolInfo,
   type PoolOptions,
 } from './fluidPool';
-import { BALL_BODY, insideBox, type PoolScene } from './poolScene';
+import { BALL_BODY, type PoolScene } from './poolScene';
+import { strictlyInsideBox } from '../../core/box';
+import { TICK_SECONDS } from '../../core/constants';
+import type { Vec3 } from '../../core/vec';
 
 /**
  * Read-backs in flight at which the GPU counts as behind: each tick asks for one, so this many
@@ -164,7 +165,7 @@ export class GpuFluidPool implements FluidPool {
         s.bodies.map((_, k) => ({
           applied: this.forces.forBody(k, this.tickCount + 1).force,
           inverseMass: dynamics[k] ? 1 / dynamics[k].mass : 0,
-          reset: !dynamics[k] || !insideBox(bodies[k].position, this.slots.reach[k]),
+          reset: !dynamics[k] || !strictlyInsideBox(bodies[k].position, this.slots.reach[k]),
         })),
         IN_FLIGHT_SECONDS,
       );

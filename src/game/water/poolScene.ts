@@ -1,7 +1,6 @@
 import { parseScene, type SceneDescription } from '../../fluid/scene';
 import type { Obstacle } from '../../fluid/sceneSchema';
-import { orientedBoxCorners, yawQuat } from '../../fluid/geometry';
-import type { Box, Vec3 } from '../../fluid/vec';
+import { orientedBoxCorners } from '../../fluid/geometry';
 import { submergedShare } from './addedMass';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
 import {
@@ -10,7 +9,11 @@ import {
   movingSolids,
   type MovingSolid,
 } from '../levels/floatingBodies';
-import { BALL_MATERIALS, GRAVITY, WATER_DENSITY } from '../rules/materials';
+import { BALL_MATERIALS } from '../rules/materials';
+import { GRAVITY, WATER_DENSITY } from '../../core/constants';
+import { strictlyInsideBox, type Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
+import { yawQuat } from '../../core/quat';
 
 /**
  * Level → fluid: each `water` element becomes one SPH scene (the engine's scene format), with
@@ -98,11 +101,6 @@ function boundsOf(points: readonly Vec3[], pad = 0, half: Vec3 = [pad, pad, pad]
       max[a] = Math.max(max[a], p[a] + half[a]);
     }
   return { min, max };
-}
-
-/** Strictly inside a box (on a face is outside). */
-export function insideBox(position: readonly number[], box: Box): boolean {
-  return [0, 1, 2].every((a) => position[a] > box.min[a] && position[a] < box.max[a]);
 }
 
 /** Whether two boxes share volume (touching faces do not count). */
@@ -288,7 +286,7 @@ export function poolScenes(
     ];
     const start = (k: number): Vec3 => {
       const at = bodiesAt?.[k] ?? homes[k];
-      return insideBox(at, domain) ? ([...at] as Vec3) : parked[k];
+      return strictlyInsideBox(at, domain) ? ([...at] as Vec3) : parked[k];
     };
     const boxBodies = floaters.map((b, i) => ({
       shape: 'box' as const,

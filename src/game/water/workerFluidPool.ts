@@ -10,9 +10,9 @@ import {
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
-import type { Vec3 } from '../../fluid/vec';
 import type { WorkerReply, WorkerRequest } from './fluidWorker';
 import type { PoolScene } from './poolScene';
+import type { Vec3 } from '../../core/vec';
 
 /** The error a worker's failure stands for on the page: its instability as it was, or any other failure with its message. */
 export function failureFrom(reply: Extract<WorkerReply, { type: 'failed' }>): Error {

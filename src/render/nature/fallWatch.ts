@@ -1,7 +1,6 @@
 import type { LevelData } from '../../game/levels';
+import type { Vec3 } from '../../core/vec';
 import { courseFootprints, type Footprint } from './courseBounds';
-
-type Vec3 = readonly [number, number, number];
 
 /** How far below the last course top it passed the ball must drop, off the course, to count as falling (m). */
 const DROP = 1.5;
@@ -35,7 +34,7 @@ export class FallWatch {
     return this.fraction;
   }
 
-  observe(ball: Vec3): void {
+  observe(ball: Readonly<Vec3>): void {
     const [x, y, z] = ball;
     let top = -Infinity;
     let bottom = Infinity;
@@ -62,7 +61,7 @@ export class FallWatch {
   }
 
   /** After a respawn: on the course again, wherever that is. */
-  reset(ball: Vec3): void {
+  reset(ball: Readonly<Vec3>): void {
     this.fallFrom = null;
     this.fraction = 0;
     this.lastTop = ball[1];

@@ -1,4 +1,5 @@
-import { extinction, skyRing, type Rgb, type SkyParams, type Vec3 } from './preetham';
+import type { Vec3 } from '../../core/vec';
+import { extinction, skyRing, type Rgb, type SkyParams } from './preetham';
 
 /**
  * One day, as the levels see it: a pure function from the hour (0..24) to the

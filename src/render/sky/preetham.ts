@@ -5,7 +5,8 @@
  * ambient light and the sun's colour come from the same sky the player sees.
  * No Babylon here (unit-tested in Node).
  */
-export type Vec3 = [number, number, number];
+import type { Vec3 } from '../../core/vec';
+
 export type Rgb = [number, number, number];
 
 /** The SkyMaterial uniforms that shape the sky. */

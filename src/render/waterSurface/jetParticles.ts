@@ -1,3 +1,4 @@
+import { GRAVITY } from '../../core/constants';
 import { dutyCycleOn, nozzleDisk } from '../../fluid/emitters';
 
 /**
@@ -51,7 +52,7 @@ export class JetParticles {
 
   constructor(
     readonly jet: JetShape,
-    readonly gravity = 9.81,
+    readonly gravity = GRAVITY,
     budget = JET_PARTICLE_BUDGET,
     readonly breakUp = JET_BREAK_UP,
   ) {

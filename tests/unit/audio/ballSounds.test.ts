@@ -7,9 +7,9 @@ import {
   type BallCue,
   type BallObservation,
 } from '../../../src/audio/ballSounds';
-import type { Vec3 } from '../../../src/game/rules/vec';
 import { surfaceUnder } from '../../../src/audio/surfaces';
 import { parseLevel } from '../../../src/game/levels';
+import type { Vec3 } from '../../../src/core/vec';
 
 /** A minimal valid level holding `elements`. */
 function levelWith(elements: unknown[]) {

@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
 import { DiffuseKind, DiffuseParticles, dragShare, type DiffuseParams } from '../../../src/fluid/diffuse';
 import { buildScene, parseScene } from '../../../src/fluid/scene';
-import type { Vec3 } from '../../../src/fluid/vec';
 import { waterLevel } from './tanks';
+import type { Vec3 } from '../../../src/core/vec';
 
 const d = 0.02;
 const POOL_TOP = 0.1;

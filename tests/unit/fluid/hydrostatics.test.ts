@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
 import { kineticEnergy, probePressure } from '../../../src/fluid/diagnostics';
 import { buildScene } from '../../../src/fluid/scene';
-import type { Vec3 } from '../../../src/fluid/vec';
 import { loadScene } from './helpers';
+import type { Vec3 } from '../../../src/core/vec';
 
 describe('hydrostatics (CPU reference)', () => {
   it('a 1 m tank settles; time-averaged pressure at the bottom and mid-depth is ρ0·g·depth within 5%', () => {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CellSort, GridGeometry } from '../../../src/fluid/grid';
-import type { Vec3 } from '../../../src/fluid/vec';
 import { bruteForceNeighbours } from './bruteForce';
+import type { Vec3 } from '../../../src/core/vec';
 
 /** Neighbours within `radius` of each point, found through the grid's 9 row ranges. */
 function gridNeighbours(

@@ -1,5 +1,5 @@
 import { parseScene } from '../../../src/fluid/scene';
-import type { Vec3 } from '../../../src/fluid/vec';
+import type { Vec3 } from '../../../src/core/vec';
 
 /**
  * Tanks of 6, 10 and 40 spacings across, 24 deep (6 thick): narrow tanks read 18–31% low before

@@ -6,16 +6,11 @@ import {
   submergedFraction,
   submergedVolume,
 } from '../../../src/game/rules/ballForces';
-import {
-  BALL_MATERIALS,
-  BALL_MATERIAL_NAMES,
-  GRAVITY,
-  WATER_DENSITY,
-  ballMass,
-  ballVolume,
-} from '../../../src/game/rules/materials';
+import { BALL_MATERIALS, BALL_MATERIAL_NAMES, ballMass, ballVolume } from '../../../src/game/rules/materials';
+import { boxAround } from '../../../src/core/box';
+import type { Vec3 } from '../../../src/core/vec';
+import { GRAVITY, WATER_DENSITY } from '../../../src/core/constants';
 
-import type { Vec3 } from '../../../src/game/rules/vec';
 describe('materials table', () => {
   it('has physical densities: paper, wood and rubber float, rock sinks', () => {
     for (const name of ['paper', 'wood', 'rubber'] as const)
@@ -60,9 +55,7 @@ describe('buoyancy', () => {
   });
 
   it('wood floats where the submerged fraction equals its density ratio 0.7', () => {
-    const water = [
-      { center: [0, -1, 0] as [number, number, number], size: [10, 2, 10] as [number, number, number] },
-    ];
+    const water = [boxAround([0, -1, 0], [10, 2, 10])];
     // Bisect the height where buoyancy equals weight.
     let lo = -1;
     let hi = 1;
@@ -97,7 +90,7 @@ describe('buoyancy', () => {
 describe('boxWaterForce (the analytic fallback for push boxes, planks and rafts)', () => {
   const size: Vec3 = [1.4, 0.4, 1.2];
   const volume = 1.4 * 0.4 * 1.2;
-  const water = { center: [0, -1, 0] as Vec3, size: [4, 2, 4] as Vec3 }; // surface at y = 0
+  const water = boxAround([0, -1, 0], [4, 2, 4]); // surface at y = 0
   const still: Vec3 = [0, 0, 0];
 
   it('holds a 250 kg/m³ plank at rest where a quarter of it is under the surface (Archimedes)', () => {

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { DISSOLVE_TICKS, GAME_OVER_TICKS, GameRules, medalFor } from '../../../src/game/rules/gameRules';
 import type { GameEvent } from '../../../src/game/rules/events';
-import type { Vec3 } from '../../../src/game/rules/vec';
 import { testLevel } from './testLevels';
+import type { Vec3 } from '../../../src/core/vec';
 
 /** The pure rules, driven by hand-made ball positions (no physics). */
 const level = testLevel([

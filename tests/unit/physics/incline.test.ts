@@ -7,9 +7,8 @@ import { describe, expect, it } from 'vitest';
 import { createBody } from '../../../src/physics/bodies';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { PhysicsWorld } from '../../../src/physics/physicsWorld';
-import { GRAVITY } from '../../../src/game/rules/materials';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { GAME_WORLD } from '../../../src/game/rules/world';
+import { TICK_RATE, GRAVITY } from '../../../src/core/constants';
 
 describe('Havok at the fixed step', () => {
   it('a solid sphere rolling without slipping down a 10° incline accelerates at 5/7·g·sinθ (within 5 %)', async () => {

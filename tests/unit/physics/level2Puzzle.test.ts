@@ -3,8 +3,8 @@ import { describe, expect, it } from 'vitest';
 import type { LevelData } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import type { BallMaterialName } from '../../../src/game/rules/materials';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { FORWARD, NONE, withSim } from './harness';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /**
  * Level 2's puzzle as shipped: only rock moves the crate onto the gate's plate,

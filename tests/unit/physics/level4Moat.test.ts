@@ -2,9 +2,9 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import { BALL_MATERIALS } from '../../../src/game/rules/materials';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { elementsOfType } from '../../../src/game/levels/levelSchema';
 import { FORWARD, NONE, stickOver, withSim } from './harness';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /**
  * Level 4 as shipped: a moat that a wood ball floats across and leaves up a ramp, or crosses dry on

@@ -9,13 +9,11 @@ import { PhysicsWorld } from '../../../src/physics/physicsWorld';
 import { createBody } from '../../../src/physics/bodies';
 import { havokGravityLead, MovingVelocities } from '../../../src/physics/movingVelocity';
 
-import { GRAVITY } from '../../../src/game/rules/materials';
-import { TICK_SECONDS } from '../../../src/game/rules/tickRate';
 import { GAME_WORLD } from '../../../src/game/rules/world';
+import { TICK_SECONDS, GRAVITY } from '../../../src/core/constants';
+import type { Vec3 } from '../../../src/core/vec';
 
 const HAVOK_GRAVITY_LEAD = havokGravityLead(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
-
-type Vec3 = [number, number, number];
 
 /** Havok's world with one ball of `mass` (and a floor under it when `floor`), stepped by hand. */
 async function world(mass: number, floor: boolean) {

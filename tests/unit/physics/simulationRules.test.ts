@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DISSOLVE_TICKS } from '../../../src/game/rules/gameRules';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { FORWARD, NONE, floor, level, withSim } from './harness';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /** The rules as the player meets them: Havok moves the ball, the rules react, the simulation applies. */
 describe('GameSimulation rules with physics', () => {

@@ -1,15 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { kineticEnergy } from '../../../src/fluid/diagnostics';
-import { BALL_MATERIALS, WATER_DENSITY, ballMass } from '../../../src/game/rules/materials';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
+import { BALL_MATERIALS, ballMass } from '../../../src/game/rules/materials';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
 import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
 import { IN_FLIGHT_SECONDS, InFlightOffsets, WaterCoupling } from '../../../src/game/water/coupling';
-import { GRAVITY } from '../../../src/game/rules/materials';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
 import { poolScenes } from '../../../src/game/water/poolScene';
 import { NONE, POOL_SURFACE, capFraction, poolLevel } from './pools';
+import { TICK_RATE, WATER_DENSITY, GRAVITY } from '../../../src/core/constants';
 
 /**
  * The coupling's energy budget (docs/water-coupling.md): a wood ball set down 5 cm above a pool at

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { floatingBridgePlanks } from '../../../src/game/levels/floatingBodies';
 import type { ElementOf } from '../../../src/game/levels/levelSchema';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { levelWith, POOL_SURFACE, withFluidSim } from './pools';
+import { TICK_RATE } from '../../../src/core/constants';
 
 const d = 0.1;
 const GAP = 0;

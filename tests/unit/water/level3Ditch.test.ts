@@ -1,11 +1,11 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import type { CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { poolSpacing } from '../../../src/game/water/poolScene';
 import { FORWARD, withSim } from '../physics/harness';
 import { waterLevel } from '../fluid/tanks';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /**
  * Level 3's ditch on SPH water (GameSimulation, CPU fluid, low quality): the crate that wood

@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { NONE, stickOver, withSim } from '../physics/harness';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /**
  * Level 3's first geyser on SPH water (GameSimulation, CPU fluid, low quality; only that pool

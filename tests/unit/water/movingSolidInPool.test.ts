@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import type { CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { levelWith, withFluidSim } from './pools';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /**
  * A moving platform that wades through a pool (GameSimulation, CPU fluid): its script moves it and

@@ -3,7 +3,6 @@ import { describe, expect, it } from 'vitest';
 import { buildScene } from '../../../src/fluid/scene';
 import { LEVEL_SCHEMA_VERSION } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import { GRAVITY } from '../../../src/game/rules/materials';
 import {
   DEFAULT_POOL_BUDGET,
   QUALITY_SPACING_SCALE,
@@ -12,6 +11,7 @@ import {
   poolSpacing,
 } from '../../../src/game/water/poolScene';
 import { levelWith } from './pools';
+import { GRAVITY } from '../../../src/core/constants';
 
 const water = { type: 'water', position: [0, -1, 0], size: [4, 2, 6], spacing: 0.2 };
 

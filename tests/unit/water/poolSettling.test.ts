@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { kineticEnergy } from '../../../src/fluid/diagnostics';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { POOL_SETTLE_SECONDS, type CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { levelWith, withFluidSim } from './pools';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /**
  * A pool settles at its start while nobody is near (GameSimulation, CPU fluid): seeded, it rang;

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { waterLevel } from '../fluid/tanks';
 import { POOL_FLOOR, POOL_SURFACE, levelWith, withFluidSim } from './pools';
+import { TICK_RATE } from '../../../src/core/constants';
 
 /** Push boxes in an SPH pool (GameSimulation, CPU fluid): they float or sink by their density alone. */
 describe('a push box in a pool of SPH water (GameSimulation, CPU fluid)', () => {

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { BALL_MATERIALS, type BallMaterialName } from '../../../src/game/rules/materials';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
 import { raftCablePoint } from '../../../src/game/simulation/entities/raft';
 import type { ElementOf } from '../../../src/game/levels/levelSchema';
 import { stickOver, withSim } from '../physics/harness';
 import { levelWith, NONE } from './pools';
+import { TICK_RATE } from '../../../src/core/constants';
 
 const SURFACE = 0;
 const raft = {

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { BALL_MATERIALS, WATER_DENSITY } from '../../../src/game/rules/materials';
-import { TICK_RATE } from '../../../src/game/rules/tickRate';
+import { BALL_MATERIALS } from '../../../src/game/rules/materials';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
 import { COUPLING_LAG_TICKS, CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
 import { NONE, POOL_SURFACE, capFraction, poolLevel } from './pools';
+import { TICK_RATE, WATER_DENSITY } from '../../../src/core/constants';
 
 /**
  * Dropped (issue 17): the wood ball of the energy test (coupling.test.ts: 2 × 2 × 1 m, d = 0.125 m,

@@ -3,11 +3,11 @@ import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import type { PhysicsBody } from '@babylonjs/core/Physics/v2/physicsBody';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { BALL_MATERIALS, ballInertia, ballMass, type BallMaterialName } from '../../rules/materials';
-import type { Vec3 } from '../../rules/vec';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { PhysicsWorld } from '../../../physics/physicsWorld';
 import type { LookCache } from './looks';
 import { bodyPose, type BodyPose } from './movingElements';
+import type { Vec3 } from '../../../core/vec';
 
 /** The player's ball: one Havok sphere whose mass, damping and surface follow the material table. */
 export class BallEntity {

@@ -3,15 +3,14 @@ import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import type { PhysicsBody } from '@babylonjs/core/Physics/v2/physicsBody';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { elementsOfType, type ElementOf } from '../../levels/levelSchema';
-import { GRAVITY } from '../../rules/materials';
-import { TICK_RATE } from '../../rules/tickRate';
-import { lerp } from '../../rules/vec';
 import type { GameRules } from '../../rules/gameRules';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { PhysicsWorld } from '../../../physics/physicsWorld';
 import type { BuildContext, LevelEntity } from './levelEntity';
 import { SURFACE_COLORS } from './looks';
 import { poseAlong } from './staticGeometry';
+import { lerp } from '../../../core/vec';
+import { TICK_RATE, GRAVITY } from '../../../core/constants';
 
 /** Gates sink into the floor over this long once opened. */
 const GATE_OPEN_SECONDS = 1;

@@ -2,11 +2,11 @@ import { CreateBox } from '@babylonjs/core/Meshes/Builders/boxBuilder';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import type { ElementOf } from '../../levels/levelSchema';
 import { raftStart } from '../../levels/floatingBodies';
-import { TICK_RATE } from '../../rules/tickRate';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { BuildContext, LevelEntity } from './levelEntity';
 import { SURFACE_COLORS } from './looks';
 import { floatingBody, type FloatingBodyEntity } from './movingElements';
+import { TICK_RATE } from '../../../core/constants';
 
 /** The cable's own period (s): how fast the raft follows the point it is pulled to. */
 const CABLE_PERIOD = 1.5;

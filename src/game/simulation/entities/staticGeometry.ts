@@ -3,10 +3,10 @@ import { CreateBox } from '@babylonjs/core/Meshes/Builders/boxBuilder';
 import { CreateCylinder } from '@babylonjs/core/Meshes/Builders/cylinderBuilder';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import type { ElementOf } from '../../levels/levelSchema';
-import type { Vec3 } from '../../rules/vec';
 import { createBody } from '../../../physics/bodies';
 import type { BuildContext, LevelEntity } from './levelEntity';
 import { SURFACE_COLORS } from './looks';
+import type { Vec3 } from '../../../core/vec';
 
 /** A pose whose local +z runs from `from` to `to`, local +y as close to world up as possible. */
 export function poseAlong(

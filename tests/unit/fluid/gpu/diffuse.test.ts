@@ -10,8 +10,8 @@ import {
 import { GpuDiffuse } from '../../../../src/fluid/gpu/gpuDiffuse';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
 import { buildScene, parseScene, type SceneDescription } from '../../../../src/fluid/scene';
-import type { Vec3 } from '../../../../src/fluid/vec';
 import { testGpu } from './gpuContext';
+import type { Vec3 } from '../../../../src/core/vec';
 
 const d = 0.02;
 const G = 9.81;

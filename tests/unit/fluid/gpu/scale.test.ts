@@ -3,9 +3,9 @@ import { countNonFinite } from '../../../../src/fluid/diagnostics';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
 import { resolveParams } from '../../../../src/fluid/params';
 import { buildScene } from '../../../../src/fluid/scene';
-import type { Box } from '../../../../src/fluid/vec';
 import { loadScene } from '../helpers';
 import { testGpu } from './gpuContext';
+import type { Box } from '../../../../src/core/box';
 
 describe('GPU solver beyond the seed’s 65,535-particle cap', () => {
   let solver: GpuSolver | undefined;

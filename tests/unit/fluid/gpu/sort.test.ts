@@ -4,9 +4,9 @@ import { workgroupGrid } from '../../../../src/fluid/gpu/dispatch';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
 import { GridGeometry } from '../../../../src/fluid/grid';
 import { resolveParams } from '../../../../src/fluid/params';
-import type { Box } from '../../../../src/fluid/vec';
 import { compareForces, testGpu } from './gpuContext';
-import { xorshift32 } from '../../../../src/fluid/random';
+import type { Box } from '../../../../src/core/box';
+import { xorshift32 } from '../../../../src/core/random';
 
 /** Random points, plus points on cell faces, on the domain's corners and 300 in one cell. */
 function cloud(domain: Box, h: number, n: number): Float32Array {

@@ -1,4 +1,15 @@
 /**
+ * The world's physical constants, given once: Havok's gravity and step, the SPH water's gravity and
+ * rest density (poolScene passes both to every fluid scene), the analytic water, the sounds.
+ */
+
+/** m/s², pointing down (−y). */
+export const GRAVITY = 9.81;
+
+/** kg/m³. */
+export const WATER_DENSITY = 1000;
+
+/**
  * One fixed physics and rules step, 120 per second. MarbleBlast's web port
  * uses the same rate: at 120 Hz a ball at its top speed (≈ 9 m/s) moves
  * 7.5 cm per step, well under its 0.5 m radius, so thin rails and plank gaps

@@ -1,0 +1,44 @@
+/** A 3-vector as a plain tuple: the same type in every layer, no engine type (no Babylon Vector3). */
+export type Vec3 = [number, number, number];
+
+export function add(a: Vec3, b: Vec3): Vec3 {
+  return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+}
+
+export function sub(a: Vec3, b: Vec3): Vec3 {
+  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+}
+
+export function scale(a: Vec3, s: number): Vec3 {
+  return [a[0] * s, a[1] * s, a[2] * s];
+}
+
+export function length(a: Vec3): number {
+  return Math.hypot(a[0], a[1], a[2]);
+}
+
+export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {
+  return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+}
+
+export function spheresOverlap(a: Vec3, ra: number, b: Vec3, rb: number): boolean {
+  const d = sub(a, b);
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= (ra + rb) * (ra + rb);
+}
+
+/**
+ * Where the fluid engine's flat arrays begin: its particle and body buffers hold one vec4 per
+ * item (16-byte stride, the GPU's alignment). These two are the only conversions between them and
+ * a Vec3.
+ */
+export function vec3FromVec4s(array: ArrayLike<number>, index: number): Vec3 {
+  return [array[4 * index], array[4 * index + 1], array[4 * index + 2]];
+}
+
+/** Writes `v` into item `index` of a vec4 array, and `w` into its fourth slot when given. */
+export function writeVec3ToVec4s(array: { [i: number]: number }, index: number, v: Vec3, w?: number): void {
+  array[4 * index] = v[0];
+  array[4 * index + 1] = v[1];
+  array[4 * index + 2] = v[2];
+  if (w !== undefined) array[4 * index + 3] = w;
+}
