@@ -6,7 +6,6 @@ import type { GameEvent } from '../game/rules';
 import { LevelError, type LevelData } from '../game/levels';
 import { BallSoundTracker } from '../audio/ballSounds';
 import type { GameSettings } from '../game/save';
-import type { TickInput } from '../input/inputFrame';
 import { cameraOptionsFrom, FollowCamera } from '../render/followCamera';
 import { createEnvironment, type EnvironmentOptions } from '../render/environment';
 import { BallLook } from '../render/ballLook';
@@ -26,11 +25,12 @@ import type { WebGPUEngine } from '@babylonjs/core/Engines/webgpuEngine';
 import type { AbstractMesh } from '@babylonjs/core/Meshes/abstractMesh';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
-import type { WaterQuality } from '../game/water/poolScene';
 import { WORKER_POOL_BUDGET, waterMode, type WaterChoice } from './waterSetup';
 import { GhostRecorder, type GhostTrack } from '../game/replay/ghost';
 import { GhostLook } from '../render/ghostLook';
 import { TICK_SECONDS, TICK_RATE, GRAVITY } from '../core/constants';
+import type { InputFrame } from '../core/input';
+import type { Quality } from '../core/quality';
 
 export interface GhostOptions {
   /** The level's best run, if one was kept. */
@@ -40,11 +40,11 @@ export interface GhostOptions {
 
 export interface WaterOptions {
   choice: WaterChoice;
-  quality: WaterQuality;
+  quality: Quality;
   /** How the GPU pools are drawn (default 'surface'); worker pools always draw instances. */
   render?: WaterRenderMode;
   /** The graphics preset, for the surface's cost (default 'medium'). */
-  graphicsQuality?: 'low' | 'medium' | 'high';
+  graphicsQuality?: Quality;
   /** Whether GPU pools run spray, foam and bubbles (default true; wantsDiffuse). */
   diffuse?: boolean;
 }
@@ -192,7 +192,7 @@ export class LevelSession {
   }
 
   /** One fixed step of rules and physics. */
-  tick(input: TickInput): void {
+  tick(input: InputFrame): void {
     this.simulation.tick(input);
     this.raised = input.raiseView;
     this.latest = this.simulation.snapshot();

@@ -1,6 +1,5 @@
 import { parseReplay, ReplayPlayer } from '../game/replay';
 import { DriftMeter } from '../game/replay/replayFormat';
-import { NEUTRAL_INPUT, type TickInput } from '../input/inputFrame';
 import type { BallSoundStats, SoundName } from '../audio/soundEffects';
 import type { MusicState } from '../audio/music/musicDirector';
 import type { MusicRenderOptions } from '../audio/music/offlineRender';
@@ -29,6 +28,7 @@ export interface EoeCamera {
 import type { WaterRenderMode } from '../render/waterSurface/waterView';
 import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
+import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -63,7 +63,7 @@ export interface EoeTestApi {
   loadLevel(id: string): Promise<EoeState>;
   loadLevelText(text: string, fileName: string): Promise<EoeState>;
   state(): EoeState;
-  setInput(input: Partial<TickInput>): void;
+  setInput(input: Partial<InputFrame>): void;
   /** Runs n ticks; each waits for the fluid's read-backs first, so results do not depend on the GPU's speed. */
   step(n: number, options?: StepOptions): Promise<EoeState>;
   /**
@@ -127,7 +127,7 @@ declare global {
 /** Installs `window.eoe` (only with `?test` in the URL). */
 export function installTestApi(app: GameApp): EoeTestApi {
   const ctx = app.ctx;
-  let held: TickInput = { ...NEUTRAL_INPUT };
+  let held: InputFrame = { ...NEUTRAL_INPUT };
 
   const state = (): EoeState => {
     const screen = ctx.states.current?.name;
@@ -183,7 +183,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
    * Runs `n` ticks with `next()` as the input, then lets the current screen react. Before each
    * tick the pools' read-backs are awaited: the coupling's fixed lag then holds exactly.
    */
-  const runTicks = async (n: number, next: () => TickInput, afterTick?: (position: number[]) => void) => {
+  const runTicks = async (n: number, next: () => InputFrame, afterTick?: (position: number[]) => void) => {
     const session = ctx.session;
     if (!session) throw new Error('eoe.step: no level loaded');
     const fluid = session.snapshot().water.some((w) => w.solver !== 'analytic');

@@ -1,5 +1,5 @@
 import { MATERIAL_VOICES, type BallCue, type RollingParams } from './ballSounds';
-import { SeededRandom } from './music/random';
+import { SeededRandom } from '../core/random';
 
 /** How long the rolling sound holds its last level without a new update before it fades out, s. */
 const ROLLING_HOLD = 0.25;

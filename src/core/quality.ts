@@ -1,4 +1,4 @@
-/** The player's quality setting: the water's resolution, the look's textures, shadows and sky. */
-export type Quality = 'low' | 'medium' | 'high';
+/** The player's quality settings, each one of these: the water's resolution, the look's textures, shadows and sky. */
+export const QUALITIES = ['low', 'medium', 'high'] as const;
 
-export const QUALITIES: readonly Quality[] = ['low', 'medium', 'high'];
+export type Quality = (typeof QUALITIES)[number];

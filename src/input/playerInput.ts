@@ -2,7 +2,8 @@ import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { GamepadInput, type PadFrame } from './gamepadInput';
 import { KeyboardInput } from './keyboardInput';
 import type { KeyBindings } from './keyBindings';
-import { clampToUnitDisc, type TickInput } from './inputFrame';
+import { clampToUnitDisc } from './inputFrame';
+import type { InputFrame } from '../core/input';
 
 /** The settings input reads (plain values, so input does not depend on the save format). */
 export interface InputOptions {
@@ -14,7 +15,7 @@ export interface InputOptions {
 }
 
 /**
- * Merges keyboard and gamepad into one TickInput per tick. Edge-triggered
+ * Merges keyboard and gamepad into one InputFrame per tick. Edge-triggered
  * parts (turn, restart) are handed to the first tick after the press only.
  */
 export class PlayerInput {
@@ -62,7 +63,7 @@ export class PlayerInput {
   }
 
   /** The input of the next tick. */
-  nextTick(): TickInput {
+  nextTick(): InputFrame {
     const key = this.keyboard.move();
     const move = clampToUnitDisc(key.x + this.padState.x, key.y + this.padState.y);
     const keyTurn = this.keyboard.takeTurn();

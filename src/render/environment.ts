@@ -12,15 +12,16 @@ import { Color3, Color4 } from '@babylonjs/core/Maths/math.color';
 import { daylightAt, type Daylight } from './sky/daylight';
 import { createSkyDome, type SkyDome } from './sky/skyDome';
 import { createSkyProbe, type SkyProbe } from './sky/skyProbe';
-import { createPostProcess, type LookQuality } from './sky/postProcess';
+import { createPostProcess } from './sky/postProcess';
 import { CourseMaterials } from './materials/courseMaterials';
+import type { Quality } from '../core/quality';
 
 /** What the player's settings say about the look (settings: shadows, postProcess, reducedMotion, graphicsQuality). */
 export interface EnvironmentOptions {
   shadows?: boolean;
   postProcess?: boolean;
   reducedMotion?: boolean;
-  quality?: LookQuality;
+  quality?: Quality;
 }
 
 export const DEFAULT_ENVIRONMENT_OPTIONS: Required<EnvironmentOptions> = {
@@ -30,8 +31,8 @@ export const DEFAULT_ENVIRONMENT_OPTIONS: Required<EnvironmentOptions> = {
   quality: 'medium',
 };
 
-const TEXTURE_SIZE: Record<LookQuality, number> = { low: 128, medium: 256, high: 512 };
-const SHADOW_MAP: Record<LookQuality, number> = { low: 1024, medium: 1024, high: 2048 };
+const TEXTURE_SIZE: Record<Quality, number> = { low: 128, medium: 256, high: 512 };
+const SHADOW_MAP: Record<Quality, number> = { low: 1024, medium: 1024, high: 2048 };
 
 function color3([r, g, b]: readonly [number, number, number]): Color3 {
   return new Color3(r, g, b);

@@ -13,8 +13,8 @@ import { parseLevel } from '../game/levels/parseLevel';
 import { LookCache, SURFACE_COLORS } from '../game/simulation/entities/looks';
 import { BallLook } from './ballLook';
 import { createEnvironment } from './environment';
-import type { LookQuality } from './sky/postProcess';
 import { NatureLayer } from './nature/natureLayer';
+import type { Quality } from '../core/quality';
 
 /** The title is the day's first light: before level 1's morning. */
 export const TITLE_HOUR = 6.5;
@@ -46,7 +46,7 @@ const TITLE_COURSE = parseLevel(
  */
 export function createTitleBackdrop(
   engine: AbstractEngine,
-  options: { quality?: LookQuality; reducedMotion?: boolean } = {},
+  options: { quality?: Quality; reducedMotion?: boolean } = {},
 ): Scene {
   const quality = options.quality ?? 'medium';
   const scene = new Scene(engine);

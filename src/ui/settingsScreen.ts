@@ -1,5 +1,5 @@
 import type { GameSettings } from '../game/save';
-import { applyPreset, matchesPreset, QUALITY_NAMES } from '../game/save/settingsPresets';
+import { applyPreset, matchesPreset } from '../game/save/settingsPresets';
 import {
   ACTION_LABELS,
   DEFAULT_KEY_BINDINGS,
@@ -10,6 +10,7 @@ import {
 import { h, menu, type MenuItem } from './dom';
 import { captureKey } from './keyCapture';
 import { Overlay } from './overlay';
+import { QUALITIES } from '../core/quality';
 
 /** One value row: its label for the current settings, and the settings one step on (dir ±1). */
 interface SettingRow {
@@ -56,12 +57,12 @@ const ROWS: SettingRow[] = [
   {
     id: 'cycle-preset',
     label: (s) => `Quality preset: ${s.graphicsQuality}${matchesPreset(s) ? '' : ' (changed below)'}`,
-    step: (s, dir) => applyPreset(s, cycle(QUALITY_NAMES, s.graphicsQuality, dir)),
+    step: (s, dir) => applyPreset(s, cycle(QUALITIES, s.graphicsQuality, dir)),
   },
   {
     id: 'cycle-water-quality',
     label: (s) => `Water particles: ${s.waterQuality}${NEXT_LEVEL}`,
-    step: (s, dir) => ({ ...s, waterQuality: cycle(QUALITY_NAMES, s.waterQuality, dir) }),
+    step: (s, dir) => ({ ...s, waterQuality: cycle(QUALITIES, s.waterQuality, dir) }),
   },
   {
     id: 'cycle-water-render',

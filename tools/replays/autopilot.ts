@@ -1,4 +1,5 @@
-import type { GameSnapshot, InputFrame } from '../../src/game/simulation/GameSimulation';
+import { NEUTRAL_INPUT, type InputFrame } from '../../src/core/input';
+import type { GameSnapshot } from '../../src/game/simulation/GameSimulation';
 import { quantizeAxis } from '../../src/game/replay/replayFormat';
 import { TICK_RATE } from '../../src/core/constants';
 
@@ -51,7 +52,7 @@ export class Autopilot {
   constructor(private readonly route: RouteStep[]) {}
 
   next(state: GameSnapshot, boxes: BoxPositions = new Map()): InputFrame {
-    const input: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
+    const input: InputFrame = { ...NEUTRAL_INPUT };
     const step = this.route[this.index];
     const [px, , pz] = state.ball.position;
     const [vx, , vz] = state.ball.velocity;

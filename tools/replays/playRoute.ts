@@ -3,9 +3,9 @@ import type { GameEvent } from '../../src/game/rules/events';
 import type { GameSnapshot } from '../../src/game/simulation/GameSimulation';
 import type { LevelData } from '../../src/game/levels/levelSchema';
 import { createHeadlessSimulation } from '../../src/game/simulation/headless';
-import type { WaterQuality } from '../../src/game/water/poolScene';
 import { TICK_RATE } from '../../src/core/constants';
 import { Autopilot, type RouteStep } from './autopilot';
+import type { Quality } from '../../src/core/quality';
 
 /** Drives the autopilot through a level in Node and records every tick's input. */
 export async function recordRoute(
@@ -15,7 +15,7 @@ export async function recordRoute(
   maxTicks = TICK_RATE * 180,
   log?: (line: string) => void,
   /** The pools' water: the labelled analytic fallback (default), or the CPU SPH solver at a quality. */
-  water: { mode: 'analytic' } | { mode: 'cpu'; quality: WaterQuality } = { mode: 'analytic' },
+  water: { mode: 'analytic' } | { mode: 'cpu'; quality: Quality } = { mode: 'analytic' },
 ): Promise<Replay> {
   const { sim, dispose } = await createHeadlessSimulation(
     level,

@@ -8,7 +8,7 @@
  * reaches the goal on the real water.
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import type { WaterQuality } from '../../src/game/water/poolScene';
+import type { Quality as WaterQuality } from '../../src/core/quality';
 import { parseLevel } from '../../src/game/levels/parseLevel';
 import { loadHavokNode } from '../../src/physics/havokNode';
 import { recordRoute } from './playRoute';

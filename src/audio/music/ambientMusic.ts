@@ -3,7 +3,7 @@ import { Meter, getContext, getTransport, setContext, start } from 'tone';
 import { Composer } from './composer';
 import { MusicGraph } from './musicGraph';
 import { moodFor } from './mood';
-import { freshSeed } from './random';
+import { freshSeed } from './seed';
 
 export interface AmbientMusicOptions {
   /** Default: a fresh seed, so every play is new music. */

@@ -1,6 +1,6 @@
 import { Interval, Note, Scale } from 'tonal';
 import { moodFor, type Mood } from './mood';
-import { SeededRandom } from './random';
+import { SeededRandom } from '../../core/random';
 
 /**
  * The soundtrack's composition, no Web Audio: a seeded random walk of lydian chords whose roots

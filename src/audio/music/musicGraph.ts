@@ -12,7 +12,7 @@ import {
 } from 'tone';
 import { noteName, type ChordInfo, type MusicEvent } from './composer';
 import type { Mood } from './mood';
-import { SeededRandom } from './random';
+import { SeededRandom } from '../../core/random';
 
 /** Overall level before the volume setting: 30 s peak near −6 dBFS, RMS near −18 dBFS (see tests/browser/audio.test.ts). */
 const MASTER_GAIN = 3;

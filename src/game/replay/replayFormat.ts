@@ -1,4 +1,6 @@
 import { z } from 'zod';
+import { NEUTRAL_INPUT, type InputFrame } from '../../core/input';
+import { QUALITIES } from '../../core/quality';
 import { TICK_RATE } from '../../core/constants';
 
 /**
@@ -23,15 +25,6 @@ export interface BallStateRecord {
   velocity: [number, number, number];
 }
 
-/** One input frame (same fields as the simulation's InputFrame). */
-export interface ReplayInput {
-  moveX: number;
-  moveY: number;
-  rotateView: -1 | 0 | 1;
-  raiseView: boolean;
-  restart: boolean;
-}
-
 /** [startTick, moveX, moveY, rotateView, raiseView (0|1), restart (0|1)] */
 export type ReplaySegment = [number, number, number, -1 | 0 | 1, 0 | 1, 0 | 1];
 
@@ -50,7 +43,7 @@ export const replaySchema = z.strictObject({
   /** Which solver ran the pools when it was recorded (version 1: the analytic water). */
   water: z.enum(['analytic', 'gpu', 'cpu', 'worker']).default('analytic'),
   /** The water quality it was recorded at, where a fluid solver ran (absent: low, the recorder's default). */
-  waterQuality: z.enum(['low', 'medium', 'high']).optional(),
+  waterQuality: z.enum(QUALITIES).optional(),
   levelId: z.string().min(1),
   tickRate: z.literal(TICK_RATE),
   /** Number of ticks to play. */
@@ -71,8 +64,6 @@ export const replaySchema = z.strictObject({
 });
 
 export type Replay = z.output<typeof replaySchema>;
-
-const NEUTRAL: ReplayInput = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
 
 /**
  * Rounds stick values to 1/1000 so a recording stores exactly what it fed the
@@ -95,7 +86,7 @@ export class ReplayRecorder {
     for (const v of state.velocity) this.states.push(Math.round(v * 1000));
   }
 
-  record(input: ReplayInput): void {
+  record(input: InputFrame): void {
     const seg: ReplaySegment = [
       this.ticks,
       input.moveX,
@@ -176,12 +167,12 @@ export class ReplayPlayer {
     return this.tick >= this.replay.ticks;
   }
 
-  next(): ReplayInput {
+  next(): InputFrame {
     const segs = this.replay.segments;
     while (this.index + 1 < segs.length && segs[this.index + 1][0] <= this.tick) this.index++;
     this.tick++;
     const s = segs[this.index];
-    if (!s || s[0] > this.tick - 1) return { ...NEUTRAL };
+    if (!s || s[0] > this.tick - 1) return { ...NEUTRAL_INPUT };
     return { moveX: s[1], moveY: s[2], rotateView: s[3], raiseView: s[4] === 1, restart: s[5] === 1 };
   }
 }

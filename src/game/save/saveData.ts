@@ -1,4 +1,5 @@
 import { z } from 'zod';
+import { QUALITIES } from '../../core/quality';
 import { ghostTrackSchema, type GhostTrack } from '../replay/ghost';
 import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, RESERVED_KEYS, type KeyBindings } from '../../input/keyBindings';
 
@@ -26,7 +27,7 @@ export interface StorageLike {
   removeItem(key: string): void;
 }
 
-const quality = z.enum(['low', 'medium', 'high']);
+const quality = z.enum(QUALITIES);
 const volume = z.number().min(0).max(1);
 const keyCode = z
   .string()

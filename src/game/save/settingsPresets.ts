@@ -1,3 +1,4 @@
+import type { Quality } from '../../core/quality';
 import type { GameSettings } from './saveData';
 
 /**
@@ -5,23 +6,20 @@ import type { GameSettings } from './saveData';
  * Renderers, audio and the camera take these objects in their constructors (with their own
  * defaults when none is given), so no module but the settings code knows the save format.
  */
-export type QualityName = GameSettings['graphicsQuality'];
-export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
-
 /** The fields one preset sets at once; each can still be changed on its own afterwards. */
 export type PresetFields = Pick<
   GameSettings,
   'waterQuality' | 'waterRender' | 'shadows' | 'trees' | 'postProcess'
 >;
 
-export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<PresetFields>>> = {
+export const QUALITY_PRESETS: Readonly<Record<Quality, Readonly<PresetFields>>> = {
   low: { waterQuality: 'low', waterRender: 'surface', shadows: false, trees: 'few', postProcess: false },
   medium: { waterQuality: 'medium', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
   high: { waterQuality: 'high', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
 };
 
 /** The settings with a preset chosen: its name and every field it sets. */
-export function applyPreset(settings: GameSettings, preset: QualityName): GameSettings {
+export function applyPreset(settings: GameSettings, preset: Quality): GameSettings {
   return { ...settings, graphicsQuality: preset, ...QUALITY_PRESETS[preset] };
 }
 
@@ -33,7 +31,7 @@ export function matchesPreset(settings: GameSettings): boolean {
 
 /** What the look of a level reads: light, nature, water drawing, post-process. */
 export interface LookOptions {
-  graphicsQuality: QualityName;
+  graphicsQuality: Quality;
   shadows: boolean;
   postProcess: boolean;
   trees: GameSettings['trees'];

@@ -32,21 +32,13 @@ import { CpuFluidPool, FluidPoolError, NO_FORCE, type FluidPool, type PoolInfo }
 import type { ArrivedForce } from '../water/coupling';
 import type { CoupledShape } from '../water/addedMass';
 import { WaterCoupling, type CouplingOptions } from '../water/coupling';
-import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
+import { dryGeysers, poolScenes, type PoolScene } from '../water/poolScene';
 import { GAME_WORLD } from '../rules/world';
 import { boxAround, type Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
 import { TICK_RATE, TICK_SECONDS } from '../../core/constants';
-
-/** One tick of player input. Stick values in [-1, 1], camera-relative: +x right, +y forward. */
-export interface InputFrame {
-  moveX: number;
-  moveY: number;
-  /** Edge-triggered quarter turn of the view: -1 left, +1 right. */
-  rotateView: -1 | 0 | 1;
-  raiseView: boolean;
-  restart: boolean;
-}
+import type { InputFrame } from '../../core/input';
+import type { Quality } from '../../core/quality';
 
 export interface GameSnapshot {
   ball: { position: Vec3; velocity: Vec3; material: BallMaterialName; radius: number; opacity: number };
@@ -88,7 +80,7 @@ export interface GameSimulationOptions {
   settings?: Partial<GameSettings>;
   /** Default 'analytic'. */
   water?: WaterMode;
-  waterQuality?: WaterQuality;
+  waterQuality?: Quality;
   /** How the pools' lagged forces are made implicit (game/water/coupling.ts); default: all of it. */
   coupling?: CouplingOptions;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
@@ -136,7 +128,7 @@ export class GameSimulation {
   private readonly movingVelocities = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
   /** The ball's and the floaters' forces from the pools, made implicit (coupling.ts). */
   private readonly coupling: WaterCoupling;
-  private readonly waterQuality: WaterQuality | undefined;
+  private readonly waterQuality: Quality | undefined;
   private readonly waterBudget: number | undefined;
   private lastSlowReport = -Infinity;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */

@@ -12,6 +12,7 @@ import {
 import { BALL_MATERIALS } from '../rules/materials';
 import { GRAVITY, WATER_DENSITY } from '../../core/constants';
 import { strictlyInsideBox, type Box } from '../../core/box';
+import type { Quality } from '../../core/quality';
 import type { Vec3 } from '../../core/vec';
 import { yawQuat } from '../../core/quat';
 
@@ -21,10 +22,8 @@ import { yawQuat } from '../../core/quat';
  * ball as body 0. Pure: no solver, no Babylon; GameSimulation builds the solvers from these.
  */
 
-export type WaterQuality = 'low' | 'medium' | 'high';
-
 /** Spacing factor per quality: low has about half the particles of medium (1.25³ ≈ 2), high about twice. */
-export const QUALITY_SPACING_SCALE: Readonly<Record<WaterQuality, number>> = {
+export const QUALITY_SPACING_SCALE: Readonly<Record<Quality, number>> = {
   low: 1.25,
   medium: 1,
   high: 0.8,
@@ -70,7 +69,7 @@ export interface PoolScene {
 }
 
 /** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
-export function poolSpacing(water: ElementOf<'water'>, quality: WaterQuality = 'medium'): number {
+export function poolSpacing(water: ElementOf<'water'>, quality: Quality = 'medium'): number {
   return (water.spacing ?? budgetSpacing(water.size)) * QUALITY_SPACING_SCALE[quality];
 }
 
@@ -221,7 +220,7 @@ function geyserInPool(g: ElementOf<'geyser'>, water: Box): boolean {
  */
 export function poolScenes(
   level: LevelData,
-  quality: WaterQuality = 'medium',
+  quality: Quality = 'medium',
   /** Where the bodies are when the pool starts (default: the spawn and the push boxes' homes). */
   bodiesAt?: readonly Vec3[],
   /** At most this many particles per pool (coarser spacing where needed): the CPU worker's budget. */

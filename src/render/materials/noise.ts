@@ -54,14 +54,3 @@ export function fbm(u: number, v: number, period: number, octaves: number, seed:
   }
   return sum / total;
 }
-
-/** A deterministic pseudo-random stream in [0, 1) (mulberry32). */
-export function randomStream(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}

@@ -1,4 +1,5 @@
-import { fbm, randomStream, valueNoise } from './noise';
+import { fbm, valueNoise } from './noise';
+import { mulberry32 } from '../../core/random';
 
 /**
  * Procedural surface textures, generated once on the CPU as RGBA bytes (no
@@ -74,7 +75,7 @@ export function stoneTexture(size: number, base: Rgb, seed = 1): TexturePixels {
 /** Planks running along v: a tone per plank, warped grain lines, dark joints and end seams. */
 export function plankTexture(size: number, base: Rgb, seed = 2): TexturePixels {
   const planks = 4;
-  const rand = randomStream(seed);
+  const rand = mulberry32(seed);
   const tones = Array.from({ length: planks }, () => 0.8 + 0.35 * rand());
   const seams = Array.from({ length: planks }, () => rand());
   return build(size, (u, v) => {

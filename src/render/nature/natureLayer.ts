@@ -8,8 +8,8 @@ import { Matrix, Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import type { LevelData } from '../../game/levels';
 import type { MeshBuilder } from './meshBuilder';
 import { placeNature, TREE_SPECIES, type NaturePlan, type TreeDensity } from './placement';
-import { hashString } from './random';
 import { grassGeometry, groundGeometry, islandGeometry, rockGeometry, treeGeometry } from './treeGeometry';
+import { hashString } from '../../core/random';
 
 export interface NatureOptions {
   /** 'off' draws no nature at all (only the ground far below); default 'few'. */

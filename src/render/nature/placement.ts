@@ -1,6 +1,6 @@
 import type { LevelData } from '../../game/levels';
 import { courseFootprints, courseTopNear, distanceToCourse, type Footprint } from './courseBounds';
-import { hashString, seededRandom } from './random';
+import { hashString, mulberry32 } from '../../core/random';
 
 export type TreeDensity = 'off' | 'few' | 'full';
 export const TREE_SPECIES = ['conifer', 'broadleaf', 'birch'] as const;
@@ -116,7 +116,7 @@ function pickSpecies(random: () => number): TreeSpecies {
 export function placeNature(level: LevelData, options: PlacementOptions = {}): NaturePlan {
   const density = options.trees ?? 'full';
   const clearance = options.clearance ?? 9;
-  const random = seededRandom(options.seed ?? hashString(level.id));
+  const random = mulberry32(options.seed ?? hashString(level.id));
   const footprints = courseFootprints(level);
   const b = boundsOf(footprints);
   const groundY = Math.min(b.lowestTop - GROUND_DROP, level.killHeight - 20);

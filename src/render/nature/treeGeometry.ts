@@ -1,6 +1,6 @@
 import { MeshBuilder, add, scale, type Rgb, type Vec } from './meshBuilder';
 import { SPECIES_SIZE, type TreeSpecies } from './placement';
-import { seededRandom } from './random';
+import { mulberry32 } from '../../core/random';
 
 /**
  * The nature meshes, generated once per level from a seed (pure: tested in Node). Each is one
@@ -115,7 +115,7 @@ const BUILDERS: Record<TreeSpecies, (m: MeshBuilder, random: () => number) => vo
 
 export function treeGeometry(species: TreeSpecies, seed: number): MeshBuilder {
   const m = new MeshBuilder();
-  BUILDERS[species](m, seededRandom(seed));
+  BUILDERS[species](m, mulberry32(seed));
   return m;
 }
 
@@ -124,7 +124,7 @@ export function treeGeometry(species: TreeSpecies, seed: number): MeshBuilder {
  * rocky underside narrowing to a point, lumpy.
  */
 export function islandGeometry(seed: number): MeshBuilder {
-  const random = seededRandom(seed);
+  const random = mulberry32(seed);
   const m = new MeshBuilder();
   const n = 10;
   const grass: Rgb = [0.3, 0.5, 0.2];
@@ -159,13 +159,13 @@ export function islandGeometry(seed: number): MeshBuilder {
 /** A rock of radius about 1, flattened. */
 export function rockGeometry(seed: number): MeshBuilder {
   const m = new MeshBuilder();
-  m.blob([0, 0.25, 0], [1, 0.6, 0.85], [0.5, 0.49, 0.46], seededRandom(seed), 0.3, 0.3);
+  m.blob([0, 0.25, 0], [1, 0.6, 0.85], [0.5, 0.49, 0.46], mulberry32(seed), 0.3, 0.3);
   return m;
 }
 
 /** A tuft of five grass blades (one triangle each, drawn double-sided), about 0.5 m tall. */
 export function grassGeometry(seed: number): MeshBuilder {
-  const random = seededRandom(seed);
+  const random = mulberry32(seed);
   const m = new MeshBuilder();
   const rootColour: Rgb = [0.2, 0.36, 0.12];
   const tipColour: Rgb = [0.55, 0.72, 0.3];
@@ -187,7 +187,7 @@ export function grassGeometry(seed: number): MeshBuilder {
 
 /** The ground far below: a disc of radius 1 (scaled), rings of vertices with mottled greens. */
 export function groundGeometry(seed: number, rings = 8, segments = 24): MeshBuilder {
-  const random = seededRandom(seed);
+  const random = mulberry32(seed);
   const m = new MeshBuilder();
   const a: Rgb = [0.22, 0.38, 0.18];
   const b: Rgb = [0.34, 0.44, 0.22];

@@ -5,13 +5,12 @@ import '@babylonjs/core/PostProcesses/RenderPipeline/postProcessRenderPipelineMa
 import '@babylonjs/core/Rendering/depthRendererSceneComponent';
 import { ImageProcessingConfiguration } from '@babylonjs/core/Materials/imageProcessingConfiguration';
 import { Color4 } from '@babylonjs/core/Maths/math.color';
-
-export type LookQuality = 'low' | 'medium' | 'high';
+import type { Quality } from '../../core/quality';
 
 export interface PostProcessOptions {
   /** Bloom, vignette and (at high quality) a soft depth of field; off leaves tone mapping only. */
   postProcess: boolean;
-  quality: LookQuality;
+  quality: Quality;
 }
 
 /**

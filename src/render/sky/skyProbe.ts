@@ -3,11 +3,11 @@ import type { BaseTexture } from '@babylonjs/core/Materials/Textures/baseTexture
 import { ReflectionProbe } from '@babylonjs/core/Probes/reflectionProbe';
 import { RenderTargetTexture } from '@babylonjs/core/Materials/Textures/renderTargetTexture';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
-import type { LookQuality } from './postProcess';
 import type { SkyDome } from './skyDome';
+import type { Quality } from '../../core/quality';
 
 /** Cube face size of the sky's environment map: none at low quality (one less render target and shader variant). */
-export const SKY_PROBE_SIZE: Record<LookQuality, number> = { low: 0, medium: 64, high: 128 };
+export const SKY_PROBE_SIZE: Record<Quality, number> = { low: 0, medium: 64, high: 128 };
 
 /** Where the probe looks from: above the course's start, among the clouds' and haze's own geometry. */
 const PROBE_POSITION = new Vector3(0, 20, 0);
@@ -73,7 +73,7 @@ export async function readEnvironment(scene: Scene): Promise<EnvironmentReport |
 }
 
 /** A probe for the quality, or null where the quality has none. */
-export function createSkyProbe(scene: Scene, sky: SkyDome, quality: LookQuality): SkyProbe | null {
+export function createSkyProbe(scene: Scene, sky: SkyDome, quality: Quality): SkyProbe | null {
   const size = SKY_PROBE_SIZE[quality];
   return size > 0 ? new SkyProbe(scene, sky, size) : null;
 }

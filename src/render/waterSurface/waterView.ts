@@ -1,3 +1,4 @@
+import type { Quality } from '../../core/quality';
 import type { Scene } from '@babylonjs/core/scene';
 import { WaterParticles, type WaterParticlesSource } from '../waterParticles';
 import type { DiffuseSpriteSource } from './diffuseSprites';
@@ -17,7 +18,7 @@ export interface WaterViewSource extends WaterParticlesSource {
  * The surface's cost by the graphics preset: low draws its targets at half the render size with
  * one smoothing iteration, medium at full size with two (the default), high with a wider kernel.
  */
-export function surfaceQuality(quality: 'low' | 'medium' | 'high'): WaterSurfaceOptions {
+export function surfaceQuality(quality: Quality): WaterSurfaceOptions {
   if (quality === 'low') return { resolution: 0.5, smoothIterations: 1, maxSmoothRadius: 8 };
   if (quality === 'high') return { resolution: 1, smoothIterations: 2, maxSmoothRadius: 24 };
   return { resolution: 1, smoothIterations: 2, maxSmoothRadius: 16 };

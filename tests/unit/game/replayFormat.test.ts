@@ -7,12 +7,12 @@ import {
   parseReplay,
   recordedState,
   quantizeAxis,
-  type ReplayInput,
 } from '../../../src/game/replay/replayFormat';
+import type { InputFrame } from '../../../src/core/input';
 
 describe('replay format', () => {
   it('run-length encodes per-tick inputs keyed by tick and plays them back exactly', () => {
-    const inputs: ReplayInput[] = [];
+    const inputs: InputFrame[] = [];
     for (let t = 0; t < 500; t++) {
       inputs.push({
         moveX: quantizeAxis(Math.sin(t / 40)),
@@ -36,7 +36,7 @@ describe('replay format', () => {
     expect(replay.segments[0][0]).toBe(0);
     expect(replay.segments.length).toBeLessThan(500);
     const player = new ReplayPlayer(replay);
-    const out: ReplayInput[] = [];
+    const out: InputFrame[] = [];
     while (!player.done) out.push(player.next());
     expect(out).toEqual(inputs);
   });

@@ -12,6 +12,7 @@ import {
 } from '../../../src/game/water/poolScene';
 import { levelWith } from './pools';
 import { GRAVITY } from '../../../src/core/constants';
+import { QUALITIES } from '../../../src/core/quality';
 
 const water = { type: 'water', position: [0, -1, 0], size: [4, 2, 6], spacing: 0.2 };
 
@@ -202,7 +203,7 @@ describe('level → fluid scene (pure)', () => {
 
   it('quality scales the spacing: low holds about half the particles of medium, high about twice', () => {
     const level = levelWith([water], { position: [0, 1, 0], material: 'wood' });
-    const counts = (['low', 'medium', 'high'] as const).map((q) => {
+    const counts = QUALITIES.map((q) => {
       const [pool] = poolScenes(level, q);
       expect(pool.scene.spacing).toBeCloseTo(0.2 * QUALITY_SPACING_SCALE[q], 9);
       return buildScene(pool.scene, { balanceAtWalls: false }).positions.length / 4;

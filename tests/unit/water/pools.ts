@@ -2,10 +2,11 @@ import type { LevelData } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import type { BallMaterialName } from '../../../src/game/rules/materials';
 import type { GameEvent } from '../../../src/game/rules/events';
-import type { GameSimulation, GameSnapshot, InputFrame } from '../../../src/game/simulation/GameSimulation';
+import { NEUTRAL_INPUT, type InputFrame } from '../../../src/core/input';
+import type { GameSimulation, GameSnapshot } from '../../../src/game/simulation/GameSimulation';
 import { withSim } from '../physics/harness';
 
-export const NONE: InputFrame = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false };
+export const NONE = NEUTRAL_INPUT;
 
 /** A version-2 level of the given elements, its goal far away. */
 export function levelWith(

@@ -2,14 +2,13 @@ import { NullEngine } from '@babylonjs/core/Engines/nullEngine';
 import { Scene } from '@babylonjs/core/scene';
 import { describe, expect, it } from 'vitest';
 import { FluidUnstableError } from '../../../src/fluid/cpuSolver';
+import { NEUTRAL_INPUT } from '../../../src/core/input';
 import type { GameEvent } from '../../../src/game/rules/events';
 import { GameSimulation, type PoolFactory } from '../../../src/game/simulation/GameSimulation';
 import { CpuFluidPool, FluidPoolError, type BallState } from '../../../src/game/water/fluidPool';
 import { failureFrom } from '../../../src/game/water/workerFluidPool';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { poolLevel } from './pools';
-
-const NEUTRAL = { moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: false } as const;
 
 /** A CPU pool that fails at its fifth tick: unstable, as a GPU pool's non-finite values would be, or as a worker that threw. */
 class FailingPool extends CpuFluidPool {
@@ -44,7 +43,7 @@ async function play(fallbackWater?: PoolFactory) {
   const events: GameEvent[] = [];
   // Bounded: 240 ticks (2 s) is twice what the rebuild and the ball's float take.
   for (let t = 0; t < 240; t++) {
-    sim.tick(NEUTRAL);
+    sim.tick(NEUTRAL_INPUT);
     events.push(...sim.drainEvents());
     await Promise.resolve();
   }
