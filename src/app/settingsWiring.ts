@@ -1,6 +1,6 @@
 import { cameraOptions } from '../game/save/settingsPresets';
 import { settingsScreen } from '../ui/settingsScreen';
-import { controlsLine } from '../input/keyBindings';
+import { controlsLine } from '../game/save/keyBindings';
 import type { GameContext } from './gameContext';
 
 /**

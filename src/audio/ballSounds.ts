@@ -1,9 +1,10 @@
-import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../game/rules/materials';
+import { BALL_MATERIALS, ballMass } from '../game/rules/materials';
 import { elementsOfType, type LevelData } from '../game/levels';
 import { surfaceUnder, type GroundSurface } from './surfaces';
 import { boxAround, sphereOverlapsBox, type Box } from '../core/box';
 import { GRAVITY } from '../core/constants';
 import type { Vec3 } from '../core/vec';
+import type { BallMaterialName } from '../game/levels/ballMaterialNames';
 
 /**
  * What the ball sounds like, as plain numbers (no Web Audio, tested in Node): the rolling noise's

@@ -3,7 +3,7 @@
  * edge-triggered presses (view turns, restart, pause) queued until a tick or
  * a frame consumes them, so a press shorter than one frame is never lost.
  */
-import { DEFAULT_KEY_BINDINGS, type KeyAction, type KeyBindings } from './keyBindings';
+import { DEFAULT_KEY_BINDINGS, type KeyAction, type KeyBindings } from '../game/save/keyBindings';
 
 /** The arrow keys always roll, whatever the bindings (Shift+←/→ turn the view instead). */
 const ARROWS: Record<string, [number, number]> = {

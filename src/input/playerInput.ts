@@ -1,7 +1,7 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { GamepadInput, type PadFrame } from './gamepadInput';
 import { KeyboardInput } from './keyboardInput';
-import type { KeyBindings } from './keyBindings';
+import type { KeyBindings } from '../game/save/keyBindings';
 import { clampToUnitDisc } from './inputFrame';
 import type { InputFrame } from '../core/input';
 

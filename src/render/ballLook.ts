@@ -7,9 +7,10 @@ import { Material } from '@babylonjs/core/Materials/material';
 import { ParticleSystem } from '@babylonjs/core/Particles/particleSystem';
 import { Color3, Color4 } from '@babylonjs/core/Maths/math.color';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
-import { BALL_MATERIALS, type BallMaterialName } from '../game/rules';
+import { BALL_MATERIALS } from '../game/rules';
 import { ballTexture } from './materials/textures';
 import { cachedPixels, rgbaTexture } from './materials/rawTextures';
+import type { BallMaterialName } from '../game/levels/ballMaterialNames';
 
 const BURST_SECONDS = 0.6;
 const KINDS: BallMaterialName[] = ['wood', 'rock', 'paper', 'rubber'];

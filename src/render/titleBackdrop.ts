@@ -8,13 +8,13 @@ import { CreateBox } from '@babylonjs/core/Meshes/Builders/boxBuilder';
 import { CreateSphere } from '@babylonjs/core/Meshes/Builders/sphereBuilder';
 import { CreateCylinder } from '@babylonjs/core/Meshes/Builders/cylinderBuilder';
 import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
-import { BALL_MATERIAL_NAMES } from '../game/rules';
 import { parseLevel } from '../game/levels/parseLevel';
-import { LookCache, SURFACE_COLORS } from '../game/simulation/entities/looks';
+import { LookCache, SURFACE_COLORS } from './materials/lookCache';
 import { BallLook } from './ballLook';
 import { createEnvironment } from './environment';
 import { NatureLayer } from './nature/natureLayer';
 import type { Quality } from '../core/quality';
+import { BALL_MATERIAL_NAMES } from '../game/levels/ballMaterialNames';
 
 /** The title is the day's first light: before level 1's morning. */
 export const TITLE_HOUR = 6.5;

@@ -1,4 +1,4 @@
-import { controlsLine, DEFAULT_KEY_BINDINGS } from '../input/keyBindings';
+import { controlsLine, DEFAULT_KEY_BINDINGS } from '../game/save/keyBindings';
 import { formatTime, h } from './dom';
 
 export interface HudState {

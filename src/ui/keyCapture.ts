@@ -1,4 +1,4 @@
-import { rebind, type KeyAction, type KeyBindings } from '../input/keyBindings';
+import { rebind, type KeyAction, type KeyBindings } from '../game/save/keyBindings';
 
 export type CaptureResult =
   | { kind: 'bound'; code: string; bindings: KeyBindings; swappedWith?: KeyAction }

@@ -6,7 +6,7 @@ import {
   KEY_ACTIONS,
   keyLabel,
   type KeyAction,
-} from '../input/keyBindings';
+} from '../game/save/keyBindings';
 import { h, menu, type MenuItem } from './dom';
 import { captureKey } from './keyCapture';
 import { Overlay } from './overlay';

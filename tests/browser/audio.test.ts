@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium } from './chromium';
+import { launchChromium } from '../../testing/chromium';
 import { LIGHT_LOOK, openTestPage, stepWith } from './gameHelpers';
 import {
   activePitchClasses,

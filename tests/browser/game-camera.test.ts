@@ -1,7 +1,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium } from './chromium';
+import { launchChromium } from '../../testing/chromium';
 import { decodePng } from './image';
 import { openTestPage, stepWith } from './gameHelpers';
 import type { EoeCamera } from '../../src/app/testApi';

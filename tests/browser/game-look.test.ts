@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser } from 'playwright-core';
-import { collectErrors, launchChromium, saveScreenshot } from './chromium';
+import { collectErrors, launchChromium, saveScreenshot } from '../../testing/chromium';
 import { openWebGl2Page, shippedLevelIds, waitFrames } from './gameHelpers';
 import { decodePng, imageVariety } from './image';
 

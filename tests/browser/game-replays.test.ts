@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium, saveScreenshot } from './chromium';
+import { launchChromium, saveScreenshot } from '../../testing/chromium';
 import { imageVariety } from './image';
 import { openTestPage, readReplay, shippedLevelIds, LIGHT_LOOK } from './gameHelpers';
 

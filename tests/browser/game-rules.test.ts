@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
-import { launchChromium } from './chromium';
+import { launchChromium } from '../../testing/chromium';
 import { decodePng } from './image';
 import { gameState, openTestPage, stepWith, LIGHT_LOOK } from './gameHelpers';
 import type { EoeState } from '../../src/app/testApi';

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser } from 'playwright-core';
-import { collectErrors, launchChromium } from './chromium';
+import { collectErrors, launchChromium } from '../../testing/chromium';
 import {
   fakeGamepadScript,
   gameState,

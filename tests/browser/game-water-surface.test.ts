@@ -2,7 +2,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { deflateSync } from 'node:zlib';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium, saveScreenshot } from './chromium';
+import { launchChromium, saveScreenshot } from '../../testing/chromium';
 import { openTestPage, stepWith } from './gameHelpers';
 import { decodePng } from './image';
 

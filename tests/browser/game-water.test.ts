@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { inject } from 'vitest';
-import { launchChromium, saveScreenshot } from './chromium';
+import { launchChromium, saveScreenshot } from '../../testing/chromium';
 import { gameState, openTestPage, openWebGl2Page, stepWith, LIGHT_LOOK } from './gameHelpers';
 import { decodePng } from './image';
 

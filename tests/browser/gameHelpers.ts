@@ -1,10 +1,10 @@
 import { readFileSync } from 'node:fs';
 import { inject } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { collectErrors } from './chromium';
+import { collectErrors } from '../../testing/chromium';
 import type { EoeState } from '../../src/app/testApi';
 
-export { shippedLevelIds } from './shippedLevels';
+export { shippedLevelIds } from '../../testing/shippedLevels';
 
 export function readReplay(levelId: string): unknown {
   return JSON.parse(readFileSync(`replays/${levelId}.json`, 'utf8'));

@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
 import { preview, type PreviewServer } from 'vite';
-import { collectErrors, launchChromium } from './chromium';
+import { collectErrors, launchChromium } from '../../testing/chromium';
 
 /**
  * Offline play. The test serves the production build (dist-test, built by global-setup) on a

@@ -1,6 +1,6 @@
 import { CpuSolver } from '../../src/fluid/cpuSolver';
 import { buildScene, parseScene, type SceneDescription } from '../../src/fluid/scene';
-import { bruteForceNeighbours } from '../../tests/unit/fluid/bruteForce';
+import { bruteForceNeighbours } from '../../testing/bruteForce';
 import { printTable } from './machine';
 
 /** A 0.5 × 0.8 × 0.5 m column in a 1 m box at the largest spacing that gives at least `target` particles. */

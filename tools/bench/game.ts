@@ -9,7 +9,7 @@
 import { readFileSync, readdirSync } from 'node:fs';
 import { chromium } from 'playwright-core';
 import { build, preview } from 'vite';
-import { CHROMIUM_ARGS } from '../../tests/browser/chromium';
+import { CHROMIUM_ARGS } from '../../testing/chromium';
 import { describeMachine, printTable } from './machine';
 
 function option(args: string[], name: string): string | undefined {

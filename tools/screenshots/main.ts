@@ -3,8 +3,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { build, preview } from 'vite';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium } from '../../tests/browser/chromium';
-import { shippedLevelIds } from '../../tests/browser/shippedLevels';
+import { launchChromium } from '../../testing/chromium';
+import { shippedLevelIds } from '../../testing/shippedLevels';
 import type { EoeState } from '../../src/app/testApi';
 
 /**

@@ -1,5 +1,5 @@
 import { z } from 'zod';
-import { BALL_MATERIAL_NAMES } from '../rules/materials';
+import { BALL_MATERIAL_NAMES } from './ballMaterialNames';
 
 /**
  * The level file format (docs/levels.md). Units are metres, seconds and

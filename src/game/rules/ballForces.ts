@@ -1,8 +1,9 @@
-import { BALL_MATERIALS, ballMass, ballVolume, type BallMaterialName } from './materials';
+import { BALL_MATERIALS, ballMass, ballVolume } from './materials';
 import { insideFootprint, type Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
 import { GRAVITY, WATER_DENSITY } from '../../core/constants';
 import { quatToMatrix, rotate, type Quat } from '../../core/quat';
+import type { BallMaterialName } from '../levels/ballMaterialNames';
 
 /** Extra linear drag in water, 1/s, scaled by the submerged fraction: the ball floats, it doesn't skate. */
 export const WATER_DRAG = 2.0;

@@ -1,5 +1,5 @@
-import type { BallMaterialName } from './materials';
 import type { Vec3 } from '../../core/vec';
+import type { BallMaterialName } from '../levels/ballMaterialNames';
 
 export type GameStatus = 'playing' | 'dying' | 'gameOver' | 'complete';
 export type Medal = 'gold' | 'silver' | 'bronze' | null;

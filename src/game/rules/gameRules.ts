@@ -1,9 +1,10 @@
 import { elementsOfType, type ElementOf, type LevelData } from '../levels/levelSchema';
 import type { GameEvent, GameStatus, Medal } from './events';
-import { BALL_MATERIALS, ballMass, type BallMaterialName } from './materials';
+import { BALL_MATERIALS, ballMass } from './materials';
 import { boxAround, insideBox, sphereOverlapsBox, type Box } from '../../core/box';
 import { spheresOverlap, type Vec3 } from '../../core/vec';
 import { TICK_RATE } from '../../core/constants';
+import type { BallMaterialName } from '../levels/ballMaterialNames';
 
 export const START_LIVES = 3;
 export const MAX_LIVES = 9;

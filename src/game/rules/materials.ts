@@ -1,3 +1,5 @@
+import type { BallMaterialName } from '../levels/ballMaterialNames';
+
 /**
  * The four ball materials as one data table. Densities are physical
  * (kg/m³; water is 1000): paper, wood and rubber float, rock sinks. The feel
@@ -11,10 +13,6 @@
  * paper ≈ 10 m/s, wood and rubber ≈ 8.3 m/s, rock ≈ 5.7 m/s. `maxSpeed`
  * caps the horizontal speed above that (steep downhill runs).
  */
-export type BallMaterialName = 'wood' | 'rock' | 'paper' | 'rubber';
-
-export const BALL_MATERIAL_NAMES: readonly BallMaterialName[] = ['wood', 'rock', 'paper', 'rubber'];
-
 export interface BallMaterial {
   /** kg/m³. */
   density: number;

@@ -1,7 +1,7 @@
 import { z } from 'zod';
 import { QUALITIES } from '../../core/quality';
 import { ghostTrackSchema, type GhostTrack } from '../replay/ghost';
-import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, RESERVED_KEYS, type KeyBindings } from '../../input/keyBindings';
+import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, RESERVED_KEYS, type KeyBindings } from './keyBindings';
 
 /**
  * Progress, best times and settings, persisted over a Storage-like interface

@@ -13,12 +13,12 @@ import {
 } from '../rules/ballForces';
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
-import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../rules/materials';
+import { BALL_MATERIALS, ballMass } from '../rules/materials';
 import { DEFAULT_SETTINGS, type GameSettings } from '../save/saveData';
 import { BallEntity } from './entities/ballEntity';
 import { buildLevel } from './entities/buildLevel';
 import type { LevelEntity } from './entities/levelEntity';
-import { LookCache } from './entities/looks';
+import { LookCache } from '../../render/materials/lookCache';
 import type {
   BodyPose,
   FloatingBodyEntity,
@@ -39,6 +39,7 @@ import type { Vec3 } from '../../core/vec';
 import { TICK_RATE, TICK_SECONDS } from '../../core/constants';
 import type { InputFrame } from '../../core/input';
 import type { Quality } from '../../core/quality';
+import type { BallMaterialName } from '../levels/ballMaterialNames';
 
 export interface GameSnapshot {
   ball: { position: Vec3; velocity: Vec3; material: BallMaterialName; radius: number; opacity: number };

@@ -6,7 +6,7 @@ import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
 import { VertexBuffer } from '@babylonjs/core/Buffers/buffer';
 import { Color3 } from '@babylonjs/core/Maths/math.color';
 import { FresnelParameters } from '@babylonjs/core/Materials/fresnelParameters';
-import { SURFACE_COLORS } from '../../game/simulation/entities/looks';
+import { SURFACE_COLORS } from './lookCache';
 import { surfaceTexture, type Rgb, type SurfaceKind } from './textures';
 import { cachedPixels, rgbaTexture } from './rawTextures';
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { CellSort, GridGeometry } from '../../../src/fluid/grid';
-import { bruteForceNeighbours } from './bruteForce';
+import { bruteForceNeighbours } from '../../../testing/bruteForce';
 import type { Vec3 } from '../../../src/core/vec';
 
 /** Neighbours within `radius` of each point, found through the grid's 9 row ranges. */

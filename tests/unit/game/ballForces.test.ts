@@ -6,10 +6,11 @@ import {
   submergedFraction,
   submergedVolume,
 } from '../../../src/game/rules/ballForces';
-import { BALL_MATERIALS, BALL_MATERIAL_NAMES, ballMass, ballVolume } from '../../../src/game/rules/materials';
+import { BALL_MATERIALS, ballMass, ballVolume } from '../../../src/game/rules/materials';
 import { boxAround } from '../../../src/core/box';
 import type { Vec3 } from '../../../src/core/vec';
 import { GRAVITY, WATER_DENSITY } from '../../../src/core/constants';
+import { BALL_MATERIAL_NAMES } from '../../../src/game/levels/ballMaterialNames';
 
 describe('materials table', () => {
   it('has physical densities: paper, wood and rubber float, rock sinks', () => {

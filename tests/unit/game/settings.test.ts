@@ -17,7 +17,7 @@ import {
   actionFor,
   controlsLine,
   rebind,
-} from '../../../src/input/keyBindings';
+} from '../../../src/game/save/keyBindings';
 import { KeyboardInput } from '../../../src/input/keyboardInput';
 
 /** The settings of a save written before issue 9 (the six fields version 1 had then). */

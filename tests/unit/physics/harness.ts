@@ -1,11 +1,11 @@
 import type { LevelData } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import type { BallMaterialName } from '../../../src/game/rules/materials';
 import type { GameEvent } from '../../../src/game/rules/events';
 import { NEUTRAL_INPUT, type InputFrame } from '../../../src/core/input';
 import type { GameSimulation, GameSnapshot } from '../../../src/game/simulation/GameSimulation';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
 import { loadHavokNode } from '../../../src/physics/havokNode';
+import type { BallMaterialName } from '../../../src/game/levels/ballMaterialNames';
 
 export const NONE = NEUTRAL_INPUT;
 export const FORWARD: InputFrame = { ...NONE, moveY: 1 };

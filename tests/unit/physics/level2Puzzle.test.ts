@@ -2,9 +2,9 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { LevelData } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import type { BallMaterialName } from '../../../src/game/rules/materials';
 import { FORWARD, NONE, withSim } from './harness';
 import { TICK_RATE } from '../../../src/core/constants';
+import type { BallMaterialName } from '../../../src/game/levels/ballMaterialNames';
 
 /**
  * Level 2's puzzle as shipped: only rock moves the crate onto the gate's plate,

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import type { BallMaterialName } from '../../../src/game/rules/materials';
 import { FORWARD, NONE, floor, level, withSim } from './harness';
 import { TICK_RATE } from '../../../src/core/constants';
+import type { BallMaterialName } from '../../../src/game/levels/ballMaterialNames';
 
 /** Material feel measured through the whole game simulation (Havok + our forces), not assumed. */
 async function topSpeed(material: BallMaterialName): Promise<{ speed: number; drift: number }> {

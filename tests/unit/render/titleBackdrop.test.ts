@@ -1,8 +1,8 @@
 import { NullEngine } from '@babylonjs/core/Engines/nullEngine';
 import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
 import { describe, expect, it } from 'vitest';
-import { BALL_MATERIAL_NAMES } from '../../../src/game/rules';
 import { createTitleBackdrop } from '../../../src/render/titleBackdrop';
+import { BALL_MATERIAL_NAMES } from '../../../src/game/levels/ballMaterialNames';
 
 /** The title's backdrop is dressed like a level: the game's sky and light, ball looks, trees around. */
 describe('the title backdrop', () => {

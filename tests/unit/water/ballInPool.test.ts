@@ -1,11 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { BALL_MATERIALS, type BallMaterialName } from '../../../src/game/rules/materials';
+import { BALL_MATERIALS } from '../../../src/game/rules/materials';
 import { CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { waterLevel } from '../fluid/tanks';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { NONE, POOL_FLOOR, POOL_SURFACE, capFraction, levelWith, poolLevel, withFluidSim } from './pools';
 import { TICK_RATE, WATER_DENSITY } from '../../../src/core/constants';
+import type { BallMaterialName } from '../../../src/game/levels/ballMaterialNames';
 
 /**
  * The game's ball in an SPH pool on the CPU solver (GameSimulation, water: 'cpu'): Havok moves the

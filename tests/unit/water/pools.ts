@@ -1,10 +1,10 @@
 import type { LevelData } from '../../../src/game/levels/levelSchema';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
-import type { BallMaterialName } from '../../../src/game/rules/materials';
 import type { GameEvent } from '../../../src/game/rules/events';
 import { NEUTRAL_INPUT, type InputFrame } from '../../../src/core/input';
 import type { GameSimulation, GameSnapshot } from '../../../src/game/simulation/GameSimulation';
 import { withSim } from '../physics/harness';
+import type { BallMaterialName } from '../../../src/game/levels/ballMaterialNames';
 
 export const NONE = NEUTRAL_INPUT;
 

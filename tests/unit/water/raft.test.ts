@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { BALL_MATERIALS, type BallMaterialName } from '../../../src/game/rules/materials';
+import { BALL_MATERIALS } from '../../../src/game/rules/materials';
 import { raftCablePoint } from '../../../src/game/simulation/entities/raft';
 import type { ElementOf } from '../../../src/game/levels/levelSchema';
 import { stickOver, withSim } from '../physics/harness';
 import { levelWith, NONE } from './pools';
 import { TICK_RATE } from '../../../src/core/constants';
+import type { BallMaterialName } from '../../../src/game/levels/ballMaterialNames';
 
 const SURFACE = 0;
 const raft = {

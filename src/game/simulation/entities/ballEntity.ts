@@ -2,12 +2,13 @@ import { CreateSphere } from '@babylonjs/core/Meshes/Builders/sphereBuilder';
 import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import type { PhysicsBody } from '@babylonjs/core/Physics/v2/physicsBody';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
-import { BALL_MATERIALS, ballInertia, ballMass, type BallMaterialName } from '../../rules/materials';
+import { BALL_MATERIALS, ballInertia, ballMass } from '../../rules/materials';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { PhysicsWorld } from '../../../physics/physicsWorld';
-import type { LookCache } from './looks';
+import type { LookCache } from '../../../render/materials/lookCache';
 import { bodyPose, type BodyPose } from './movingElements';
 import type { Vec3 } from '../../../core/vec';
+import type { BallMaterialName } from '../../levels/ballMaterialNames';
 
 /** The player's ball: one Havok sphere whose mass, damping and surface follow the material table. */
 export class BallEntity {

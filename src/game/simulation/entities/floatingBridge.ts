@@ -9,7 +9,7 @@ import type { ElementOf } from '../../levels/levelSchema';
 import { floatingBridgePlanks } from '../../levels/floatingBodies';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { BuildContext, LevelEntity } from './levelEntity';
-import { SURFACE_COLORS } from './looks';
+import { SURFACE_COLORS } from '../../../render/materials/lookCache';
 import { floatingBody, type FloatingBodyEntity } from './movingElements';
 
 /** How far each end plank may drift from its shore anchor, m: mooring lines, not rigid hinges. */

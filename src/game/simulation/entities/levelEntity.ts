@@ -2,7 +2,7 @@ import type { Scene } from '@babylonjs/core/scene';
 import type { TransformNode } from '@babylonjs/core/Meshes/transformNode';
 import type { PhysicsWorld } from '../../../physics/physicsWorld';
 import type { GameRules } from '../../rules/gameRules';
-import type { LookCache } from './looks';
+import type { LookCache } from '../../../render/materials/lookCache';
 
 /** What every entity factory gets: where to build, and with what. */
 export interface BuildContext {

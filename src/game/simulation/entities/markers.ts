@@ -6,7 +6,7 @@ import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import type { ElementOf, LevelData } from '../../levels/levelSchema';
 import { BALL_MATERIALS } from '../../rules/materials';
 import type { BuildContext, LevelEntity } from './levelEntity';
-import type { Rgb } from './looks';
+import type { Rgb } from '../../../render/materials/lookCache';
 
 /**
  * Elements without colliders: trigger markers the rules test geometrically,

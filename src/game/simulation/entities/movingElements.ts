@@ -7,7 +7,7 @@ import type { GameRules } from '../../rules/gameRules';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { PhysicsWorld } from '../../../physics/physicsWorld';
 import type { BuildContext, LevelEntity } from './levelEntity';
-import { SURFACE_COLORS } from './looks';
+import { SURFACE_COLORS } from '../../../render/materials/lookCache';
 import { poseAlong } from './staticGeometry';
 import { lerp } from '../../../core/vec';
 import { TICK_RATE, GRAVITY } from '../../../core/constants';

@@ -4,7 +4,7 @@ import type { ElementOf } from '../../levels/levelSchema';
 import { raftStart } from '../../levels/floatingBodies';
 import { createBody, teleport } from '../../../physics/bodies';
 import type { BuildContext, LevelEntity } from './levelEntity';
-import { SURFACE_COLORS } from './looks';
+import { SURFACE_COLORS } from '../../../render/materials/lookCache';
 import { floatingBody, type FloatingBodyEntity } from './movingElements';
 import { TICK_RATE } from '../../../core/constants';
 

@@ -5,7 +5,7 @@ import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import type { ElementOf } from '../../levels/levelSchema';
 import { createBody } from '../../../physics/bodies';
 import type { BuildContext, LevelEntity } from './levelEntity';
-import { SURFACE_COLORS } from './looks';
+import { SURFACE_COLORS } from '../../../render/materials/lookCache';
 import type { Vec3 } from '../../../core/vec';
 
 /** A pose whose local +z runs from `from` to `to`, local +y as close to world up as possible. */
