@@ -27,18 +27,9 @@ export function spheresOverlap(a: Vec3, ra: number, b: Vec3, rb: number): boolea
 }
 
 /**
- * Where the fluid engine's flat arrays begin: its particle and body buffers hold one vec4 per
- * item (16-byte stride, the GPU's alignment). These two are the only conversions between them and
- * a Vec3.
+ * Where the fluid engine's flat arrays begin: its particle and body buffers hold one vec4 per item
+ * (16-byte stride, the GPU's alignment). Item `index` of such an array as a Vec3.
  */
 export function vec3FromVec4s(array: ArrayLike<number>, index: number): Vec3 {
   return [array[4 * index], array[4 * index + 1], array[4 * index + 2]];
-}
-
-/** Writes `v` into item `index` of a vec4 array, and `w` into its fourth slot when given. */
-export function writeVec3ToVec4s(array: { [i: number]: number }, index: number, v: Vec3, w?: number): void {
-  array[4 * index] = v[0];
-  array[4 * index + 1] = v[1];
-  array[4 * index + 2] = v[2];
-  if (w !== undefined) array[4 * index + 3] = w;
 }

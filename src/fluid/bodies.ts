@@ -1,7 +1,7 @@
 import { BODY_SAMPLES_PER_SPACING, boundarySheetInset, createBoundaryParticles } from './boundary';
 import type { Box } from '../core/box';
 import { normalizeQuat, quatToMatrix, rotate, rotateInverse, type Quat } from '../core/quat';
-import type { Vec3 } from '../core/vec';
+import { vec3FromVec4s, type Vec3 } from '../core/vec';
 import { sampleLocalBoxSurface, sampleSphereSurface } from './geometry';
 
 /** A rigid body as the solver receives it (scene bodies, or the game's ball and boxes). */
@@ -136,7 +136,7 @@ export class RigidBody {
     const local = this.localSamples;
     const [wx, wy, wz] = this.angularVelocity;
     for (let s = 0; s < this.sampleCount; s++) {
-      const r = rotate(m, [local[4 * s], local[4 * s + 1], local[4 * s + 2]]);
+      const r = rotate(m, vec3FromVec4s(local, s));
       const o = 4 * (offset + s);
       positions[o] = this.position[0] + r[0];
       positions[o + 1] = this.position[1] + r[1];

@@ -1,4 +1,4 @@
-import type { Vec3 } from '../../core/vec';
+import { vec3FromVec4s, type Vec3 } from '../../core/vec';
 import {
   DiffuseKind,
   dragShare,
@@ -100,7 +100,7 @@ export class DiffuseParticles {
   private emit(fluid: DiffuseFluid, i: number, id: number, k: number, dt: number): void {
     const { seed, spawnRadius, lifetimeMin, lifetimeMax } = this.params;
     const draw = (n: number): number => diffuseRandom(seed, this.stepCount, id, 1 + DRAWS_PER_SPAWN * k + n);
-    const v: Vec3 = [fluid.velocities[4 * i], fluid.velocities[4 * i + 1], fluid.velocities[4 * i + 2]];
+    const v = vec3FromVec4s(fluid.velocities, i);
     const speed = Math.hypot(v[0], v[1], v[2]);
     const axis: Vec3 = [v[0] / speed, v[1] / speed, v[2] / speed];
     const [e1, e2] = across(axis);
