@@ -7,6 +7,7 @@ import type { LevelSession } from '../levelSession';
 import type { GameState } from './gameState';
 import { reactToEvents, refreshHud, type SessionTransition } from './sessionEvents';
 import { TICK_RATE } from '../../core/constants';
+import { NEUTRAL_INPUT } from '../../core/input';
 
 /**
  * States with a level loaded. Ticks come from the wall clock through the
@@ -145,7 +146,7 @@ export class GameOverState extends SessionState {
         {
           // A press, not the clock: one tick with the restart input skips the wait (also in test mode).
           retry: () => {
-            this.session(ctx).tick({ moveX: 0, moveY: 0, rotateView: 0, raiseView: false, restart: true });
+            this.session(ctx).tick({ ...NEUTRAL_INPUT, restart: true });
             this.afterTicks(ctx);
           },
           quit: () => ctx.showMenu('levelSelect'),

@@ -1,3 +1,4 @@
+import type { Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
 import type { ElementOf, LevelData } from './levelSchema';
 
@@ -86,7 +87,7 @@ export interface MovingSolid {
   position: Vec3;
   size: Vec3;
   /** Everything its box covers over its whole motion. */
-  sweep: { min: Vec3; max: Vec3 };
+  sweep: Box;
 }
 
 export function movingSolids(level: LevelData): MovingSolid[] {

@@ -1,6 +1,7 @@
 import { parseScene, type SceneDescription } from '../../fluid/scene';
 import type { Obstacle } from '../../fluid/sceneSchema';
 import { orientedBoxCorners } from '../../fluid/geometry';
+import { defaultSmoothingRadius } from '../../fluid/params';
 import { submergedShare } from './addedMass';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
 import {
@@ -246,7 +247,7 @@ export function poolScenes(
       min: [...water.min],
       max: [water.max[0], water.max[1] + element.headroom, water.max[2]],
     };
-    const reach = 2 * 1.9 * d;
+    const reach = 2 * defaultSmoothingRadius(d);
     const margin: Box = {
       min: domain.min.map((v) => v - reach) as Vec3,
       max: domain.max.map((v) => v + reach) as Vec3,
