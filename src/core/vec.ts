@@ -1,28 +1,12 @@
 /** A 3-vector as a plain tuple: the same type in every layer, no engine type (no Babylon Vector3). */
 export type Vec3 = [number, number, number];
 
-export function add(a: Vec3, b: Vec3): Vec3 {
-  return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-}
-
-export function sub(a: Vec3, b: Vec3): Vec3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-
-export function scale(a: Vec3, s: number): Vec3 {
-  return [a[0] * s, a[1] * s, a[2] * s];
-}
-
-export function length(a: Vec3): number {
-  return Math.hypot(a[0], a[1], a[2]);
-}
-
 export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {
   return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 }
 
 export function spheresOverlap(a: Vec3, ra: number, b: Vec3, rb: number): boolean {
-  const d = sub(a, b);
+  const d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
   return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= (ra + rb) * (ra + rb);
 }
 
