@@ -11,10 +11,10 @@
  */
 import { CpuSolver, type FluidSetup } from '../../src/fluid/cpuSolver';
 import { kineticEnergy } from '../../src/fluid/diagnostics';
-import { xorshift32 } from '../../src/fluid/random';
 import { buildScene } from '../../src/fluid/scene';
 import { parseCli } from '../cli';
 import { describeMachine, printTable } from './machine';
+import { xorshift32 } from '../../src/core/random';
 
 const { values } = parseCli('usage: npm run bench:energy [-- --quick]', {
   options: { quick: { type: 'boolean', default: false } },

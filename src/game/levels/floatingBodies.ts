@@ -1,6 +1,6 @@
+import type { Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
 import type { ElementOf, LevelData } from './levelSchema';
-
-type Vec3 = [number, number, number];
 
 /** Push boxes and planks a level with water may have: the GPU solver's 16 bodies, less the ball. */
 export const MAX_FLOATING_BODIES = 15;
@@ -87,7 +87,7 @@ export interface MovingSolid {
   position: Vec3;
   size: Vec3;
   /** Everything its box covers over its whole motion. */
-  sweep: { min: Vec3; max: Vec3 };
+  sweep: Box;
 }
 
 export function movingSolids(level: LevelData): MovingSolid[] {

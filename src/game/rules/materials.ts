@@ -1,3 +1,5 @@
+import type { BallMaterialName } from '../levels/ballMaterialNames';
+
 /**
  * The four ball materials as one data table. Densities are physical
  * (kg/m³; water is 1000): paper, wood and rubber float, rock sinks. The feel
@@ -11,10 +13,6 @@
  * paper ≈ 10 m/s, wood and rubber ≈ 8.3 m/s, rock ≈ 5.7 m/s. `maxSpeed`
  * caps the horizontal speed above that (steep downhill runs).
  */
-export type BallMaterialName = 'wood' | 'rock' | 'paper' | 'rubber';
-
-export const BALL_MATERIAL_NAMES: readonly BallMaterialName[] = ['wood', 'rock', 'paper', 'rubber'];
-
 export interface BallMaterial {
   /** kg/m³. */
   density: number;
@@ -92,9 +90,6 @@ export const BALL_MATERIALS: Readonly<Record<BallMaterialName, BallMaterial>> = 
     look: { color: [0.75, 0.16, 0.18], specular: 0.5 },
   },
 };
-
-export const WATER_DENSITY = 1000;
-export const GRAVITY = 9.81;
 
 export function ballVolume(material: BallMaterial): number {
   return (4 / 3) * Math.PI * material.radius ** 3;

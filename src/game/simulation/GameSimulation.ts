@@ -13,13 +13,12 @@ import {
 } from '../rules/ballForces';
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
-import { BALL_MATERIALS, ballMass, type BallMaterialName } from '../rules/materials';
-import type { Aabb, Vec3 } from '../rules/vec';
+import { BALL_MATERIALS, ballMass } from '../rules/materials';
 import { DEFAULT_SETTINGS, type GameSettings } from '../save/saveData';
 import { BallEntity } from './entities/ballEntity';
 import { buildLevel } from './entities/buildLevel';
 import type { LevelEntity } from './entities/levelEntity';
-import { LookCache } from './entities/looks';
+import { LookCache } from '../../render/materials/lookCache';
 import type {
   BodyPose,
   FloatingBodyEntity,
@@ -33,21 +32,14 @@ import { CpuFluidPool, FluidPoolError, NO_FORCE, type FluidPool, type PoolInfo }
 import type { ArrivedForce } from '../water/coupling';
 import type { CoupledShape } from '../water/addedMass';
 import { WaterCoupling, type CouplingOptions } from '../water/coupling';
-import { dryGeysers, poolScenes, type PoolScene, type WaterQuality } from '../water/poolScene';
-import { TICK_SECONDS } from '../rules/tickRate';
+import { dryGeysers, poolScenes, type PoolScene } from '../water/poolScene';
 import { GAME_WORLD } from '../rules/world';
-
-export { TICK_RATE } from '../rules/tickRate';
-
-/** One tick of player input. Stick values in [-1, 1], camera-relative: +x right, +y forward. */
-export interface InputFrame {
-  moveX: number;
-  moveY: number;
-  /** Edge-triggered quarter turn of the view: -1 left, +1 right. */
-  rotateView: -1 | 0 | 1;
-  raiseView: boolean;
-  restart: boolean;
-}
+import { boxAround, type Box } from '../../core/box';
+import type { Vec3 } from '../../core/vec';
+import { TICK_RATE, TICK_SECONDS } from '../../core/constants';
+import type { InputFrame } from '../../core/input';
+import type { Quality } from '../../core/quality';
+import type { BallMaterialName } from '../levels/ballMaterialNames';
 
 export interface GameSnapshot {
   ball: { position: Vec3; velocity: Vec3; material: BallMaterialName; radius: number; opacity: number };
@@ -77,7 +69,7 @@ export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
 export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
 
 /** A GPU that keeps falling behind is reported at most this often (ticks). */
-const SLOW_REPORT_TICKS = 10 * 120;
+const SLOW_REPORT_TICKS = 10 * TICK_RATE;
 
 const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
 
@@ -89,7 +81,7 @@ export interface GameSimulationOptions {
   settings?: Partial<GameSettings>;
   /** Default 'analytic'. */
   water?: WaterMode;
-  waterQuality?: WaterQuality;
+  waterQuality?: Quality;
   /** How the pools' lagged forces are made implicit (game/water/coupling.ts); default: all of it. */
   coupling?: CouplingOptions;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
@@ -121,7 +113,7 @@ export class GameSimulation {
   /** Moving platforms and gates that reach into a pool: the pools' last bodies, moved by script. */
   private readonly solids: MovingSolidEntity[];
   /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
-  private readonly waters: Aabb[];
+  private readonly waters: Box[];
   private readonly geysers: GeyserZone[];
   private readonly poolScenes: PoolScene[];
   private readonly pools: FluidPool[];
@@ -137,7 +129,7 @@ export class GameSimulation {
   private readonly movingVelocities = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
   /** The ball's and the floaters' forces from the pools, made implicit (coupling.ts). */
   private readonly coupling: WaterCoupling;
-  private readonly waterQuality: WaterQuality | undefined;
+  private readonly waterQuality: Quality | undefined;
   private readonly waterBudget: number | undefined;
   private lastSlowReport = -Infinity;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
@@ -197,9 +189,7 @@ export class GameSimulation {
     this.pools = pools;
     this.makePool = makePool;
     this.fallbackPool = opts.fallbackWater ?? cpuPools;
-    this.waters = fluid
-      ? []
-      : elementsOfType(level, 'water').map((w) => ({ center: w.position, size: w.size }));
+    this.waters = fluid ? [] : elementsOfType(level, 'water').map((w) => boxAround(w.position, w.size));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
     this.waterQuality = opts.waterQuality;
     this.waterBudget = opts.waterBudget;

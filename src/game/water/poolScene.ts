@@ -1,7 +1,7 @@
 import { parseScene, type SceneDescription } from '../../fluid/scene';
 import type { Obstacle } from '../../fluid/sceneSchema';
-import { orientedBoxCorners, yawQuat } from '../../fluid/geometry';
-import type { Box, Vec3 } from '../../fluid/vec';
+import { orientedBoxCorners } from '../../fluid/geometry';
+import { defaultSmoothingRadius } from '../../fluid/params';
 import { submergedShare } from './addedMass';
 import { elementsOfType, type ElementOf, type LevelData, type LevelElement } from '../levels/levelSchema';
 import {
@@ -10,7 +10,12 @@ import {
   movingSolids,
   type MovingSolid,
 } from '../levels/floatingBodies';
-import { BALL_MATERIALS, GRAVITY, WATER_DENSITY } from '../rules/materials';
+import { BALL_MATERIALS } from '../rules/materials';
+import { GRAVITY, WATER_DENSITY } from '../../core/constants';
+import { strictlyInsideBox, type Box } from '../../core/box';
+import type { Quality } from '../../core/quality';
+import type { Vec3 } from '../../core/vec';
+import { yawQuat } from '../../core/quat';
 
 /**
  * Level → fluid: each `water` element becomes one SPH scene (the engine's scene format), with
@@ -18,10 +23,8 @@ import { BALL_MATERIALS, GRAVITY, WATER_DENSITY } from '../rules/materials';
  * ball as body 0. Pure: no solver, no Babylon; GameSimulation builds the solvers from these.
  */
 
-export type WaterQuality = 'low' | 'medium' | 'high';
-
 /** Spacing factor per quality: low has about half the particles of medium (1.25³ ≈ 2), high about twice. */
-export const QUALITY_SPACING_SCALE: Readonly<Record<WaterQuality, number>> = {
+export const QUALITY_SPACING_SCALE: Readonly<Record<Quality, number>> = {
   low: 1.25,
   medium: 1,
   high: 0.8,
@@ -67,7 +70,7 @@ export interface PoolScene {
 }
 
 /** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
-export function poolSpacing(water: ElementOf<'water'>, quality: WaterQuality = 'medium'): number {
+export function poolSpacing(water: ElementOf<'water'>, quality: Quality = 'medium'): number {
   return (water.spacing ?? budgetSpacing(water.size)) * QUALITY_SPACING_SCALE[quality];
 }
 
@@ -98,11 +101,6 @@ function boundsOf(points: readonly Vec3[], pad = 0, half: Vec3 = [pad, pad, pad]
       max[a] = Math.max(max[a], p[a] + half[a]);
     }
   return { min, max };
-}
-
-/** Strictly inside a box (on a face is outside). */
-export function insideBox(position: readonly number[], box: Box): boolean {
-  return [0, 1, 2].every((a) => position[a] > box.min[a] && position[a] < box.max[a]);
 }
 
 /** Whether two boxes share volume (touching faces do not count). */
@@ -223,7 +221,7 @@ function geyserInPool(g: ElementOf<'geyser'>, water: Box): boolean {
  */
 export function poolScenes(
   level: LevelData,
-  quality: WaterQuality = 'medium',
+  quality: Quality = 'medium',
   /** Where the bodies are when the pool starts (default: the spawn and the push boxes' homes). */
   bodiesAt?: readonly Vec3[],
   /** At most this many particles per pool (coarser spacing where needed): the CPU worker's budget. */
@@ -249,7 +247,7 @@ export function poolScenes(
       min: [...water.min],
       max: [water.max[0], water.max[1] + element.headroom, water.max[2]],
     };
-    const reach = 2 * 1.9 * d;
+    const reach = 2 * defaultSmoothingRadius(d);
     const margin: Box = {
       min: domain.min.map((v) => v - reach) as Vec3,
       max: domain.max.map((v) => v + reach) as Vec3,
@@ -288,7 +286,7 @@ export function poolScenes(
     ];
     const start = (k: number): Vec3 => {
       const at = bodiesAt?.[k] ?? homes[k];
-      return insideBox(at, domain) ? ([...at] as Vec3) : parked[k];
+      return strictlyInsideBox(at, domain) ? ([...at] as Vec3) : parked[k];
     };
     const boxBodies = floaters.map((b, i) => ({
       shape: 'box' as const,
