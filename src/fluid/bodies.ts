@@ -3,6 +3,7 @@ import type { Box } from '../core/box';
 import { normalizeQuat, quatToMatrix, rotate, rotateInverse, type Quat } from '../core/quat';
 import { vec3FromVec4s, type Vec3 } from '../core/vec';
 import { sampleLocalBoxSurface, sampleSphereSurface } from './geometry';
+import type { FluidParams } from './params';
 
 /** A rigid body as the solver receives it (scene bodies, or the game's ball and boxes). */
 export interface RigidBodySetup {
@@ -77,7 +78,12 @@ export class RigidBody {
   /** Last particle slot counted in `contacts`, so a particle near several samples counts once. */
   lastContact = -1;
 
-  constructor(setup: RigidBodySetup, spacing: number, smoothingRadius: number, restDensity: number) {
+  constructor(
+    setup: RigidBodySetup,
+    spacing: number,
+    params: Pick<FluidParams, 'smoothingRadius' | 'restDensity' | 'densityKernelScale'>,
+  ) {
+    const { smoothingRadius, restDensity, densityKernelScale } = params;
     this.shape = setup.shape;
     const sampleSpacing = spacing / BODY_SAMPLES_PER_SPACING;
     const inset = boundarySheetInset(smoothingRadius, spacing, sampleSpacing);
@@ -108,7 +114,7 @@ export class RigidBody {
         sampleSpacing,
       );
     }
-    this.localSamples = createBoundaryParticles(points, smoothingRadius, restDensity);
+    this.localSamples = createBoundaryParticles(points, smoothingRadius, restDensity, densityKernelScale);
     this.fixed = setup.fixed ?? false;
     this.position = [...setup.position];
     this.orientation = normalizeQuat(setup.orientation ?? [0, 0, 0, 1]);

@@ -13,6 +13,7 @@ export function createBoundaryParticles(
   points: Vec3[],
   smoothingRadius: number,
   restDensity: number,
+  densityScale: number,
 ): Float32Array {
   const n = points.length;
   const packed = new Float32Array(4 * n);
@@ -26,7 +27,7 @@ export function createBoundaryParticles(
       max[a] = Math.max(max[a], p[a]);
     }
   });
-  const kernels = new SphKernels(smoothingRadius);
+  const kernels = new SphKernels(smoothingRadius, densityScale);
   const sorter = new CellSort(new GridGeometry(min, max, smoothingRadius), n);
   sorter.sort(packed, n);
   const rows = new Int32Array(18);
@@ -47,7 +48,7 @@ export function createBoundaryParticles(
         const dx = x - packed[4 * k];
         const dy = y - packed[4 * k + 1];
         const dz = z - packed[4 * k + 2];
-        sum += kernels.poly6(dx * dx + dy * dy + dz * dz);
+        sum += kernels.density(dx * dx + dy * dy + dz * dz);
       }
     }
     packed[4 * i + 3] = restDensity / sum;
@@ -88,13 +89,13 @@ export function wallRestOffset(
   let halfSpace = 0;
   for (let i = -sampleReach; i <= sampleReach; i++) {
     for (let j = -sampleReach; j <= sampleReach; j++)
-      sheet += kernels.poly6((i * i + j * j) * sampleSpacing ** 2);
+      sheet += kernels.density((i * i + j * j) * sampleSpacing ** 2);
   }
   for (let i = -reach; i <= reach; i++) {
     for (let j = -reach; j <= reach; j++) {
       const r2 = (i * i + j * j) * spacing * spacing;
       for (let k = -reach; k <= reach; k++) {
-        const w = kernels.poly6(r2 + k * k * spacing * spacing);
+        const w = kernels.density(r2 + k * k * spacing * spacing);
         interior += w;
         if (k >= 0) halfSpace += w;
       }
@@ -105,7 +106,7 @@ export function wallRestOffset(
     let sum = 0;
     for (let i = -sampleReach; i <= sampleReach; i++) {
       for (let j = -sampleReach; j <= sampleReach; j++)
-        sum += kernels.poly6((i * i + j * j) * sampleSpacing ** 2 + delta * delta);
+        sum += kernels.density((i * i + j * j) * sampleSpacing ** 2 + delta * delta);
     }
     return volume * sum;
   };
@@ -164,7 +165,7 @@ export function boundaryPressureCorrection(
   for (let i = -sampleReach; i <= sampleReach; i++) {
     for (let j = -sampleReach; j <= sampleReach; j++) {
       const u2 = (i * i + j * j) * sampleSpacing ** 2;
-      sheetDensity += kernels.poly6(u2);
+      sheetDensity += kernels.density(u2);
       sheetGradient += normalGradient(u2, delta);
     }
   }
@@ -175,7 +176,7 @@ export function boundaryPressureCorrection(
     for (let j = -reach; j <= reach; j++) {
       const u2 = (i * i + j * j) * spacing ** 2;
       for (let k = -reach; k <= reach; k++) {
-        lattice += kernels.poly6(u2 + k * k * spacing ** 2);
+        lattice += kernels.density(u2 + k * k * spacing ** 2);
         if (k >= 1) missingGradient += normalGradient(u2, k * spacing);
       }
     }

@@ -9,6 +9,7 @@ import { Emitter, pickRecycled, type EmitterSetup } from './emitters';
 import { openFaceMask, respawnDims, respawnSlot, respawnVelocity, type OpenDomain } from './recycle';
 import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
+import type { FireRelaxation } from './relaxation';
 import { nextSubStep, setupSpacing, type FluidParams } from './params';
 import type { Box } from '../core/box';
 import type { Vec3 } from '../core/vec';
@@ -61,7 +62,7 @@ export const SAFETY_NET_RESTITUTION = 0.3;
  * Weakly compressible SPH after Müller, Charypar & Gross 2003, in SI units, on the CPU.
  * The reference the GPU solver is checked against. One step:
  *   1. counting sort by grid cell and reorder (positions, velocities, ids);
- *   2. density ρ_i = Σ_j m W_poly6 + Σ_b Ψ_b W_poly6, pressure p_i = k(ρ_i − ρ0) (clamped ≥ 0 by default);
+ *   2. density ρ_i = Σ_j m W_spiky + Σ_b Ψ_b W_spiky (the force's own kernel, kernels.ts), pressure p_i = k(ρ_i − ρ0) (clamped ≥ 0 by default);
  *   3. accelerations: the symmetric pressure term −Σ m_j (p_i/ρ_i² + p_j/ρ_j²) ∇W_spiky, Müller's
  *      viscosity Laplacian, gravity, and Akinci's boundary pressure −Ψ_b (p_i/ρ_i²) ∇W_ib, with
  *      boundary friction (the viscosity term against resting boundary particles). Akinci's form is the
@@ -104,10 +105,10 @@ export class CpuSolver {
   private readonly respawnVelocity: Vec3;
   nonFinite = 0;
   /**
-   * Settling only (1/s): each step keeps e^(−rate·dt) of the velocity it leaves (settleFluid, a
-   * game pool settling before anyone comes near). 0, the default, in a run.
+   * Relaxing only: each step first steers the velocities down the energy's slope (FIRE,
+   * relaxation.ts: relaxFluid, a game pool relaxing before anyone comes near). null in a run.
    */
-  velocityDamping = 0;
+  relaxation: FireRelaxation | null = null;
   /** Accumulated wall time (ms) of the neighbour search (sort + reorder) and of everything else. */
   readonly timings = { neighbourSearchMs: 0, restMs: 0 };
 
@@ -147,7 +148,7 @@ export class CpuSolver {
   constructor(setup: FluidSetup) {
     this.params = setup.params;
     this.domain = setup.domain;
-    this.kernels = new SphKernels(setup.params.smoothingRadius);
+    this.kernels = new SphKernels(setup.params.smoothingRadius, setup.params.densityKernelScale);
     this.grid = new GridGeometry(setup.domain.min, setup.domain.max, setup.params.smoothingRadius);
     const n = setup.positions.length / 4;
     this.count = n;
@@ -165,9 +166,7 @@ export class CpuSolver {
     this.boundaryNeighbourStarts = new Uint32Array(n + 1);
 
     const spacing = setupSpacing(setup);
-    this.bodies = (setup.bodies ?? []).map(
-      (b) => new RigidBody(b, spacing, setup.params.smoothingRadius, setup.params.restDensity),
-    );
+    this.bodies = (setup.bodies ?? []).map((b) => new RigidBody(b, spacing, setup.params));
     this.integrateBodies = setup.integrateBodies ?? true;
     this.spacing = spacing;
     this.open = setup.open ?? null;
@@ -241,7 +240,7 @@ export class CpuSolver {
   computeDensities(): void {
     const { positions: pos, densities, pressures, boundary, boundaryCellStarts: bStarts, rows, grid } = this;
     const starts = this.fluidSort.cellStarts;
-    const { h2, poly6Coefficient } = this.kernels;
+    const { h, h2, densityCoefficient } = this.kernels;
     const { particleMass: m, restDensity: rho0, stiffness: k, clampNegativePressure } = this.params;
     const fluidStarts = this.fluidNeighbourStarts;
     const boundaryStarts = this.boundaryNeighbourStarts;
@@ -277,9 +276,10 @@ export class CpuSolver {
           const dx = xi - pos[4 * j];
           const dy = yi - pos[4 * j + 1];
           const dz = zi - pos[4 * j + 2];
-          const q = h2 - (dx * dx + dy * dy + dz * dz);
-          if (q > 0) {
-            fluidSum += q * q * q;
+          const r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < h2) {
+            const w = h - Math.sqrt(r2);
+            fluidSum += w * w * w;
             if (j !== i) {
               if (fluidCursor === fluidList.length) fluidList = grow(fluidList);
               fluidList[fluidCursor++] = j;
@@ -290,9 +290,10 @@ export class CpuSolver {
           const dx = xi - boundary[4 * b];
           const dy = yi - boundary[4 * b + 1];
           const dz = zi - boundary[4 * b + 2];
-          const q = h2 - (dx * dx + dy * dy + dz * dz);
-          if (q > 0) {
-            boundarySum += boundary[4 * b + 3] * q * q * q;
+          const r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < h2) {
+            const w = h - Math.sqrt(r2);
+            boundarySum += boundary[4 * b + 3] * w * w * w;
             if (boundaryCursor === boundaryList.length) boundaryList = grow(boundaryList);
             boundaryList[boundaryCursor++] = b;
           }
@@ -302,15 +303,16 @@ export class CpuSolver {
           const dx = xi - bodySamples[4 * b];
           const dy = yi - bodySamples[4 * b + 1];
           const dz = zi - bodySamples[4 * b + 2];
-          const q = h2 - (dx * dx + dy * dy + dz * dz);
-          if (q > 0) {
-            boundarySum += bodySamples[4 * b + 3] * q * q * q;
+          const r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < h2) {
+            const w = h - Math.sqrt(r2);
+            boundarySum += bodySamples[4 * b + 3] * w * w * w;
             if (bodyCursor === bodyList.length) bodyList = grow(bodyList);
             bodyList[bodyCursor++] = b;
           }
         }
       }
-      const rho = poly6Coefficient * (m * fluidSum + boundarySum);
+      const rho = densityCoefficient * (m * fluidSum + boundarySum);
       densities[i] = rho;
       const p = k * (rho - rho0);
       pressures[i] = clampNegativePressure && p < 0 ? 0 : p;
@@ -586,6 +588,7 @@ export class CpuSolver {
     if (!this.forcesCurrent) this.updateForces();
     const t0 = performance.now();
     const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
+    this.relaxation?.steer(this.velocities, this.accelerations, this.count);
     this.integrate(chosen);
     if (this.integrateBodies)
       for (const body of this.bodies) body.integrate(chosen, this.params.gravity, this.walls);
@@ -630,7 +633,6 @@ export class CpuSolver {
       throw new FluidUnstableError(this.stepCount, nonFinite);
     }
     const open = this.open;
-    const keep = Math.exp(-this.velocityDamping * dt);
     for (let i = 0; i < n; i++) {
       let outside = false;
       let leaving = false;
@@ -648,7 +650,7 @@ export class CpuSolver {
           v = v > 0 ? -v * SAFETY_NET_RESTITUTION : v;
           outside = true;
         }
-        vel[4 * i + a] = v * keep;
+        vel[4 * i + a] = v;
         pos[4 * i + a] = x;
       }
       if (leaving && open) {

@@ -1,4 +1,5 @@
 import { CpuSolver, type FluidSetup } from './cpuSolver';
+import { FireRelaxation } from './relaxation';
 
 /**
  * Moves the fluid particles next to walls so that each reads its hydrostatic target density at
@@ -24,7 +25,7 @@ export function balanceDensityAtWalls(
     solver.sortParticles();
     solver.computeDensities();
     const { positions: pos, boundary, boundaryCellStarts: bStarts, grid, densities, ids } = solver;
-    const { h2, poly6GradientCoefficient: gradC } = solver.kernels;
+    const { h, h2, densityGradientCoefficient: gradC } = solver.kernels;
     const rows = new Int32Array(18);
     for (let i = 0; i < solver.count; i++) {
       const id = ids[i];
@@ -50,10 +51,12 @@ export function balanceDensityAtWalls(
           const dx = xi - boundary[4 * b];
           const dy = yi - boundary[4 * b + 1];
           const dz = zi - boundary[4 * b + 2];
-          const q = h2 - (dx * dx + dy * dy + dz * dz);
-          if (q <= 0) continue;
+          const r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= h2 || r2 === 0) continue;
           nearWall = true;
-          const s = boundary[4 * b + 3] * gradC * q * q;
+          // ∇W = gradC (h − r)² r⃗/r, the density kernel's gradient.
+          const r = Math.sqrt(r2);
+          const s = (boundary[4 * b + 3] * gradC * (h - r) * (h - r)) / r;
           gx += s * dx;
           gy += s * dy;
           gz += s * dz;
@@ -87,22 +90,17 @@ function writePositionsBack(solver: CpuSolver, setup: FluidSetup): void {
     for (let a = 0; a < 3; a++) setup.positions[4 * ids[i] + a] = pos[4 * i + a];
 }
 
-/** Rate (1/s) at which settleFluid damps velocities: about the tank's slosh rate, ~7 acoustic periods per 1/e at d = 0.01 m. */
-export const SETTLE_DAMPING_RATE = 30;
-
 /**
- * Lets the fluid settle for `seconds` into the discrete equilibrium of its own SPH forces before
- * t = 0: symplectic steps under gravity with every velocity damped by e^(−rate·dt), bodies held
- * where they are, emitters off. The pre-compressed lattice is only near that equilibrium: released
- * as built, a 6-column tank at rest rearranged, then rang at its acoustic period (±50–80% of
- * ρ0·g·depth at a probe) with kinetic energy ~1e-3 J/kg, and α = 0.05 takes seconds to damp it.
- * Settled for 1 s it keeps ~1e-6 J/kg after release. The damper acts only here, never in the run.
- * Writes the settled positions into `setup` (velocities are left as the scene set them).
+ * Relaxes the fluid for `seconds` of solver time toward a minimum of its own SPH energy before
+ * t = 0 (FIRE, relaxation.ts): bodies held where they are, emitters off. The pre-compressed lattice
+ * is only near that minimum: released as built, a 6-column tank at rest rearranged, then rang at
+ * its acoustic period (±50–80% of ρ0·g·depth at a probe) with kinetic energy ~1e-3 J/kg.
+ * Writes the relaxed positions into `setup` (velocities are left as the scene set them).
  */
-export function settleFluid(setup: FluidSetup, seconds: number, rate = SETTLE_DAMPING_RATE): void {
+export function relaxFluid(setup: FluidSetup, seconds: number): void {
   if (seconds <= 0) return;
   const solver = new CpuSolver({ ...setup, velocities: undefined, emitters: [], integrateBodies: false });
-  solver.velocityDamping = rate;
+  solver.relaxation = new FireRelaxation();
   while (solver.time < seconds) solver.step(undefined, seconds - solver.time + 1e-12);
   writePositionsBack(solver, setup);
 }

@@ -1,7 +1,10 @@
 /**
  * Müller, Charypar & Gross 2003 smoothing kernels in 3D, support radius h.
- * poly6 for density, spiky's gradient for pressure (poly6's gradient vanishes
- * at r → 0, so packed particles would not repel), viscosity's Laplacian for viscosity.
+ * spiky for density and its gradient for pressure, viscosity's Laplacian for viscosity.
+ * One kernel for density and pressure makes the pressure force the gradient of the energy that
+ * the density defines, so a fluid at rest stays at rest. Müller's poly6 density with spiky's
+ * gradient is not: it fed a still pool 0.05 W/kg (docs/water-coupling.md). poly6's own gradient
+ * vanishes at r → 0 and packed particles pair.
  * Constants are precomputed once per h; the hot loops call the inlined forms in cpuSolver.
  */
 export class SphKernels {
@@ -13,6 +16,10 @@ export class SphKernels {
   readonly poly6GradientCoefficient: number;
   /** 15 / (π h⁶) */
   readonly spikyCoefficient: number;
+  /** κ · 15 / (π h⁶): the density kernel's constant (FluidParams.densityKernelScale). */
+  readonly densityCoefficient: number;
+  /** κ · −45 / (π h⁶): the density kernel's gradient. */
+  readonly densityGradientCoefficient: number;
   /** −45 / (π h⁶) */
   readonly spikyGradientCoefficient: number;
   /** 15 / (2 π h³) */
@@ -20,7 +27,8 @@ export class SphKernels {
   /** 45 / (π h⁶) */
   readonly viscosityLaplacianCoefficient: number;
 
-  constructor(h: number) {
+  /** `densityScale`: κ on the density kernel (FluidParams.densityKernelScale); 1 is spiky itself. */
+  constructor(h: number, densityScale = 1) {
     if (!(h > 0) || !Number.isFinite(h))
       throw new RangeError(`smoothing radius must be a positive number, got ${h}`);
     this.h = h;
@@ -32,6 +40,8 @@ export class SphKernels {
     this.poly6GradientCoefficient = -945 / (32 * Math.PI * h9);
     this.spikyCoefficient = 15 / (Math.PI * h6);
     this.spikyGradientCoefficient = -45 / (Math.PI * h6);
+    this.densityCoefficient = densityScale * this.spikyCoefficient;
+    this.densityGradientCoefficient = densityScale * this.spikyGradientCoefficient;
     this.viscosityCoefficient = 15 / (2 * Math.PI * h3);
     this.viscosityLaplacianCoefficient = 45 / (Math.PI * h6);
   }
@@ -48,6 +58,13 @@ export class SphKernels {
     if (r2 >= this.h2) return 0;
     const q = this.h2 - r2;
     return this.poly6GradientCoefficient * q * q;
+  }
+
+  /** The density kernel κ·W_spiky for squared distance r² (the solvers inline it). */
+  density(r2: number): number {
+    if (r2 >= this.h2) return 0;
+    const q = this.h - Math.sqrt(r2);
+    return this.densityCoefficient * q * q * q;
   }
 
   spiky(r: number): number {

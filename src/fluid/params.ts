@@ -1,4 +1,5 @@
 import { GRAVITY, WATER_DENSITY } from '../core/constants';
+import { SphKernels } from './kernels';
 
 /** Solver parameters in SI units (m, kg, s). */
 export interface FluidParams {
@@ -39,11 +40,17 @@ export interface FluidParams {
    * A global constant keeps the force pairwise antisymmetric (momentum is still conserved).
    */
   pressureGradientCorrection: number;
+  /**
+   * κ on the density kernel, ρ_i = κ Σ m W_spiky: 1/(d³ Σ_lattice W_spiky), so the rest lattice
+   * reads ρ0 with m = ρ0·d³, the water's real mass. Spiky alone sums to 1.28/d³ at h = 1.9·d (its
+   * peak at r = 0 is 70% of it). A global constant: the force stays the density's own gradient.
+   */
+  densityKernelScale: number;
   /** β on the Akinci boundary pressure; boundaryPressureCorrection() in boundary.ts computes the value that holds the first layer at d/2. */
   boundaryPressureCorrection: number;
 }
 
-/** Default h = 1.9·d: the poly6 sum over a full cubic lattice is then 0.998 (27 neighbours), see defaultSmoothingRadius. */
+/** Default h = 1.9·d: 27 neighbours on a cubic lattice, see defaultSmoothingRadius. */
 export const SMOOTHING_RADIUS_PER_SPACING = 1.9;
 
 /**
@@ -76,6 +83,15 @@ export function speedOfSoundFor(fluidHeight: number, gravityMagnitude: number): 
   return 10 * vMax;
 }
 
+/**
+ * λ in dt ≤ λ·h/(c + v_max), h the support radius. At 0.4 the finest lattice modes ran near
+ * symplectic Euler's limit ω·dt = 2: a still 4.5 × 1.2 × 3 m pool with every dissipation off gained
+ * 0.013 W/kg, and with α = 0.05 rang at 1e-3 J/kg for good. At 0.3 it gains 1e-3 W/kg, which α
+ * takes: the relaxed pool's jitter falls below 6e-5 J/kg within 3 s, as at 0.25, for 20% fewer
+ * steps (docs/water-coupling.md).
+ */
+export const CFL_FACTOR = 0.3;
+
 /** Water's kinematic viscosity at 20 °C (m²/s). */
 export const WATER_KINEMATIC_VISCOSITY = 1.0e-6;
 
@@ -90,38 +106,44 @@ export function defaultViscosity(restDensity: number): number {
   return restDensity * WATER_KINEMATIC_VISCOSITY;
 }
 
+/** κ = 1/(d³ Σ_j W_spiky) over a full cubic lattice of spacing d (FluidParams.densityKernelScale). */
+export function densityKernelScale(smoothingRadius: number, spacing: number): number {
+  return 1 / (spacing ** 3 * latticeDensitySum(smoothingRadius, spacing, 1));
+}
+
 /**
- * Σ_j W_poly6(x_i − x_j) over a full lattice (1/m³), itself included: cubic of side d, or with
+ * Σ_j κ W_spiky(x_i − x_j) over a full lattice (1/m³), itself included: cubic of side d, or with
  * the sides (sx, sy, sz) of a lattice fitted to the fluid boxes (scene.ts fittedLattice).
  */
-export function latticeDensitySum(smoothingRadius: number, spacing: number | readonly number[]): number {
+export function latticeDensitySum(
+  smoothingRadius: number,
+  spacing: number | readonly number[],
+  densityScale: number,
+): number {
   const [sx, sy, sz] = typeof spacing === 'number' ? [spacing, spacing, spacing] : spacing;
-  const h2 = smoothingRadius * smoothingRadius;
   const reach = [sx, sy, sz].map((s) => Math.ceil(smoothingRadius / s));
-  const coefficient = 315 / (64 * Math.PI * smoothingRadius ** 9);
+  const kernels = new SphKernels(smoothingRadius, densityScale);
   let sum = 0;
   for (let i = -reach[0]; i <= reach[0]; i++) {
     for (let j = -reach[1]; j <= reach[1]; j++) {
-      for (let k = -reach[2]; k <= reach[2]; k++) {
-        const q = h2 - ((i * sx) ** 2 + (j * sy) ** 2 + (k * sz) ** 2);
-        if (q > 0) sum += coefficient * q * q * q;
-      }
+      for (let k = -reach[2]; k <= reach[2]; k++)
+        sum += kernels.density((i * sx) ** 2 + (j * sy) ** 2 + (k * sz) ** 2);
     }
   }
   return sum;
 }
 
 /**
- * m = ρ0 / Σ_j W_ij on the rest lattice, so the lattice sits exactly at ρ0 (sph.md). With m = ρ0·d³
- * it sits at 0.998·ρ0 at h = 1.9·d: −0.2% is −k·0.002·ρ0 of pressure, the weight of 7 cm of water at
- * c = 20 m/s, and a tank started so falls onto its own pressure and rings.
+ * m = ρ0 / Σ_j W_ij on the rest lattice, so the lattice sits exactly at ρ0 (sph.md): ρ0·d³ on a cubic
+ * lattice, where κ was taken; on a fitted lattice the value that makes it read ρ0 too.
  */
 export function calibratedParticleMass(
   restDensity: number,
   smoothingRadius: number,
   spacing: number | readonly number[],
+  densityScale: number,
 ): number {
-  return restDensity / latticeDensitySum(smoothingRadius, spacing);
+  return restDensity / latticeDensitySum(smoothingRadius, spacing, densityScale);
 }
 
 /** 1/M of the spiky gradient on a cubic lattice of spacing d (see FluidParams.pressureGradientCorrection). */
@@ -160,6 +182,7 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
   const g = Math.hypot(gravity[0], gravity[1], gravity[2]);
   const stiffness = overrides.stiffness ?? speedOfSoundFor(context.fluidHeight, g) ** 2;
   const viscosity = overrides.viscosity ?? defaultViscosity(restDensity);
+  const densityScale = overrides.densityKernelScale ?? densityKernelScale(smoothingRadius, context.spacing);
   return {
     smoothingRadius,
     restDensity,
@@ -171,8 +194,13 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
     timeStep: overrides.timeStep ?? null,
     particleMass:
       overrides.particleMass ??
-      calibratedParticleMass(restDensity, smoothingRadius, context.latticeSpacing ?? context.spacing),
-    cflFactor: overrides.cflFactor ?? 0.4,
+      calibratedParticleMass(
+        restDensity,
+        smoothingRadius,
+        context.latticeSpacing ?? context.spacing,
+        densityScale,
+      ),
+    cflFactor: overrides.cflFactor ?? CFL_FACTOR,
     maxTimeStep: overrides.maxTimeStep ?? 5e-3,
     clampNegativePressure: overrides.clampNegativePressure ?? true,
     pressureGradientCorrection:
@@ -180,5 +208,6 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
     // boundary.ts's β (1.83 at h = 1.9·d, 1.87 with samples at d/2) puts the layer at 0.53·d but made a 6-column tank read
     // 10% high and ring (KE 0.3 of its peak after 1.1 s); the default stays at Akinci's 1 (layer at 0.37·d).
     boundaryPressureCorrection: overrides.boundaryPressureCorrection ?? 1,
+    densityKernelScale: densityScale,
   };
 }

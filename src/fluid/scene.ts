@@ -7,7 +7,7 @@ import {
   sampleOrientedBoxSurface,
   type OrientedBox,
 } from './geometry';
-import { balanceDensityAtWalls, settleFluid } from './initialBalance';
+import { balanceDensityAtWalls, relaxFluid } from './initialBalance';
 import { defaultSmoothingRadius, resolveParams, type FluidParams } from './params';
 import { SceneError, type BodyDescription, type Obstacle, type SceneDescription } from './sceneSchema';
 import type { RigidBodySetup } from './bodies';
@@ -275,7 +275,12 @@ export function buildScene(
       ),
     ),
   ];
-  const boundary = createBoundaryParticles(surfaces, params.smoothingRadius, params.restDensity);
+  const boundary = createBoundaryParticles(
+    surfaces,
+    params.smoothingRadius,
+    params.restDensity,
+    params.densityKernelScale,
+  );
   const positions = new Float32Array(points);
   const targets = precompressHydrostatically(positions, lattice, cell, params);
   let velocities: Float32Array | undefined;
@@ -304,6 +309,6 @@ export function buildScene(
       : undefined,
   };
   if (options.balanceAtWalls ?? true) balanceDensityAtWalls(setup, targets, d);
-  if (scene.settle) settleFluid(setup, scene.settle);
+  if (scene.settle) relaxFluid(setup, scene.settle);
   return setup;
 }

@@ -59,6 +59,7 @@ const paramsSchema = z
     clampNegativePressure: z.boolean({ error: 'expected true or false' }),
     pressureGradientCorrection: positive,
     boundaryPressureCorrection: positive,
+    densityKernelScale: positive,
   })
   .partial()
   .strict();
@@ -145,8 +146,8 @@ export const sceneSchema = z
     jitter: z.number().min(0).max(0.5, 'must be at most 0.5').optional(),
     initialVelocity: finiteVec3.optional(),
     /**
-     * Seconds the fluid settles before t = 0, its velocities damped (settleFluid): a tank that
-     * starts at rest, not ringing. Costs that many simulated seconds on the CPU at build time.
+     * Seconds of solver time the fluid relaxes toward its energy minimum before t = 0 (relaxFluid,
+     * FIRE): a tank that starts at rest, not ringing. Costs that many simulated seconds on the CPU at build time.
      */
     settle: z.number({ error: 'expected a number' }).min(0).max(10, 'must be at most 10 s').optional(),
     params: paramsSchema.optional(),

@@ -14,6 +14,7 @@ export interface DebugInfo {
     heldTicks: number;
     simulatedSeconds: number;
     failure?: string;
+    sleeping?: boolean;
   }[];
 }
 
@@ -49,6 +50,7 @@ export class DebugOverlay {
         (p) =>
           `${p.id}: ${p.solver}, ${p.particles.toLocaleString('en')} particles, ${p.subSteps} sub-steps` +
           `, ${p.simulatedSeconds.toFixed(1)} s simulated${p.heldTicks ? `, ${p.heldTicks} ticks held` : ''}` +
+          (p.sleeping ? ', asleep' : '') +
           (p.failure ? `, no water: ${p.failure}` : ''),
       ),
     ];

@@ -3,14 +3,15 @@
  * The CPU solver's energy budget with every dissipation off (α = 0, μ = 0, no damping): a report, not a
  * test. An SPH whose forces derive from its density estimate conserves E = KE + PE + c·U, with
  * U = Σ k·(ln(ρ/ρ0) + ρ0/ρ − 1) per kg (the internal energy of p = k(ρ − ρ0), clamped p ≥ 0) and c the
- * global pressure-gradient factor. Müller's pair (poly6 density, spiky gradient) does not derive from
- * one kernel, so E drifts; docs/water-coupling.md ("Where the still water's energy comes from") reads
- * these numbers.
+ * global pressure-gradient factor. The solver's density and pressure use one kernel (spiky), so E
+ * should hold; Müller's pair (poly6 density, spiky gradient), which the solver used before, drifted
+ * by 0.05 W/kg (docs/water-coupling.md, "Where the still water's energy comes from").
  *   1. A closed box, no gravity, the lattice at a uniform 2% over-pressure, jittered by 0.01·d.
- *   2. A still pool (4.5 × 1.2 × 3 m, d = 0.125 m) under gravity, damped for 1.5 s, then released.
+ *   2. A still pool (4.5 × 1.2 × 3 m, d = 0.125 m) under gravity, relaxed for 1.5 s (FIRE), then released.
  */
 import { CpuSolver, type FluidSetup } from '../../src/fluid/cpuSolver';
 import { kineticEnergy } from '../../src/fluid/diagnostics';
+import { FireRelaxation } from '../../src/fluid/relaxation';
 import { buildScene } from '../../src/fluid/scene';
 import { parseCli } from '../cli';
 import { describeMachine, printTable } from './machine';
@@ -87,7 +88,7 @@ for (let i = 0; i < box.positions.length / 4; i++)
 const closed = undamped(box, { gravity: [0, 0, 0], restDensity: box.params.restDensity * 0.98 });
 rows.push(...audit('closed box, g = 0', closed, quick ? 0.2 : 0.5, 0.1));
 
-// 2. A still pool: settled under the game's damping, then every dissipation off.
+// 2. A still pool: relaxed as the game relaxes its pools, then every dissipation off.
 const [x, y, z] = quick ? [2, 1, 2] : [4.5, 1.2, 3];
 const pool = buildScene({
   domain: { min: [0, 0, 0], max: [x, y + 0.5, z] },
@@ -97,7 +98,7 @@ const pool = buildScene({
   recordEvery: 1,
 });
 const settling = new CpuSolver(pool);
-settling.velocityDamping = 30;
+settling.relaxation = new FireRelaxation();
 while (settling.time < 1.5 - 1e-9) settling.advance(1 / 120);
 const released = undamped({
   ...pool,

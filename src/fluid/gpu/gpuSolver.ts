@@ -8,11 +8,12 @@ import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
 import { nextSubStep, setupSpacing, type FluidParams } from '../params';
 import type { Box } from '../../core/box';
+import { FIRE } from '../relaxation';
 import { GpuBitonicSort, GpuCountingSort, type GpuSort, type SortMethod } from './cellSorts';
 import type { GpuContext } from './context';
 import { encodeDispatch, workgroupGrid, type Dispatch } from './dispatch';
 import { createKernels, type ComputeKernel } from './kernels';
-import { EMITTER, MAX_GPU_BODIES, SIM_PARAMS, writeStruct } from './layout';
+import { EMITTER, MAX_GPU_BODIES, RELAX_STATE, SIM_PARAMS, writeStruct } from './layout';
 import { GpuPrefixScan } from './prefixScan';
 import {
   BODY_STATS_BYTES,
@@ -124,7 +125,8 @@ export class GpuSolver {
   private readonly statsRing: StatsRing;
   private readonly reader: BufferReader;
   private readonly dtScratch = new Float32Array(1);
-  private velocityDampingRate = 0;
+  private relaxing = false;
+  private relaxDispatches: Dispatch[] = [];
   private forcesCurrent = false;
   /** stepCount when the forces (and the stats maxima) were last computed. */
   private forcesStep = 0;
@@ -160,7 +162,7 @@ export class GpuSolver {
     this.params = setup.params;
     this.domain = setup.domain;
     this.sortMethod = sort;
-    this.kernels = new SphKernels(setup.params.smoothingRadius);
+    this.kernels = new SphKernels(setup.params.smoothingRadius, setup.params.densityKernelScale);
     this.grid = new GridGeometry(setup.domain.min, setup.domain.max, setup.params.smoothingRadius);
     this.count = setup.positions.length / 4;
     this.boundaryCount = setup.boundary.length / 4;
@@ -172,9 +174,7 @@ export class GpuSolver {
       throw new RangeError(`${this.grid.cellCount} grid cells exceed this device's buffer limit`);
 
     const spacing = setupSpacing(setup);
-    this.bodies = (setup.bodies ?? []).map(
-      (body) => new RigidBody(body, spacing, setup.params.smoothingRadius, setup.params.restDensity),
-    );
+    this.bodies = (setup.bodies ?? []).map((body) => new RigidBody(body, spacing, setup.params));
     if (this.bodies.length > MAX_GPU_BODIES)
       throw new RangeError(
         `${this.bodies.length} bodies exceed the GPU solver's ${MAX_GPU_BODIES} per solver`,
@@ -262,6 +262,11 @@ export class GpuSolver {
         grid: [1, 1],
       };
     }
+    this.relaxDispatches = [
+      dispatch(k.relaxSums),
+      { pipeline: k.relaxState.pipeline, bindGroup: k.relaxState.bind(b), grid: [1, 1] },
+      dispatch(k.relaxSteer),
+    ];
     this.integrateDispatch = dispatch(k.integrate);
     this.emitDispatch = this.emitters.length > 0 ? dispatch(k.emit) : null;
     this.neighbourDispatch = dispatch(k.neighbourCount);
@@ -284,7 +289,7 @@ export class GpuSolver {
       h2: kn.h2,
       domainMin: this.domain.min,
       domainMax: this.domain.max,
-      poly6Coefficient: kn.poly6Coefficient,
+      densityCoefficient: kn.densityCoefficient,
       gravity: p.gravity,
       // As CpuSolver: the spiky gradient times the lattice correction (1 when a scene predates it).
       pressureGradientCoefficient: kn.spikyGradientCoefficient * (p.pressureGradientCorrection ?? 1),
@@ -298,7 +303,6 @@ export class GpuSolver {
       bodyCount: this.bodies.length,
       openFaces: this.open ? openFaceMask(this.open.faces) : 0,
       emitterCount: this.emitters.length,
-      velocityDamping: this.velocityDampingRate,
       respawnMin: this.open?.respawn.min ?? [0, 0, 0],
       respawnDims: this.open ? respawnDims(this.open.respawn, this.spacing) : [1, 1, 1],
       spacing: this.spacing,
@@ -543,17 +547,19 @@ export class GpuSolver {
   }
 
   /**
-   * Damps every particle's velocity by e^(−rate·dt) per step from the next step on (CpuSolver's
-   * velocityDamping): for settling a pool at rest, never in a run (0 turns it off).
+   * Relaxes the fluid toward a minimum of its energy from the next step on (FIRE, relaxation.ts:
+   * CpuSolver.relaxation): for a pool at rest before play, never in a run. Turned on, FIRE starts
+   * from its first α.
    */
-  setVelocityDamping(rate: number): void {
-    if (rate === this.velocityDampingRate) return;
-    this.velocityDampingRate = rate;
-    this.device.queue.writeBuffer(
-      this.buffers.params,
-      SIM_PARAMS.offsets.velocityDamping,
-      new Float32Array([rate]),
-    );
+  setRelaxing(on: boolean): void {
+    if (on === this.relaxing) return;
+    this.relaxing = on;
+    if (on)
+      this.device.queue.writeBuffer(
+        this.buffers.fireState,
+        0,
+        writeStruct(RELAX_STATE, { alpha: FIRE.alphaStart, keep: 1, toward: 0, stepsSinceStop: 0, stops: 0 }),
+      );
   }
 
   /** One step, recorded and submitted without waiting. `dt` absent: fixed timeStep, else the adaptive one, at most `limit`. */
@@ -568,6 +574,7 @@ export class GpuSolver {
       encoder.clearBuffer(this.buffers.emitterClaims);
     }
     const pass = encoder.beginComputePass({ label: 'GpuSolver.integrate' });
+    if (this.relaxing) for (const d of this.relaxDispatches) encodeDispatch(pass, d);
     encodeDispatch(pass, this.integrateDispatch);
     if (this.emitDispatch) encodeDispatch(pass, this.emitDispatch);
     if (this.offsetAdvanceRequested && this.offsetAdvanceDispatch)

@@ -112,7 +112,7 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['domainMin', 'vec3f', 'safety-net box'],
   ['h2', 'f32', 'h squared'],
   ['domainMax', 'vec3f', 'safety-net box'],
-  ['poly6Coefficient', 'f32', '315 / (64 pi h^9)'],
+  ['densityCoefficient', 'f32', 'kappa 15 / (pi h^6): the density kernel, spiky'],
   ['gravity', 'vec3f', 'm/s^2'],
   ['pressureGradientCoefficient', 'f32', '-45 / (pi h^6) * pressureGradientCorrection'],
   ['particleMass', 'f32', 'kg'],
@@ -133,7 +133,6 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['spacing', 'f32', 'lattice spacing d'],
   ['respawnVelocity', 'vec3f', 'along gravity, sqrt(2 |g| d)'],
   ['emitterCount', 'u32', 'emitters (at most 8)'],
-  ['velocityDamping', 'f32', 'settling only (1/s): velocities kept e^(-rate dt) per step, else 0'],
 ]);
 
 /** One level of the multi-level prefix scan. */
@@ -144,6 +143,15 @@ export const BITONIC_STAGE = defineStruct('BitonicStage', [
   ['k', 'u32', 'size of the bitonic sequences being merged'],
   ['j', 'u32', 'compare distance'],
   ['pairCount', 'u32', 'padded length / 2'],
+]);
+
+/** FIRE's state (relaxation.ts) on the GPU: relaxState writes it each relaxing step, relaxSteer reads it. */
+export const RELAX_STATE = defineStruct('RelaxState', [
+  ['alpha', 'f32', 'the mixing factor'],
+  ['keep', 'f32', 'this step: v <- keep v + toward a'],
+  ['toward', 'f32', 'this step: alpha |v| / |a|, or 0 after a stop'],
+  ['stepsSinceStop', 'u32', 'steps with P > 0 since the last stop'],
+  ['stops', 'u32', 'stops so far (P <= 0)'],
 ]);
 
 /** One emitter as the emit pass sees it this step (written by GpuSolver every step). */
@@ -195,6 +203,7 @@ export const DIFFUSE_PARAMS = defineStruct('DiffuseParams', [
 /** Every struct the shaders share, in the order they are emitted. */
 export const SHARED_STRUCTS: readonly StructLayout[] = [
   SIM_PARAMS,
+  RELAX_STATE,
   SCAN_LEVEL,
   BITONIC_STAGE,
   EMITTER,

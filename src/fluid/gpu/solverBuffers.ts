@@ -1,7 +1,7 @@
 import type { FluidSetup } from '../cpuSolver';
 import { CellSort, gather, type GridGeometry } from '../grid';
 import { BODY_STATS_BYTES, STATS_BYTES } from './readback';
-import { EMITTER, MAX_GPU_BODIES, SIM_PARAMS } from './layout';
+import { EMITTER, MAX_GPU_BODIES, RELAX_STATE, SIM_PARAMS } from './layout';
 
 /**
  * The solver's GPU memory, structure of arrays as on the CPU: vec4 per particle for
@@ -43,6 +43,9 @@ export interface SolverBuffers {
   emitters: GPUBuffer;
   emitterDisks: GPUBuffer;
   emitterClaims: GPUBuffer;
+  /** Relaxing (FIRE): relaxSums' (Σ a·v, Σ v², Σ a²) per particle workgroup, and FIRE's RelaxState. */
+  relaxPartials: GPUBuffer;
+  fireState: GPUBuffer;
 }
 
 /** What the solver's bodies need in buffers. */
@@ -96,6 +99,13 @@ export function createSolverBuffers(
     emitters: make('emitters', EMITTER.size * emitters.count),
     emitterDisks: make('emitterDisks', 16 * emitters.diskPoints),
     emitterClaims: make('emitterClaims', 4 * emitters.count),
+    // Exactly one vec4 per workgroup of the particle grid: relaxState sums arrayLength of them.
+    relaxPartials: device.createBuffer({
+      label: 'GpuSolver.relaxPartials',
+      size: 16 * Math.max(1, bodies.partialGroups),
+      usage: storage,
+    }),
+    fireState: make('fireState', RELAX_STATE.size),
   };
   const q = device.queue;
   q.writeBuffer(b.positions, 0, new Float32Array(setup.positions));

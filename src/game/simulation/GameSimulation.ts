@@ -27,8 +27,14 @@ import type {
 } from './entities/movingElements';
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
-import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
-import { CpuFluidPool, FluidPoolError, NO_FORCE, type FluidPool, type PoolInfo } from '../water/fluidPool';
+import {
+  CpuFluidPool,
+  FluidPoolError,
+  NO_FORCE,
+  RESIDENT_DAMPING_RATE,
+  type FluidPool,
+  type PoolInfo,
+} from '../water/fluidPool';
 import type { ArrivedForce } from '../water/coupling';
 import type { CoupledShape } from '../water/addedMass';
 import { WaterCoupling, type CouplingOptions } from '../water/coupling';
@@ -342,9 +348,9 @@ export class GameSimulation {
         this.events.push({ type: 'waterSlowed', tick, pool: pool.id });
       }
     });
-    // A settling pool's resident floaters settle with its water (PoolSettling).
-    const keep = Math.exp(-SETTLE_DAMPING_RATE * TICK_SECONDS);
-    for (const b of new Set(this.pools.flatMap((p) => p.settlingResidents))) this.floaters[b - 1].damp(keep);
+    // A relaxing pool's resident floaters come to rest with its water (PoolRelaxation).
+    const keep = Math.exp(-RESIDENT_DAMPING_RATE * TICK_SECONDS);
+    for (const b of new Set(this.pools.flatMap((p) => p.relaxingResidents))) this.floaters[b - 1].damp(keep);
     arrived.forEach((forces, b) => {
       const { force, torque, extraMass } = this.coupling.forBody(b, forces);
       if (b === 0) {

@@ -1,8 +1,9 @@
 import type { BodyForce, RigidBodyState } from '../../fluid/bodies';
 import { CpuSolver } from '../../fluid/cpuSolver';
+import { kineticEnergy } from '../../fluid/diagnostics';
 import { DiffuseParticles } from '../../fluid/diffuse/diffuseParticles';
+import { FireRelaxation } from '../../fluid/relaxation';
 import type { DiffuseCounts, DiffuseParams } from '../../fluid/diffuse/diffuseParams';
-import { SETTLE_DAMPING_RATE } from '../../fluid/initialBalance';
 import { buildScene } from '../../fluid/scene';
 import { nextSubStep } from '../../fluid/params';
 import { BALL_BODY, type PoolScene } from './poolScene';
@@ -32,6 +33,8 @@ export interface PoolInfo {
   heldTicks: number;
   /** Why the pool has no water: its rebuild failed, on its solver and on the fallback. */
   failure?: string;
+  /** At rest with nobody near: its ticks advance its clock only (PoolSleep). Absent: never sleeps. */
+  sleeping?: boolean;
 }
 
 /** A pool's solver failed for a reason other than instability (its worker threw): it is rebuilt the same way. */
@@ -105,8 +108,8 @@ export interface FluidPool {
    * arrived, with its age (WaterCoupling corrects it for what the body did since).
    */
   bodyForce(k: number): Readonly<ArrivedForce>;
-  /** The resident floaters (body indices) that the pool damped with its water in its newest tick: PoolSettling. */
-  readonly settlingResidents: readonly number[];
+  /** The resident floaters (body indices) damped while the pool relaxed in its newest tick: PoolRelaxation. */
+  readonly relaxingResidents: readonly number[];
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
   settle(): Promise<void>;
   info(): PoolInfo;
@@ -206,45 +209,81 @@ export function runTick(
   return steps;
 }
 
-/** Pool seconds a new pool settles for, while every body but its residents is out of its reach. */
-export const POOL_SETTLE_SECONDS = 1.5;
+/** Pool seconds a new pool relaxes for, while every body but its residents is out of its reach. */
+export const POOL_RELAX_SECONDS = 3;
 
 /**
- * A new pool's settling: SETTLE_DAMPING_RATE for its first POOL_SETTLE_SECONDS while no body but
- * its residents is within reach, then 0 for good. Seeded, a pool is only near the equilibrium of
- * its SPH forces: a 6 × 1.6 × 14 m pool rang at ~1e-2 J/kg (rms 0.15 m/s) for seconds, more at
- * level geometry inside it. Settled, it is at rest by the time the player arrives.
- * - No body ever meets damped water: settling ends the moment one comes within reach (a ball or
- *   push box dropped in at the start sees none).
- * - The residents (PoolScene.residents: a bridge's planks, a raft, floating in the water from the
- *   start) settle with the water. GameSimulation damps them at the same rate while `damped` lists
- *   them. Left out, they kept the pool ringing, and the pool rocked them at 0.1 m/s for good.
+ * Kinetic energy per kg below which still water may sleep. A wave of amplitude a on water of depth
+ * H carries g·a²/(4H) of kinetic energy per kg, so 2e-4 J/kg is a 1 cm wave on a 1 m pool; a relaxed
+ * pool's own jitter is 5e-5–1.5e-4 J/kg (docs/water-coupling.md).
  */
-export class PoolSettling {
-  private settled = false;
+export const SLEEP_KINETIC_ENERGY = 2e-4;
+/** Ticks the water must stay below SLEEP_KINETIC_ENERGY, with nobody near, before it sleeps (0.5 s). */
+export const SLEEP_AFTER_TICKS = 60;
+
+/**
+ * Whether a pool sleeps: its water at rest (SLEEP_KINETIC_ENERGY for SLEEP_AFTER_TICKS), no body
+ * in its reach, no emitter on, not relaxing. A sleeping pool does not step: its state is exactly
+ * the one it fell asleep in, so waking (a body coming into reach, an emitter turning on) has no
+ * start-up transient. Level 3's far pools sleep while the ball is in the first.
+ */
+export class PoolSleep {
+  private quietTicks = 0;
+  asleep = false;
+
+  /** Whether the next tick sleeps; `quiet`: nobody near and no emitter on; `kineticPerKg`: the water's, after the last tick. */
+  update(quiet: boolean, kineticPerKg: number): boolean {
+    if (!quiet) {
+      this.quietTicks = 0;
+      this.asleep = false;
+      return false;
+    }
+    if (!this.asleep) this.quietTicks = kineticPerKg < SLEEP_KINETIC_ENERGY ? this.quietTicks + 1 : 0;
+    this.asleep = this.quietTicks >= SLEEP_AFTER_TICKS;
+    return this.asleep;
+  }
+}
+
+/** Rate (1/s) at which GameSimulation damps a relaxing pool's residents: about a plank's bobbing rate. */
+export const RESIDENT_DAMPING_RATE = 30;
+
+/**
+ * A new pool's relaxation: FIRE (fluid/relaxation.ts) for its first POOL_RELAX_SECONDS while no
+ * body but its residents is within reach, then a free run for good. Seeded, a pool is only near
+ * the minimum of its SPH energy: a 6 × 1.6 × 14 m pool rang at ~1e-2 J/kg (rms 0.15 m/s) for
+ * seconds, more at level geometry inside it. Relaxed, it is at rest by the time the player arrives.
+ * - No body ever meets relaxing water: relaxation ends the moment one comes within reach (a ball
+ *   or push box dropped in at the start sees none).
+ * - The residents (PoolScene.residents: a bridge's planks, a raft, floating in the water from the
+ *   start) come to rest with the water: GameSimulation damps them at RESIDENT_DAMPING_RATE while
+ *   `residentsDamped` lists them. Left free, they kept the pool ringing, and the pool rocked them
+ *   at 0.1 m/s for good.
+ */
+export class PoolRelaxation {
+  private done = false;
 
   constructor(
     private readonly residents: readonly number[],
     private readonly reaches: readonly Box[],
   ) {}
 
-  /** The velocity damping (1/s) of the tick that starts at `poolSeconds`, with the bodies where Havok has them. */
-  rate(poolSeconds: number, bodies: readonly BallState[]): number {
+  /** Whether the tick that starts at `poolSeconds` relaxes, with the bodies where Havok has them. */
+  relaxing(poolSeconds: number, bodies: readonly BallState[]): boolean {
     if (
-      !this.settled &&
+      !this.done &&
       // (A microsecond's slack: the pool's clock is a sum of sub-steps, rounded.)
-      (poolSeconds >= POOL_SETTLE_SECONDS - 1e-6 ||
+      (poolSeconds >= POOL_RELAX_SECONDS - 1e-6 ||
         this.reaches.some(
           (reach, k) => !this.residents.includes(k) && strictlyInsideBox(bodies[k].position, reach),
         ))
     )
-      this.settled = true;
-    return this.settled ? 0 : SETTLE_DAMPING_RATE;
+      this.done = true;
+    return !this.done;
   }
 
-  /** The residents damped with the water in the newest tick (none once settled). */
-  get damped(): readonly number[] {
-    return this.settled ? [] : this.residents;
+  /** The residents damped while the water relaxed in the newest tick (none once it is done). */
+  get residentsDamped(): readonly number[] {
+    return this.done ? [] : this.residents;
   }
 }
 
@@ -307,7 +346,10 @@ export class CpuFluidPool implements FluidPool {
   private readonly forces: LaggedForces;
   private tickCount = 0;
   private lastSubSteps = 0;
-  private readonly settling: PoolSettling;
+  private readonly relaxation: PoolRelaxation;
+  private readonly sleep = new PoolSleep();
+  /** The water's kinetic energy per kg after the newest stepped tick (PoolSleep). */
+  private kineticPerKg = Infinity;
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
   ballContacts = 0;
   /** The CPU pool runs in the tick's own time: never behind. */
@@ -332,7 +374,7 @@ export class CpuFluidPool implements FluidPool {
       this.solver.params.smoothingRadius,
     );
     this.forces = new LaggedForces(lagTicks);
-    this.settling = new PoolSettling(pool.residents, this.slots.reach);
+    this.relaxation = new PoolRelaxation(pool.residents, this.slots.reach);
     this.inFlight = new InFlightOffsets(this.solver.bodies.length);
     const diffuse = diffuseOverrides(options.diffuse);
     this.diffuse = diffuse ? DiffuseParticles.forFluid(pool.scene.spacing, this.solver.count, diffuse) : null;
@@ -343,8 +385,8 @@ export class CpuFluidPool implements FluidPool {
     return this.diffuse?.counts() ?? null;
   }
 
-  get settlingResidents(): readonly number[] {
-    return this.settling.damped;
+  get relaxingResidents(): readonly number[] {
+    return this.relaxation.residentsDamped;
   }
 
   /** The fluid's impulses Havok has not applied yet (lagged ticks with dynamics). */
@@ -368,7 +410,22 @@ export class CpuFluidPool implements FluidPool {
    */
   tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[], applied?: readonly Vec3[]): void {
     const s = this.solver;
-    s.velocityDamping = this.settling.rate(s.time, bodies);
+    const relaxing = this.relaxation.relaxing(s.time, bodies);
+    if (relaxing !== (s.relaxation !== null)) s.relaxation = relaxing ? new FireRelaxation() : null;
+    const present = bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k]));
+    const quiet = !relaxing && !present.includes(true) && !s.emitters.some((e) => e.isOn(s.time));
+    if (this.sleep.update(quiet, this.kineticPerKg)) {
+      // Asleep: the clock runs (emitters' schedules read it), nothing moves, no force on anyone.
+      s.time += TICK_SECONDS;
+      this.lastSubSteps = 0;
+      this.forces.record(
+        this.tickCount,
+        s.bodies.map(() => ({ force: [0, 0, 0] as Vec3, torque: [0, 0, 0] as Vec3, contacts: 0 })),
+      );
+      this.compensating = dynamics !== undefined;
+      this.tickCount++;
+      return;
+    }
     const impulses = s.bodies.map(() => [0, 0, 0, 0, 0, 0]);
     let contacts = 0;
     let elapsed = 0;
@@ -376,7 +433,6 @@ export class CpuFluidPool implements FluidPool {
     const carried =
       lockStep && dynamics ? bodies.map((b) => ({ ...b, velocity: [...b.velocity] as Vec3 })) : null;
     const offsets = lockStep || !dynamics || !this.useInFlight ? null : this.inFlight;
-    const present = bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k]));
     present.forEach((inReach, k) => !inReach && this.inFlight.reset(k));
     // Where the fluid sees each body at the tick's start: moved by its in-flight offset when it has one.
     const seen = bodies.map((b, k) => (offsets && dynamics?.[k] ? offsets.shifted(k, b) : b));
@@ -408,6 +464,7 @@ export class CpuFluidPool implements FluidPool {
       },
     });
     this.ballContacts = contacts;
+    this.kineticPerKg = kineticEnergy(s, 1) / Math.max(1, s.count);
     // Once a tick, from the last sub-step's state (it reads the fluid, never writes it).
     this.diffuse?.step(s, elapsed);
     this.compensating = dynamics !== undefined && (lockStep || this.useInFlight);
@@ -453,6 +510,7 @@ export class CpuFluidPool implements FluidPool {
       simulatedSeconds: this.solver.time,
       subSteps: this.lastSubSteps,
       heldTicks: 0,
+      sleeping: this.sleep.asleep,
     };
   }
 }

@@ -31,7 +31,7 @@ export type WorkerReply =
       info: PoolInfo;
       positions: Float32Array;
       ms: number;
-      settlingResidents: number[];
+      relaxingResidents: number[];
     }
   /** `unstable`: the solver's FluidUnstableError, field by field (an Error does not survive postMessage). */
   | {
@@ -79,7 +79,7 @@ self.onmessage = (event: MessageEvent<WorkerRequest>) => {
       info: pool.info(),
       positions,
       ms: performance.now() - started,
-      settlingResidents: [...pool.settlingResidents],
+      relaxingResidents: [...pool.relaxingResidents],
     },
     [positions.buffer],
   );

@@ -12,7 +12,7 @@ import {
   handedOut,
   bodySlots,
   runTick,
-  PoolSettling,
+  PoolRelaxation,
   type BallState,
   type BodyDynamics,
   type BodySlots,
@@ -46,7 +46,7 @@ export class GpuFluidPool implements FluidPool {
   private readonly stepTicks = new Map<number, number>();
   private readonly forces: LaggedForces;
   private tickCount = 0;
-  private readonly settling: PoolSettling;
+  private readonly relaxation: PoolRelaxation;
   private lastSubSteps = 0;
   ballContacts = 0;
   /** Whether the newest tick moved the bodies' samples by their in-flight offsets (dynamics given). */
@@ -70,11 +70,11 @@ export class GpuFluidPool implements FluidPool {
     solver.statsEveryStep = false;
     this.slots = bodySlots(solver.bodies, pool.parked, solver.domain, solver.params.smoothingRadius);
     this.forces = new LaggedForces(lagTicks);
-    this.settling = new PoolSettling(pool.residents, this.slots.reach);
+    this.relaxation = new PoolRelaxation(pool.residents, this.slots.reach);
   }
 
-  get settlingResidents(): readonly number[] {
-    return this.settling.damped;
+  get relaxingResidents(): readonly number[] {
+    return this.relaxation.residentsDamped;
   }
 
   /** `options.diffuse` is on unless set false: the game's GPU pools draw their spray, foam and bubbles. */
@@ -155,7 +155,7 @@ export class GpuFluidPool implements FluidPool {
       return;
     }
     const s = this.solver;
-    s.setVelocityDamping(this.settling.rate(s.time, bodies));
+    s.setRelaxing(this.relaxation.relaxing(s.time, bodies));
     s.beginForceAverage();
     // In-flight offsets (coupling.ts): what Havok applies in this tick is the force handed out
     // next; the GPU moves each body's samples by what it has pushed beyond that.

@@ -64,7 +64,7 @@ export interface PoolScene {
   parked: Vec3[];
   /**
    * The floaters (body indices) that start in this pool's water, a bridge's planks or a raft: the
-   * pool settles with them in it, damping them too (fluidPool's PoolSettling).
+   * pool settles with them in it, damping them too (fluidPool's PoolRelaxation).
    */
   residents: number[];
 }

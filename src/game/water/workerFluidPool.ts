@@ -36,7 +36,7 @@ export class WorkerFluidPool implements FluidPool {
   /** Worker milliseconds of the newest tick. */
   workerMs = 0;
   /** As the worker's pool had them in its newest answer. */
-  settlingResidents: readonly number[] = [];
+  relaxingResidents: readonly number[] = [];
   private tickCount = 0;
   /** Whether the newest request sent the bodies' dynamics (the worker keeps their in-flight offsets). */
   private compensating = false;
@@ -85,7 +85,7 @@ export class WorkerFluidPool implements FluidPool {
       this.ballContacts = reply.forces[0]?.contacts ?? 0;
       this.positions = reply.positions;
       this.workerMs = reply.ms;
-      this.settlingResidents = reply.settlingResidents;
+      this.relaxingResidents = reply.relaxingResidents;
       this.latestInfo = { ...reply.info, heldTicks: this.heldTicks };
     } else if (reply.type === 'failed') {
       this.failure = failureFrom(reply);

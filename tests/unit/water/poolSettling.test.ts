@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { kineticEnergy } from '../../../src/fluid/diagnostics';
-import { POOL_SETTLE_SECONDS, type CpuFluidPool } from '../../../src/game/water/fluidPool';
+import { POOL_RELAX_SECONDS, type CpuFluidPool } from '../../../src/game/water/fluidPool';
 import { levelWith, withFluidSim } from './pools';
 import { TICK_RATE } from '../../../src/core/constants';
 
@@ -29,13 +29,13 @@ describe('a new pool settles while no body is within its reach', () => {
       tick();
       const seeded = kineticPerKg(p);
       let peak = 0;
-      for (let t = 1; t < POOL_SETTLE_SECONDS * TICK_RATE; t++) {
+      for (let t = 1; t < POOL_RELAX_SECONDS * TICK_RATE; t++) {
         tick();
         peak = Math.max(peak, kineticPerKg(p));
       }
-      expect(p.solver.velocityDamping).toBeGreaterThan(0);
+      expect(p.solver.relaxation).not.toBeNull();
       tick();
-      expect(p.solver.velocityDamping).toBe(0);
+      expect(p.solver.relaxation).toBeNull();
       let after = 0;
       for (let t = 0; t < TICK_RATE / 2; t++) {
         tick();
@@ -56,13 +56,13 @@ describe('a new pool settles while no body is within its reach', () => {
     await withFluidSim(pool([0, 0.5, 8], [raft]), ({ sim, tick }) => {
       const p = sim.fluidPools[0] as CpuFluidPool;
       tick();
-      expect(sim.fluidPools[0].settlingResidents).toEqual([1]);
+      expect(sim.fluidPools[0].relaxingResidents).toEqual([1]);
       const seeded = kineticPerKg(p);
-      for (let t = 1; t < POOL_SETTLE_SECONDS * TICK_RATE; t++) tick();
-      expect(p.solver.velocityDamping).toBeGreaterThan(0);
+      for (let t = 1; t < POOL_RELAX_SECONDS * TICK_RATE; t++) tick();
+      expect(p.solver.relaxation).not.toBeNull();
       tick();
-      expect(p.solver.velocityDamping).toBe(0);
-      expect(sim.fluidPools[0].settlingResidents).toEqual([]);
+      expect(p.solver.relaxation).toBeNull();
+      expect(sim.fluidPools[0].relaxingResidents).toEqual([]);
       let after = 0;
       let boxSpeed = 0;
       for (let t = 0; t < TICK_RATE / 2; t++) {
@@ -83,7 +83,7 @@ describe('a new pool settles while no body is within its reach', () => {
   it('a ball dropped in at the start meets undamped water: the pool does not settle', async () => {
     await withFluidSim(pool([0, 0.2, 0]), ({ sim, tick }) => {
       tick();
-      expect((sim.fluidPools[0] as CpuFluidPool).solver.velocityDamping).toBe(0);
+      expect((sim.fluidPools[0] as CpuFluidPool).solver.relaxation).toBeNull();
     });
   }, 120_000);
 });

@@ -1,6 +1,7 @@
-// Density and pressure (CpuSolver.computeDensities): rho_i = W0 (m sum_j (h^2 - r^2)^3
-// + sum_b Psi_b (h^2 - r^2)^3), the fluid sum including i itself, the boundary term Akinci's
-// Psi-weighted poly6 over wall and body samples; p_i = k (rho_i - rho0), clamped at 0 when clampNegativePressure.
+// Density and pressure (CpuSolver.computeDensities): rho_i = W0 (m sum_j (h - r)^3
+// + sum_b Psi_b (h - r)^3), W0 = kappa 15 / (pi h^6): spiky, the kernel whose gradient the forces use;
+// the fluid sum includes i itself, the boundary term is Akinci's Psi-weighted sum over wall and
+// body samples; p_i = k (rho_i - rho0), clamped at 0 when clampNegativePressure.
 // The neighbourhood is 9 contiguous x-rows of cells; the same cellStarts bound every row.
 
 @group(0) @binding(0) var<uniform> params: SimParams;
@@ -28,6 +29,7 @@ fn density(
   let c = cellCoords(xi, params);
   let lo = neighbourLo(c);
   let hi = neighbourHi(c, params);
+  let h = params.h;
   let h2 = params.h2;
   var fluidSum = 0.0;
   var boundarySum = 0.0;
@@ -38,30 +40,33 @@ fn density(
       let end = rowBase + hi.x + 1u;
       for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
         let d = xi - sortedPositions[j].xyz;
-        let q = h2 - dot(d, d);
-        if (q > 0.0) {
-          fluidSum += q * q * q;
+        let r2 = dot(d, d);
+        if (r2 < h2) {
+          let w = h - sqrt(r2);
+          fluidSum += w * w * w;
         }
       }
       for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
         let s = boundary[b];
         let d = xi - s.xyz;
-        let q = h2 - dot(d, d);
-        if (q > 0.0) {
-          boundarySum += s.w * q * q * q;
+        let r2 = dot(d, d);
+        if (r2 < h2) {
+          let w = h - sqrt(r2);
+          boundarySum += s.w * w * w * w;
         }
       }
       for (var b = bodyCellStarts[first]; b < bodyCellStarts[end]; b++) {
         let s = bodySamples[3u * b];
         let d = xi - s.xyz;
-        let q = h2 - dot(d, d);
-        if (q > 0.0) {
-          boundarySum += s.w * q * q * q;
+        let r2 = dot(d, d);
+        if (r2 < h2) {
+          let w = h - sqrt(r2);
+          boundarySum += s.w * w * w * w;
         }
       }
     }
   }
-  let rho = params.poly6Coefficient * (params.particleMass * fluidSum + boundarySum);
+  let rho = params.densityCoefficient * (params.particleMass * fluidSum + boundarySum);
   densities[i] = rho;
   var p = params.stiffness * (rho - params.restDensity);
   if (params.clampNegativePressure != 0u && p < 0.0) {

@@ -72,6 +72,5 @@ fn integrate(
     atomicAdd(&stats[2], 1u);
   }
   positions[i] = vec4f(x, x0.w);
-  // Settling damps what the step leaves (CpuSolver.velocityDamping); 0 in a run: exp(0) = 1.
-  velocities[i] = vec4f(v * exp(-params.velocityDamping * dt), v0.w);
+  velocities[i] = vec4f(v, v0.w);
 }

@@ -150,7 +150,7 @@ export interface FloatingBodyEntity {
   applyForceAndTorque(force: [number, number, number], torque: [number, number, number]): void;
   /** Raises the box's inertia by `kg` (the added-mass correction; 0 out of the water). */
   setExtraMass(kg: number): void;
-  /** Scales its velocity and spin by `keep` (a pool settling with it in the water: PoolSettling). */
+  /** Scales its velocity and spin by `keep` (a pool settling with it in the water: PoolRelaxation). */
   damp(keep: number): void;
   /** Moves it to `position`, level and at rest (tests and tools: a body set down by hand). */
   place(position: [number, number, number]): void;

@@ -1,6 +1,7 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../../src/fluid/cpuSolver';
 import { kineticEnergy } from '../../../../src/fluid/diagnostics';
+import { FireRelaxation } from '../../../../src/fluid/relaxation';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
 import { buildScene } from '../../../../src/fluid/scene';
 import { compareForces, slotsById, testGpu } from './gpuContext';
@@ -44,24 +45,29 @@ describe('GpuSolver matches CpuSolver', () => {
     expect(counts.reduce((a, b) => a + b, 0) / gpu.count).toBeGreaterThan(10);
   });
 
-  it('settling damps velocities alike: after 20 damped steps both keep the same kinetic energy, within 1%', async () => {
+  it('relaxation (FIRE) steers velocities alike: after 40 relaxing steps both keep the same kinetic energy, within 1%', async () => {
     const setup = buildScene({ ...damBreakScene(0.02), params: { timeStep: 5e-4 } });
     const cpu = new CpuSolver(setup);
     const gpu = await GpuSolver.create(await testGpu(), setup);
     solvers.push(gpu);
     const free = new CpuSolver(setup);
-    cpu.velocityDamping = 200;
-    gpu.setVelocityDamping(200);
-    for (let s = 0; s < 20; s++) {
+    cpu.relaxation = new FireRelaxation();
+    gpu.setRelaxing(true);
+    for (let s = 0; s < 40; s++) {
       cpu.step();
       gpu.step();
       free.step();
     }
     const state = await gpu.readState();
-    const [damped, onGpu, undamped] = [cpu, state, free].map((s) => kineticEnergy(s, 1));
-    // e^(−200·5e-4) = 0.905 a step: the damping takes most of what 20 steps of a collapsing column gain.
-    expect(damped).toBeLessThan(0.5 * undamped);
-    expect(Math.abs(onGpu - damped) / damped).toBeLessThan(0.01);
+    const [relaxed, onGpu, unrelaxed] = [cpu, state, free].map((s) => kineticEnergy(s, 1));
+    console.log(
+      `FIRE on a dam break, 40 steps: CPU ${relaxed.toExponential(3)} J, GPU ${onGpu.toExponential(3)} J, free ${unrelaxed.toExponential(3)} J; CPU stops ${cpu.relaxation.stops}`,
+    );
+    // FIRE stopped the collapsing column (every velocity zeroed once P = Σ a·v turned negative) and
+    // steered it since: it keeps 10% less than a free one. The GPU must take the same decisions.
+    expect(cpu.relaxation.stops).toBeGreaterThan(0);
+    expect(relaxed).toBeLessThan(0.95 * unrelaxed);
+    expect(Math.abs(onGpu - relaxed) / relaxed).toBeLessThan(0.01);
   });
 
   it('a dam break after 50 steps: mean position difference under 0.1 × spacing', async () => {
