@@ -62,7 +62,8 @@ export const SAFETY_NET_RESTITUTION = 0.3;
  * Weakly compressible SPH after Müller, Charypar & Gross 2003, in SI units, on the CPU.
  * The reference the GPU solver is checked against. One step:
  *   1. counting sort by grid cell and reorder (positions, velocities, ids);
- *   2. density ρ_i = Σ_j m W_spiky + Σ_b Ψ_b W_spiky (the force's own kernel, kernels.ts), pressure p_i = k(ρ_i − ρ0) (clamped ≥ 0 by default);
+ *   2. density ρ_i = κ(Σ_j m W_spiky + Σ_b Ψ_b W_spiky), the force's own kernel (kernels.ts), pressure
+ *      p_i = k(ρ_i − ρ0) (clamped ≥ 0 by default);
  *   3. accelerations: the symmetric pressure term −Σ m_j (p_i/ρ_i² + p_j/ρ_j²) ∇W_spiky, Müller's
  *      viscosity Laplacian, gravity, and Akinci's boundary pressure −Ψ_b (p_i/ρ_i²) ∇W_ib, with
  *      boundary friction (the viscosity term against resting boundary particles). Akinci's form is the
@@ -70,7 +71,8 @@ export const SAFETY_NET_RESTITUTION = 0.3;
  *      with little viscosity it pumped energy into a tank at rest until it blew up (we measured that);
  *      (Müller's own form −(1/ρ_i) Σ m_j (p_i+p_j)/(2ρ_j) ∇W is also symmetric, but for a linear
  *      pressure field it yields only ½∇p: a tank at rest then reads twice ρ0·g·depth, as we measured);
- *   4. time step (fixed or CFL-adaptive), symplectic Euler, the domain box as a safety net.
+ *   4. time step (fixed or CFL-adaptive), while relaxing FIRE's steer (relaxation.ts), symplectic Euler,
+ *      the domain box as a safety net.
  * Layout: structure of arrays, vectors as vec4 (the GPU's alignment).
  */
 export class CpuSolver {

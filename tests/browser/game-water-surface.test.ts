@@ -1,10 +1,15 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { TICK_RATE } from '../../src/core/constants';
+import { POOL_RELAX_SECONDS } from '../../src/game/water/fluidPool';
 import type { Browser, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { launchChromium, saveScreenshot } from '../../testing/chromium';
 import { openTestPage, stepWith } from './gameHelpers';
 import { decodePng } from './image';
+
+/** Ticks until a new pool has relaxed (POOL_RELAX_SECONDS) and run free for a moment. */
+const RELAXED_TICKS = Math.ceil((POOL_RELAX_SECONDS + 0.2) * TICK_RATE);
 
 /**
  * A 2 × 1.5 × 2 m pool at d = 0.125 m (3,072 particles) at rest, and the ball on a platform
@@ -171,7 +176,8 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
       level(true),
     );
     expect(loaded.water[0]).toMatchObject({ solver: 'gpu', particles: 16 * 12 * 16 });
-    await stepWith(page, 24);
+    // Past the pool's relaxation (POOL_RELAX_SECONDS): the water as the player meets it.
+    await stepWith(page, RELAXED_TICKS);
 
     const particlesView = await page.evaluate(() => window.eoe!.setWaterRender('particles'));
     expect(particlesView).toEqual({
@@ -208,7 +214,7 @@ describe('the water surface (screen-space fluid rendering from the GPU solver’
     expect((ticking as { bigWrites: number }).bigWrites).toBe(0);
 
     await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/surface-test.json'), level(false));
-    await stepWith(page, 24 + 4);
+    await stepWith(page, RELAXED_TICKS + 4);
     const dry = await shot(page, 'surface-test-dry');
 
     const { width, height } = dry;

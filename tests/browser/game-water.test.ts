@@ -1,4 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { POOL_RELAX_SECONDS } from '../../src/game/water/fluidPool';
 import type { Browser, Page } from 'playwright-core';
 import { inject } from 'vitest';
 import { launchChromium, saveScreenshot } from '../../testing/chromium';
@@ -95,7 +96,7 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
 
   it('the coupling does not pump energy on the GPU either: a wood ball set down on a pool at rest, water and ball come to rest', async () => {
     // The energy test of tests/unit/water/coupling.test.ts (2 × 2 × 1 m, d = 0.125 m), on the page's
-    // GPU pool, for a short window: the ball waits on a pillar while the pool settles (1.5 s).
+    // GPU pool, for a short window: the ball waits on a pillar while the pool relaxes (3 s).
     const level = JSON.stringify({
       ...JSON.parse(poolLevel('wood')),
       spawn: { position: [6, 1.1, 0], material: 'wood' },
@@ -106,7 +107,7 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
       ],
     });
     await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'), level);
-    await stepWith(page, 192);
+    await stepWith(page, (POOL_RELAX_SECONDS + 0.1) * 120);
     const surface = -0.5;
     await page.evaluate((y) => window.eoe!.placeBall([0, y, 0]), surface + R + 0.05);
     // Every quarter second: the water's energy per kg and the ball's height; means per second.

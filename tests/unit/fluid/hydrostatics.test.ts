@@ -6,8 +6,13 @@ import { loadScene } from './helpers';
 import type { Vec3 } from '../../../src/core/vec';
 
 describe('hydrostatics (CPU reference)', () => {
-  it('a 1 m tank settles; time-averaged pressure at the bottom and mid-depth is ρ0·g·depth within 5%', () => {
-    const scene = loadScene('resting-tank');
+  it('a 1 m tank, relaxed, stays at rest; time-averaged pressure at the bottom and mid-depth is ρ0·g·depth within 5%', () => {
+    // Relaxed first, as every game pool is. Started from the raw lattice instead, this narrow tank
+    // (8 columns) rings at its acoustic period with ~1.5e-3 J/kg for seconds (an e-folding of ~4 s):
+    // the spiky density conserves energy, and only α damps that mode. Müller's poly6 density took it
+    // below 5% of its peak within 2 s, damping coherent modes while it fed noise
+    // (docs/water-coupling.md, "The fix").
+    const scene = { ...loadScene('resting-tank'), settle: 0.5 };
     const solver = new CpuSolver(buildScene(scene));
     const { restDensity: rho0, particleMass } = solver.params;
     const g = 9.81;

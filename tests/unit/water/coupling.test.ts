@@ -2,7 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { kineticEnergy } from '../../../src/fluid/diagnostics';
 import { BALL_MATERIALS, ballMass } from '../../../src/game/rules/materials';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
-import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
+import {
+  CpuFluidPool,
+  POOL_RELAX_SECONDS,
+  SLEEP_KINETIC_ENERGY,
+  type BallState,
+} from '../../../src/game/water/fluidPool';
 import { IN_FLIGHT_SECONDS, InFlightOffsets, WaterCoupling } from '../../../src/game/water/coupling';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
@@ -19,11 +24,12 @@ import { TICK_RATE, WATER_DENSITY, GRAVITY } from '../../../src/core/constants';
 const R = BALL_MATERIALS.wood.radius;
 const SPACING = 0.125;
 /**
- * "Within noise of zero": 1e-3 J/kg is the whole pool moving at 4.5 cm/s rms, a fifth of what a
- * freshly settled pool may keep (poolSettling.test.ts allows 5e-3). Measured from 5 s on: the
- * lock-step pool ≤ 2.1e-4, falling to 1e-5 by 13 s; the two-tick lag 3.0e-2–3.4e-2, not falling.
+ * "Within noise of zero": 2e-4 J/kg, the level below which a pool counts as still and may sleep
+ * (SLEEP_KINETIC_ENERGY: a 1 cm wave on 1 m of water). Measured from 5 s on: the game's coupling
+ * 3.7e-5 falling to 3e-6 J/kg, lock-step the same; the plain two-tick lag 3e-3–8e-3, not falling.
+ * (Before the still-water solver, docs/water-coupling.md, the noise was 1e-3 and the lag 3e-2.)
  */
-const NOISE_J_PER_KG = 1e-3;
+const NOISE_J_PER_KG = SLEEP_KINETIC_ENERGY;
 
 interface Run {
   /** Total kinetic energy per kg of water, mean of each second after the set-down. */
@@ -59,8 +65,8 @@ async function setDown(lagTicks: number, seconds: number, inFlight = true): Prom
     const solver = (sim.fluidPools[0] as CpuFluidPool).solver;
     const waterMass = solver.count * solver.params.particleMass;
     const mass = ballMass(BALL_MATERIALS.wood);
-    // The ball held far above while the pool settles (1.5 s), then set down 5 cm above the water.
-    for (let t = 0; t < 1.6 * TICK_RATE; t++) {
+    // The ball held far above while the pool relaxes, then set down 5 cm above the water.
+    for (let t = 0; t < (POOL_RELAX_SECONDS + 0.1) * TICK_RATE; t++) {
       sim.placeBall([0, 30, 0]);
       sim.tick(NONE);
     }

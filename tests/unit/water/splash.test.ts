@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { BALL_MATERIALS } from '../../../src/game/rules/materials';
 import { createHeadlessSimulation } from '../../../src/game/simulation/headless';
-import { COUPLING_LAG_TICKS, CpuFluidPool } from '../../../src/game/water/fluidPool';
+import { COUPLING_LAG_TICKS, CpuFluidPool, POOL_RELAX_SECONDS } from '../../../src/game/water/fluidPool';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
 import { NONE, POOL_SURFACE, capFraction, poolLevel } from './pools';
@@ -40,7 +40,7 @@ describe('a wood ball dropped from 1.5 m splashes, then floats at rest (CPU flui
         return top;
       };
       let still = -Infinity;
-      for (let t = 0; t < 1.6 * TICK_RATE; t++) {
+      for (let t = 0; t < (POOL_RELAX_SECONDS + 0.1) * TICK_RATE; t++) {
         sim.placeBall([0, 30, 0]);
         sim.tick(NONE);
         if (t >= 1.1 * TICK_RATE) still = Math.max(still, ringTop(0, 0));

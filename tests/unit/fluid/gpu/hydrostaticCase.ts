@@ -16,12 +16,14 @@ export function describeGpuHydrostatics(widths: readonly number[]): void {
     const solvers: GpuSolver[] = [];
     afterAll(() => solvers.forEach((s) => s.dispose()));
 
-    // The CPU suite's tanks (hydrostaticWidths.test.ts) at 6, 10 and 40 spacings across, shortened
-    // for SwiftShader: 15 spacings deep, 6 thick (4 thick is itself a narrow tank and read 7–11% low),
-    // d = 0.02 m, settled before t = 0, averaged over 0.35 s after 0.1 s.
+    // The CPU suite's tanks (hydrostaticWidths.test.ts) at 6, 10 and 40 spacings across: 24 spacings
+    // deep, 6 thick (4 thick is itself a narrow tank and read 7–11% low), at d = 0.02 m for
+    // SwiftShader, settled before t = 0, averaged over 0.35 s after 0.1 s. Shortened to 15 deep, as
+    // they were for Müller's kernel pair, both solvers read 4–9% low with the spiky density (the
+    // probes then 3.75·d and 7.5·d up): 24 deep, within 2% (docs/water-coupling.md).
     for (const columns of widths) {
       it(`${columns} spacings wide: probe pressures match the CPU twin's within 1% (and ρ0·g·depth within 3%)`, async () => {
-        const { scene, probes, depth } = hydrostaticTank(columns, 0.02, 15, 6);
+        const { scene, probes, depth } = hydrostaticTank(columns, 0.02, 24, 6);
         // The scene settles before t = 0 (on the CPU, both twins start from it): averaged from 0.1 s.
         const settle = 0.1;
         const end = 0.45;
@@ -65,7 +67,7 @@ export function describeGpuHydrostatics(widths: readonly number[]): void {
           // apart by up to 4% while these tanks rang; settled, they differ by 0.2% of ρgh at most.
           expect(Math.abs(gpuMean - cpuMean) / cpuMean, label).toBeLessThan(0.01);
         });
-      }, 300_000);
+      }, 600_000);
     }
   });
 }
