@@ -231,14 +231,17 @@ export class PoolSleep {
   private quietTicks = 0;
   asleep = false;
 
-  /** Whether the next tick sleeps; `quiet`: nobody near and no emitter on; `kineticPerKg`: the water's, after the last tick. */
-  update(quiet: boolean, kineticPerKg: number): boolean {
+  /**
+   * Whether the next tick sleeps; `quiet`: nobody near and no emitter on; `kineticPerKg`: the
+   * water's now, asked for only while it is quiet and awake (a pass over every particle).
+   */
+  update(quiet: boolean, kineticPerKg: () => number): boolean {
     if (!quiet) {
       this.quietTicks = 0;
       this.asleep = false;
       return false;
     }
-    if (!this.asleep) this.quietTicks = kineticPerKg < SLEEP_KINETIC_ENERGY ? this.quietTicks + 1 : 0;
+    if (!this.asleep) this.quietTicks = kineticPerKg() < SLEEP_KINETIC_ENERGY ? this.quietTicks + 1 : 0;
     this.asleep = this.quietTicks >= SLEEP_AFTER_TICKS;
     return this.asleep;
   }
@@ -348,8 +351,6 @@ export class CpuFluidPool implements FluidPool {
   private lastSubSteps = 0;
   private readonly relaxation: PoolRelaxation;
   private readonly sleep = new PoolSleep();
-  /** The water's kinetic energy per kg after the newest stepped tick (PoolSleep). */
-  private kineticPerKg = Infinity;
   /** Particles touching the ball in the newest tick (not lagged: nothing feeds back from it). */
   ballContacts = 0;
   /** The CPU pool runs in the tick's own time: never behind. */
@@ -414,7 +415,7 @@ export class CpuFluidPool implements FluidPool {
     if (relaxing !== (s.relaxation !== null)) s.relaxation = relaxing ? new FireRelaxation() : null;
     const present = bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k]));
     const quiet = !relaxing && !present.includes(true) && !s.emitters.some((e) => e.isOn(s.time));
-    if (this.sleep.update(quiet, this.kineticPerKg)) {
+    if (this.sleep.update(quiet, () => kineticEnergy(s, 1) / Math.max(1, s.count))) {
       // Asleep: the clock runs (emitters' schedules read it), nothing moves, no force on anyone.
       s.time += TICK_SECONDS;
       this.lastSubSteps = 0;
@@ -464,7 +465,6 @@ export class CpuFluidPool implements FluidPool {
       },
     });
     this.ballContacts = contacts;
-    this.kineticPerKg = kineticEnergy(s, 1) / Math.max(1, s.count);
     // Once a tick, from the last sub-step's state (it reads the fluid, never writes it).
     this.diffuse?.step(s, elapsed);
     this.compensating = dynamics !== undefined && (lockStep || this.useInFlight);

@@ -14,15 +14,15 @@ describe('PoolSleep', () => {
   it('sleeps after SLEEP_AFTER_TICKS quiet ticks of still water, and wakes the tick anything stirs', () => {
     const sleep = new PoolSleep();
     for (let t = 1; t < SLEEP_AFTER_TICKS; t++)
-      expect(sleep.update(true, 0.5 * SLEEP_KINETIC_ENERGY)).toBe(false);
-    expect(sleep.update(true, 0.5 * SLEEP_KINETIC_ENERGY)).toBe(true);
+      expect(sleep.update(true, () => 0.5 * SLEEP_KINETIC_ENERGY)).toBe(false);
+    expect(sleep.update(true, () => 0.5 * SLEEP_KINETIC_ENERGY)).toBe(true);
     // Asleep, the water does not move: the energy it fell asleep with is no reason to wake.
-    expect(sleep.update(true, 2 * SLEEP_KINETIC_ENERGY)).toBe(true);
-    expect(sleep.update(false, 0)).toBe(false);
+    expect(sleep.update(true, () => 2 * SLEEP_KINETIC_ENERGY)).toBe(true);
+    expect(sleep.update(false, () => 0)).toBe(false);
     // Moving water restarts the count.
-    for (let t = 0; t < SLEEP_AFTER_TICKS - 1; t++) sleep.update(true, 0);
-    expect(sleep.update(true, 2 * SLEEP_KINETIC_ENERGY)).toBe(false);
-    expect(sleep.update(true, 0)).toBe(false);
+    for (let t = 0; t < SLEEP_AFTER_TICKS - 1; t++) sleep.update(true, () => 0);
+    expect(sleep.update(true, () => 2 * SLEEP_KINETIC_ENERGY)).toBe(false);
+    expect(sleep.update(true, () => 0)).toBe(false);
   });
 });
 
