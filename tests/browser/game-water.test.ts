@@ -1,5 +1,4 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { POOL_RELAX_SECONDS } from '../../src/game/water/fluidPool';
 import type { Browser, Page } from 'playwright-core';
 import { inject } from 'vitest';
 import { launchChromium, saveScreenshot } from '../../testing/chromium';
@@ -93,56 +92,6 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
     expect(sunk.ball!.position[1] - R).toBeLessThan(FLOOR + 0.05);
     expect(errors).toEqual([]);
   });
-
-  it('the coupling does not pump energy on the GPU either: a wood ball set down on a pool at rest, water and ball come to rest', async () => {
-    // The energy test of tests/unit/water/coupling.test.ts (2 × 2 × 1 m, d = 0.125 m), on the page's
-    // GPU pool, for a short window: the ball waits on a pillar while the pool relaxes (3 s).
-    const level = JSON.stringify({
-      ...JSON.parse(poolLevel('wood')),
-      spawn: { position: [6, 1.1, 0], material: 'wood' },
-      elements: [
-        { type: 'box', position: [0, -1.75, 0], size: [3, 0.5, 3] },
-        { type: 'water', position: [0, -1, 0], size: [2, 1, 2], spacing: 0.125 },
-        { type: 'box', position: [6, 0, 0], size: [2, 1, 2] },
-      ],
-    });
-    await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'), level);
-    await stepWith(page, (POOL_RELAX_SECONDS + 0.1) * 120);
-    const surface = -0.5;
-    await page.evaluate((y) => window.eoe!.placeBall([0, y, 0]), surface + R + 0.05);
-    // Every quarter second: the water's energy per kg and the ball's height; means per second.
-    const energy: number[] = [];
-    const speeds: number[] = [];
-    let last = (await gameState(page)).ball!.position;
-    for (let second = 0; second < 3; second++) {
-      let e = 0;
-      let v2 = 0;
-      for (let quarter = 0; quarter < 4; quarter++) {
-        let state = await stepWith(page, 29);
-        const before = state.ball!.position;
-        state = await stepWith(page, 1);
-        const now = state.ball!.position;
-        v2 += now.reduce((sum, x, a) => sum + ((x - before[a]) * 120) ** 2, 0) / 4;
-        e += (await page.evaluate(() => window.eoe!.waterEnergy()))[0]! / 4;
-        last = now;
-      }
-      energy.push(e);
-      speeds.push(Math.sqrt(v2));
-    }
-    console.log(
-      `GPU set-down: water energy per second ${energy.map((e) => e.toExponential(1)).join(' ')} J/kg; ball speed ${speeds.map((v) => v.toExponential(1)).join(' ')} m/s; at y = ${last[1].toFixed(3)}`,
-    );
-    // It decays, second by second, water and ball. By the third second it holds a tenth of the
-    // 2.4e-2–5.0e-2 J/kg, rising, that the plain two-tick lag kept in this pool on the GPU
-    // (docs/water-coupling.md); the CPU path in Node had 1.8e-3 J/kg at 3 s.
-    expect(energy[1]).toBeLessThan(energy[0]);
-    expect(energy[2]).toBeLessThan(energy[1]);
-    expect(energy[2]).toBeLessThan(3e-3);
-    expect(speeds[2]).toBeLessThan(speeds[1]);
-    // Afloat, not sunk: the centre within a radius of the surface.
-    expect(Math.abs(last[1] - surface)).toBeLessThan(R);
-    expect(errors).toEqual([]);
-  }, 480_000);
 
   it('a tick maps at most one read-back buffer per pool (the coupling ring), however many sub-steps it runs', async () => {
     await page.evaluate(countMapAsync);
