@@ -2,7 +2,7 @@ import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import type { WebGPUEngine } from '@babylonjs/core/Engines/webgpuEngine';
 import { browserShaderFiles } from '../fluid/gpu/browserShaders';
 import { gpuContextFromDevice } from '../fluid/gpu/context';
-import type { WaterMode } from '../game/simulation/GameSimulation';
+import type { WaterMode } from '../game/water/levelWater';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
 

@@ -26,23 +26,15 @@ import type {
   PushBoxEntity,
 } from './entities/movingElements';
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
-import { FluidUnstableError } from '../../fluid/cpuSolver';
-import {
-  CpuFluidPool,
-  FluidPoolError,
-  NO_FORCE,
-  RESIDENT_DAMPING_RATE,
-  type FluidPool,
-  type PoolInfo,
-} from '../water/fluidPool';
-import type { ArrivedForce } from '../water/coupling';
+import { RESIDENT_DAMPING_RATE, type FluidPool, type PoolInfo } from '../water/fluidPool';
 import type { CoupledShape } from '../water/addedMass';
-import { WaterCoupling, type CouplingOptions } from '../water/coupling';
-import { dryGeysers, poolScenes, type PoolScene } from '../water/poolScene';
+import type { CouplingOptions } from '../water/coupling';
+import { dryGeysers } from '../water/poolScene';
+import { LevelWater, type PoolFactory, type WaterMode } from '../water/levelWater';
 import { GAME_WORLD } from '../rules/world';
 import { boxAround, type Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
-import { TICK_RATE, TICK_SECONDS } from '../../core/constants';
+import { TICK_SECONDS } from '../../core/constants';
 import type { InputFrame } from '../../core/input';
 import type { Quality } from '../../core/quality';
 import type { BallMaterialName } from '../levels/ballMaterialNames';
@@ -64,20 +56,6 @@ export interface GameSnapshot {
   /** One entry per water element: which solver runs it, its particles and fluid time. */
   water: PoolInfo[];
 }
-
-/**
- * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools); a function
- * builds each pool itself (the page: GpuFluidPool on Babylon's device); 'analytic' is the
- * labelled fallback where no fluid runs (Archimedes on the submerged cap, a drag, the geysers'
- * column push).
- */
-export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
-export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
-
-/** A GPU that keeps falling behind is reported at most this often (ticks). */
-const SLOW_REPORT_TICKS = 10 * TICK_RATE;
-
-const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
 
 export interface GameSimulationOptions {
   scene: Scene;
@@ -121,51 +99,32 @@ export class GameSimulation {
   /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
   private readonly waters: Box[];
   private readonly geysers: GeyserZone[];
-  private readonly poolScenes: PoolScene[];
-  private readonly pools: FluidPool[];
-  private makePool: PoolFactory;
-  private readonly fallbackPool: PoolFactory;
-  /** Why pool k has no water (its rebuild and the fallback's both failed), for the overlay. */
-  private readonly failures = new Map<number, string>();
-  /** Pools being rebuilt after going unstable: they sit out until ready. */
-  private readonly rebuilding = new Set<number>();
-  /** Per pool: whether it was behind last tick (to report each slow-down once). */
-  private readonly waterBehind: boolean[] = [];
+  /** The level's pools and their coupling to the ball and the floaters (game/water/levelWater.ts). */
+  private readonly water: LevelWater;
   /** Havok's gravity lead per dynamic body (0: the ball, then the floaters). */
   private readonly movingVelocities = new MovingVelocities(GAME_WORLD.gravity, GAME_WORLD.stepSeconds);
-  /** The ball's and the floaters' forces from the pools, made implicit (coupling.ts). */
-  private readonly coupling: WaterCoupling;
-  private readonly waterQuality: Quality | undefined;
-  private readonly waterBudget: number | undefined;
-  private lastSlowReport = -Infinity;
-  /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
-  fluidMsPerTick = 0;
-  private events: GameEvent[] = [];
-  private disposed = false;
+  private readonly events: GameEvent[];
   private heading: number;
   private raiseView = false;
 
   static async create(opts: GameSimulationOptions): Promise<GameSimulation> {
-    const mode = opts.water ?? 'analytic';
-    const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
-    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality, undefined, opts.waterBudget) : [];
-    const pools: FluidPool[] = [];
-    try {
-      for (const scene of scenes) pools.push(await makePool!(scene));
-    } catch (error) {
-      for (const pool of pools) pool.dispose();
-      throw error;
-    }
-    return new GameSimulation(opts, scenes, pools, makePool ?? cpuPools);
+    const events: GameEvent[] = [];
+    const shapes: CoupledShape[] = [
+      { shape: 'sphere', radius: BALL_MATERIALS.wood.radius },
+      ...floatingBodies(opts.level).map((b) => ({
+        shape: 'box' as const,
+        halfSize: b.size.map((v) => v / 2) as Vec3,
+      })),
+    ];
+    const water = await LevelWater.create({ ...opts, shapes, emit: (e) => events.push(e) });
+    return new GameSimulation(opts, water, events);
   }
 
-  private constructor(
-    opts: GameSimulationOptions,
-    scenes: PoolScene[],
-    pools: FluidPool[],
-    makePool: PoolFactory,
-  ) {
+  private constructor(opts: GameSimulationOptions, water: LevelWater, events: GameEvent[]) {
     const { scene, level } = opts;
+    this.water = water;
+    this.events = events;
+    const scenes = water.scenes;
     const settings = { ...DEFAULT_SETTINGS, ...opts.settings };
     this.world = new PhysicsWorld(scene, opts.havok, GAME_WORLD);
     this.looks = new LookCache(scene);
@@ -190,27 +149,9 @@ export class GameSimulation {
     this.rules = new GameRules(level, { restartFromCheckpoint: settings.restartFromCheckpoint });
     this.ball = new BallEntity(this.world, this.looks, level.spawn.position, level.spawn.material);
     this.heading = level.spawn.heading;
-    const fluid = scenes.length > 0;
-    this.poolScenes = scenes;
-    this.pools = pools;
-    this.makePool = makePool;
-    this.fallbackPool = opts.fallbackWater ?? cpuPools;
+    const fluid = water.fluid;
     this.waters = fluid ? [] : elementsOfType(level, 'water').map((w) => boxAround(w.position, w.size));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
-    this.waterQuality = opts.waterQuality;
-    this.waterBudget = opts.waterBudget;
-    const shapes: CoupledShape[] = [
-      { shape: 'sphere', radius: BALL_MATERIALS.wood.radius },
-      ...this.floaterShapes.map((b) => ({
-        shape: 'box' as const,
-        halfSize: b.size.map((v) => v / 2) as Vec3,
-      })),
-    ];
-    this.coupling = new WaterCoupling(
-      shapes,
-      scenes.map((p) => p.water),
-      opts.coupling,
-    );
   }
 
   /** Havok's pose of each push box and floating plank (floatingBodies order): for tests and tools. */
@@ -220,12 +161,17 @@ export class GameSimulation {
 
   /** Whether the pools run a fluid solver (not the analytic fallback). */
   get fluidWater(): boolean {
-    return this.pools.length > 0;
+    return this.water.fluid;
   }
 
   /** The pools' fluid (empty under the analytic fallback): for tests, tools and the debug overlay. */
   get fluidPools(): readonly FluidPool[] {
-    return this.pools;
+    return this.water.fluidPools;
+  }
+
+  /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
+  get fluidMsPerTick(): number {
+    return this.water.msPerTick;
   }
 
   /**
@@ -233,7 +179,7 @@ export class GameSimulation {
    * each tick, so a result does not depend on how fast the GPU answers; play never waits.
    */
   async settleWater(): Promise<void> {
-    await Promise.all(this.pools.map((p) => p.settle()));
+    await this.water.settle();
   }
 
   get ballMesh(): Mesh {
@@ -297,7 +243,7 @@ export class GameSimulation {
       ballPosition: this.ball.position(),
       blockPositions,
       restartPressed: input.restart,
-      touchingWater: this.pools.length > 0 ? this.pools.some((p) => p.ballContacts > 0) : undefined,
+      touchingWater: this.water.ballTouching,
     });
     for (const event of events) this.apply(event);
     for (const entity of this.entities) entity.afterRules?.(rules);
@@ -307,11 +253,10 @@ export class GameSimulation {
 
   /**
    * Every pool advances one tick with the ball where Havok has it; the fluid's force and torque
-   * from COUPLING_LAG_TICKS ago go to the ball. A pool that goes unstable is rebuilt at rest.
+   * from COUPLING_LAG_TICKS ago go to the ball and the floaters (LevelWater).
    */
   private applyFluidForces(): void {
-    if (this.pools.length === 0) return;
-    const started = performance.now();
+    if (!this.water.fluid) return;
     // Body 0 is the ball, then the push boxes, planks and rafts in level order, then the moving
     // platforms and gates in water (PoolScene.bodyIds). Only the first two kinds feel the water.
     // The ball and the floaters go in at the velocity Havok will move them at (MovingVelocities).
@@ -324,35 +269,12 @@ export class GameSimulation {
       ...this.floaters.map((f, k) => moving(f.state(), 1 + k)),
       ...this.solids.map((b) => b.state()),
     ];
-    this.coupling.startTick(states);
     const masses = [ballMass(BALL_MATERIALS[this.ball.material]), ...this.floaterShapes.map((b) => b.mass)];
-    const dynamics = masses.map((m, b) => this.coupling.dynamics(b, m));
-    const arrived = states.slice(0, 1 + this.floaters.length).map(() => [] as ArrivedForce[]);
-    this.pools.forEach((pool, k) => {
-      if (!this.rebuilding.has(k)) {
-        try {
-          pool.tick(states, dynamics);
-        } catch (error) {
-          if (!(error instanceof FluidUnstableError || error instanceof FluidPoolError)) throw error;
-          this.rebuildPool(k, error);
-        }
-      }
-      // A pool sitting out (rebuilding) adds nothing; its place keeps the pools' order.
-      const sittingOut = this.rebuilding.has(k);
-      arrived.forEach((list, b) => list.push(sittingOut ? NO_FORCE : pool.bodyForce(b)));
-      if (sittingOut || pool.behind === this.waterBehind[k]) return;
-      this.waterBehind[k] = pool.behind;
-      const tick = this.rules.tick + 1;
-      if (pool.behind && tick - this.lastSlowReport >= SLOW_REPORT_TICKS) {
-        this.lastSlowReport = tick;
-        this.events.push({ type: 'waterSlowed', tick, pool: pool.id });
-      }
-    });
+    const { forces, relaxingResidents } = this.water.tick(states, masses, this.rules.tick + 1);
     // A relaxing pool's resident floaters come to rest with its water (PoolRelaxation).
     const keep = Math.exp(-RESIDENT_DAMPING_RATE * TICK_SECONDS);
-    for (const b of new Set(this.pools.flatMap((p) => p.relaxingResidents))) this.floaters[b - 1].damp(keep);
-    arrived.forEach((forces, b) => {
-      const { force, torque, extraMass } = this.coupling.forBody(b, forces);
+    for (const b of relaxingResidents) this.floaters[b - 1].damp(keep);
+    forces.forEach(({ force, torque, extraMass }, b) => {
       if (b === 0) {
         this.ball.setExtraMass(extraMass);
         this.ball.applyForce(force);
@@ -362,12 +284,11 @@ export class GameSimulation {
         this.floaters[b - 1].applyForceAndTorque(force, torque);
       }
     });
-    this.fluidMsPerTick = performance.now() - started;
   }
 
   /** Under the analytic fallback, push boxes, planks and rafts float on the water boxes (boxWaterForce). */
   private applyAnalyticFloat(): void {
-    if (this.pools.length > 0 || this.waters.length === 0) return;
+    if (this.water.fluid || this.waters.length === 0) return;
     this.floaters.forEach((body, k) => {
       const { size, mass } = this.floaterShapes[k];
       const s = body.state();
@@ -384,62 +305,17 @@ export class GameSimulation {
     });
   }
 
-  /** Every pool's scene with its water seeded around where the bodies are now. */
-  private scenesNow(): PoolScene[] {
-    const at = [
+  /**
+   * Rebuilds every pool with `makePool` (a new GPU device after Babylon restored a lost one):
+   * re-seeded at rest around the bodies where they are now, the ball keeps its state. Resolves
+   * when all are running again.
+   */
+  async rebuildWater(makePool: PoolFactory): Promise<void> {
+    await this.water.rebuildAll(makePool, [
       this.ball.position(),
       ...this.floaters.map((b) => b.position()),
       ...this.solids.map((b) => b.state().position),
-    ];
-    return poolScenes(this.level, this.waterQuality, at, this.waterBudget);
-  }
-
-  /** Replaces pool k by a new one at rest (after it went unstable or failed); the ball keeps its state. */
-  private rebuildPool(k: number, cause: FluidUnstableError | FluidPoolError): void {
-    const old = this.pools[k];
-    this.rebuilding.add(k);
-    this.events.push({
-      type: 'waterReset',
-      tick: this.rules.tick + 1,
-      pool: old.id,
-      ...(cause instanceof FluidPoolError ? { reason: cause.message } : {}),
-    });
-    old.dispose();
-    const scene = this.scenesNow()[k];
-    const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {
-      const reason = error instanceof Error ? error.message : String(error);
-      this.events.push({ type: 'waterFailed', tick: this.rules.tick + 1, pool: old.id, reason, fallback });
-      if (fallback === 'none') this.failures.set(k, reason);
-    };
-    // Each step's failure is reported; a pool that nothing can rebuild sits out (no water force)
-    // while the level goes on.
-    void this.makePool(scene)
-      .catch((error: unknown) => {
-        failed(error, 'cpu');
-        return this.fallbackPool(scene);
-      })
-      .then(
-        (pool) => {
-          if (this.disposed) return pool.dispose();
-          this.pools[k] = pool;
-          this.rebuilding.delete(k);
-          this.failures.delete(k);
-        },
-        (error: unknown) => failed(error, 'none'),
-      );
-  }
-
-  /**
-   * Rebuilds every pool with `makePool` (a new GPU device after Babylon restored a lost one):
-   * re-seeded at rest, the ball keeps its state. Resolves when all are running again.
-   */
-  async rebuildWater(makePool: PoolFactory): Promise<void> {
-    this.makePool = makePool;
-    const fresh = await Promise.all(this.scenesNow().map((scene) => makePool(scene)));
-    for (const pool of this.pools) pool.dispose();
-    fresh.forEach((pool, k) => (this.pools[k] = pool));
-    this.rebuilding.clear();
-    this.failures.clear();
+    ]);
   }
 
   private get level(): LevelData {
@@ -452,7 +328,7 @@ export class GameSimulation {
         this.ball.setMaterial(event.to);
         break;
       case 'respawn':
-        this.coupling.reset();
+        this.water.resetCoupling();
         this.ball.setMaterial(event.material);
         this.ball.teleport(event.position);
         if (event.reason === 'levelRestart') this.heading = this.level.spawn.heading;
@@ -487,36 +363,18 @@ export class GameSimulation {
       viewHeading: this.heading,
       raiseView: this.raiseView,
       levelId: this.level.id,
-      water: this.waterInfo(),
+      water: this.water.info(),
     };
-  }
-
-  private waterInfo(): PoolInfo[] {
-    if (this.pools.length > 0)
-      return this.pools.map((p, k) => {
-        const failure = this.failures.get(k);
-        return failure === undefined ? p.info() : { ...p.info(), particles: 0, failure };
-      });
-    return elementsOfType(this.level, 'water').map((w, i) => ({
-      id: w.id ?? `water-${i}`,
-      solver: 'analytic',
-      particles: 0,
-      simulatedSeconds: 0,
-      subSteps: 0,
-      heldTicks: 0,
-    }));
   }
 
   /** The events since the last call, oldest first. */
   drainEvents(): GameEvent[] {
-    const out = this.events;
-    this.events = [];
-    return out;
+    // Emptied in place: the water's emit (LevelWater) pushes into this same array.
+    return this.events.splice(0);
   }
 
   dispose(): void {
-    this.disposed = true;
-    for (const pool of this.pools) pool.dispose();
+    this.water.dispose();
     for (const entity of this.entities) entity.dispose();
     this.ball.dispose();
     this.levelRoot.dispose();

@@ -1,0 +1,248 @@
+import { FluidUnstableError } from '../../fluid/cpuSolver';
+import { elementsOfType, type LevelData } from '../levels/levelSchema';
+import type { GameEvent } from '../rules/events';
+import { TICK_RATE } from '../../core/constants';
+import type { Quality } from '../../core/quality';
+import type { Vec3 } from '../../core/vec';
+import type { CoupledShape } from './addedMass';
+import { WaterCoupling, type ArrivedForce, type CoupledForce, type CouplingOptions } from './coupling';
+import {
+  CpuFluidPool,
+  FluidPoolError,
+  NO_FORCE,
+  type BallState,
+  type FluidPool,
+  type PoolInfo,
+} from './fluidPool';
+import { poolScenes, type PoolScene } from './poolScene';
+
+/**
+ * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools); a function
+ * builds each pool itself (the page: GpuFluidPool on Babylon's device); 'analytic' is the
+ * labelled fallback where no fluid runs (Archimedes on the submerged cap, a drag, the geysers'
+ * column push).
+ */
+export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
+export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
+
+export const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
+
+/** A GPU that keeps falling behind is reported at most this often (ticks). */
+const SLOW_REPORT_TICKS = 10 * TICK_RATE;
+
+export interface LevelWaterOptions {
+  level: LevelData;
+  /** Default 'analytic'. */
+  water?: WaterMode;
+  waterQuality?: Quality;
+  /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
+  waterBudget?: number;
+  /** What rebuilds a pool when `water`'s factory rejects: the app passes its CPU worker; default a CPU pool here. */
+  fallbackWater?: PoolFactory;
+  /** How the pools' lagged forces are made implicit (coupling.ts); default: all of it. */
+  coupling?: CouplingOptions;
+  /** The coupled bodies' shapes: the ball (body 0), then the floaters (floatingBodies order). */
+  shapes: readonly CoupledShape[];
+  /** Where the water's events go (slow-downs, resets, failed rebuilds), as they happen. */
+  emit: (event: GameEvent) => void;
+}
+
+/** What one tick of the water hands the game. */
+export interface WaterTick {
+  /** Per coupled body (the ball, then the floaters): what Havok applies this tick. */
+  forces: CoupledForce[];
+  /** Floaters (body indices ≥ 1) that a relaxing pool asks to be damped with it (PoolRelaxation). */
+  relaxingResidents: number[];
+}
+
+/**
+ * A level's pools and their coupling to Havok's bodies (docs/water-coupling.md): builds the pools,
+ * steps them once a tick with the bodies' states, combines their lagged forces into what each body
+ * gets, and rebuilds a pool that goes unstable or fails, falling back to the CPU, or to no water
+ * with the reason shown (events and `info()`), while the level goes on.
+ */
+export class LevelWater {
+  /** Why pool k has no water (its rebuild and the fallback's both failed), for the overlay. */
+  private readonly failures = new Map<number, string>();
+  /** Pools being rebuilt after going unstable: they sit out until ready. */
+  private readonly rebuilding = new Set<number>();
+  /** Per pool: whether it was behind last tick (to report each slow-down once). */
+  private readonly behind: boolean[] = [];
+  private readonly coupling: WaterCoupling;
+  private readonly fallbackPool: PoolFactory;
+  private lastSlowReport = -Infinity;
+  private disposed = false;
+  /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
+  msPerTick = 0;
+
+  static async create(opts: LevelWaterOptions): Promise<LevelWater> {
+    const mode = opts.water ?? 'analytic';
+    const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
+    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality, undefined, opts.waterBudget) : [];
+    const pools: FluidPool[] = [];
+    try {
+      for (const scene of scenes) pools.push(await makePool!(scene));
+    } catch (error) {
+      for (const pool of pools) pool.dispose();
+      throw error;
+    }
+    return new LevelWater(opts, scenes, pools, makePool ?? cpuPools);
+  }
+
+  private constructor(
+    private readonly opts: LevelWaterOptions,
+    /** Each pool's scene as the level built it. */
+    readonly scenes: readonly PoolScene[],
+    private readonly pools: FluidPool[],
+    private makePool: PoolFactory,
+  ) {
+    this.fallbackPool = opts.fallbackWater ?? cpuPools;
+    this.coupling = new WaterCoupling(
+      opts.shapes,
+      scenes.map((p) => p.water),
+      opts.coupling,
+    );
+  }
+
+  /** Whether a fluid solver runs the pools (not the analytic fallback). */
+  get fluid(): boolean {
+    return this.pools.length > 0;
+  }
+
+  /** The pools' fluid (empty under the analytic fallback): for tests, tools and the debug overlay. */
+  get fluidPools(): readonly FluidPool[] {
+    return this.pools;
+  }
+
+  /** Resolves once every pool's force for the next tick has arrived (test mode awaits it; play never waits). */
+  async settle(): Promise<void> {
+    await Promise.all(this.pools.map((p) => p.settle()));
+  }
+
+  /**
+   * Every pool advances one tick (`tick`: the tick being run) with the bodies where Havok will move
+   * them (body 0 the ball, then the floaters, then the moved solids; `masses` for the first two
+   * kinds, which feel the water); returns each feeling body's force from COUPLING_LAG_TICKS ago,
+   * combined over the pools. A pool that goes unstable is rebuilt at rest.
+   */
+  tick(states: readonly BallState[], masses: readonly number[], tick: number): WaterTick {
+    const started = performance.now();
+    this.coupling.startTick(states);
+    const dynamics = masses.map((m, b) => this.coupling.dynamics(b, m));
+    const arrived = masses.map(() => [] as ArrivedForce[]);
+    this.pools.forEach((pool, k) => {
+      if (!this.rebuilding.has(k)) {
+        try {
+          pool.tick(states, dynamics);
+        } catch (error) {
+          if (!(error instanceof FluidUnstableError || error instanceof FluidPoolError)) throw error;
+          this.rebuild(k, error, tick, states);
+        }
+      }
+      // A pool sitting out (rebuilding) adds nothing; its place keeps the pools' order.
+      const sittingOut = this.rebuilding.has(k);
+      arrived.forEach((list, b) => list.push(sittingOut ? NO_FORCE : pool.bodyForce(b)));
+      if (sittingOut || pool.behind === this.behind[k]) return;
+      this.behind[k] = pool.behind;
+      if (pool.behind && tick - this.lastSlowReport >= SLOW_REPORT_TICKS) {
+        this.lastSlowReport = tick;
+        this.opts.emit({ type: 'waterSlowed', tick, pool: pool.id });
+      }
+    });
+    const relaxingResidents = [...new Set(this.pools.flatMap((p) => p.relaxingResidents))];
+    const forces = arrived.map((list, b) => this.coupling.forBody(b, list));
+    this.msPerTick = performance.now() - started;
+    return { forces, relaxingResidents };
+  }
+
+  /** Whether the ball touches water this tick (paper dissolves); undefined under the analytic water. */
+  get ballTouching(): boolean | undefined {
+    return this.pools.length > 0 ? this.pools.some((p) => p.ballContacts > 0) : undefined;
+  }
+
+  /** A teleport (respawn) breaks every body's history: the coupling starts again. */
+  resetCoupling(): void {
+    this.coupling.reset();
+  }
+
+  /** Replaces pool k by a new one at rest, seeded around the bodies where they are now. */
+  private rebuild(
+    k: number,
+    cause: FluidUnstableError | FluidPoolError,
+    tick: number,
+    states: readonly BallState[],
+  ): void {
+    const old = this.pools[k];
+    this.rebuilding.add(k);
+    this.opts.emit({
+      type: 'waterReset',
+      tick,
+      pool: old.id,
+      ...(cause instanceof FluidPoolError ? { reason: cause.message } : {}),
+    });
+    old.dispose();
+    const scene = this.scenesAround(states.map((s) => s.position))[k];
+    const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {
+      const reason = error instanceof Error ? error.message : String(error);
+      this.opts.emit({ type: 'waterFailed', tick, pool: old.id, reason, fallback });
+      if (fallback === 'none') this.failures.set(k, reason);
+    };
+    // Each step's failure is reported; a pool that nothing can rebuild sits out (no water force)
+    // while the level goes on.
+    void this.makePool(scene)
+      .catch((error: unknown) => {
+        failed(error, 'cpu');
+        return this.fallbackPool(scene);
+      })
+      .then(
+        (pool) => {
+          if (this.disposed) return pool.dispose();
+          this.pools[k] = pool;
+          this.rebuilding.delete(k);
+          this.failures.delete(k);
+        },
+        (error: unknown) => failed(error, 'none'),
+      );
+  }
+
+  /**
+   * Rebuilds every pool with `makePool` (a new GPU device after Babylon restored a lost one),
+   * re-seeded at rest around the bodies at `positions`. Resolves when all are running again.
+   */
+  async rebuildAll(makePool: PoolFactory, positions: readonly Vec3[]): Promise<void> {
+    this.makePool = makePool;
+    const fresh = await Promise.all(this.scenesAround(positions).map((scene) => makePool(scene)));
+    for (const pool of this.pools) pool.dispose();
+    fresh.forEach((pool, k) => (this.pools[k] = pool));
+    this.rebuilding.clear();
+    this.failures.clear();
+  }
+
+  /** Every pool's scene with its water seeded around bodies at `positions` (the pools' body order). */
+  private scenesAround(positions: readonly Vec3[]): PoolScene[] {
+    const { level, waterQuality, waterBudget } = this.opts;
+    return poolScenes(level, waterQuality, positions, waterBudget);
+  }
+
+  /** One entry per water element: which solver runs it, its particles and fluid time. */
+  info(): PoolInfo[] {
+    if (this.pools.length > 0)
+      return this.pools.map((p, k) => {
+        const failure = this.failures.get(k);
+        return failure === undefined ? p.info() : { ...p.info(), particles: 0, failure };
+      });
+    return elementsOfType(this.opts.level, 'water').map((w, i) => ({
+      id: w.id ?? `water-${i}`,
+      solver: 'analytic',
+      particles: 0,
+      simulatedSeconds: 0,
+      subSteps: 0,
+      heldTicks: 0,
+    }));
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    for (const pool of this.pools) pool.dispose();
+  }
+}
