@@ -188,7 +188,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
     if (!session) throw new Error('eoe.step: no level loaded');
     const fluid = session.snapshot().water.some((w) => w.solver !== 'analytic');
     for (let i = 0; i < n; i++) {
-      if (fluid) await session.simulation.settleWater();
+      if (fluid) await session.simulation.awaitWaterForces();
       session.tick(next());
       afterTick?.(session.simulation.ballState().position);
     }

@@ -309,6 +309,6 @@ export function buildScene(
       : undefined,
   };
   if (options.balanceAtWalls ?? true) balanceDensityAtWalls(setup, targets, d);
-  if (scene.settle) relaxFluid(setup, scene.settle);
+  if (scene.relaxSeconds) relaxFluid(setup, scene.relaxSeconds);
   return setup;
 }

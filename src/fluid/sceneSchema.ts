@@ -149,7 +149,7 @@ export const sceneSchema = z
      * Seconds of solver time the fluid relaxes toward its energy minimum before t = 0 (relaxFluid,
      * FIRE): a tank that starts at rest, not ringing. Costs that many simulated seconds on the CPU at build time.
      */
-    settle: z.number({ error: 'expected a number' }).min(0).max(10, 'must be at most 10 s').optional(),
+    relaxSeconds: z.number({ error: 'expected a number' }).min(0).max(10, 'must be at most 10 s').optional(),
     params: paramsSchema.optional(),
     duration: positive,
     recordEvery: positive,

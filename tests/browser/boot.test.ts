@@ -22,7 +22,6 @@ describe('page boot (headless Chromium, WebGPU via SwiftShader)', () => {
     const boot = await page.evaluate(() => window.eoeBoot!);
     expect(boot.engine).toBe('webgpu');
     expect(boot.adapter.toLowerCase()).toContain('swiftshader');
-    await expect(page.locator('#engine-label')).toBeDefined();
     expect(await page.locator('#engine-label').textContent()).toContain('WebGPU');
 
     const png = await saveScreenshot(page, 'test-results/screenshots/boot.png');

@@ -1,5 +1,5 @@
 import { readFileSync, writeFileSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../../testing/chromium';
 import { decodePng } from './image';
@@ -32,10 +32,13 @@ async function ballPixels(page: Page, level = 180): Promise<{ fraction: number; 
 describe('follow camera', () => {
   let browser: Browser;
   let page: Page;
+  let errors: string[];
+  // Every test: the page logged no error, failed no request, threw nothing.
+  afterEach(() => expect(errors).toEqual([]));
   beforeAll(async () => {
     browser = await launchChromium();
     // Analytic water: the camera does not care which solver runs, and SwiftShader is slow.
-    ({ page } = await openTestPage(browser, 'test&water=analytic'));
+    ({ page, errors } = await openTestPage(browser, 'test&water=analytic'));
   });
   afterAll(async () => {
     await browser?.close();

@@ -1,4 +1,4 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { launchChromium } from '../../testing/chromium';
@@ -40,11 +40,14 @@ function ballColour(png: Buffer): { r: number; g: number; b: number } {
 describe('rules seen from the page', () => {
   let browser: Browser;
   let page: Page;
+  let errors: string[];
+  // Every test: the page logged no error, failed no request, threw nothing.
+  afterEach(() => expect(errors).toEqual([]));
   beforeAll(async () => {
     browser = await launchChromium();
     // The paper-water fixture's 72 m³ pool is 30k particles: too slow for SPH on SwiftShader in CI.
     // Paper meeting SPH water is tested in Node (tests/unit/water/ballInPool.test.ts).
-    ({ page } = await openTestPage(browser, 'test&water=analytic', LIGHT_LOOK));
+    ({ page, errors } = await openTestPage(browser, 'test&water=analytic', LIGHT_LOOK));
   });
   afterAll(async () => {
     await browser?.close();

@@ -171,7 +171,7 @@ export class GpuDiffuse {
   }
 
   /** Resolves once every count read-back in flight has landed (tests; the game never waits). */
-  async settleCounts(): Promise<void> {
+  async awaitCounts(): Promise<void> {
     while (this.pending.size > 0) await Promise.all([...this.pending]);
   }
 

@@ -495,8 +495,8 @@ export class GpuSolver {
   }
 
   /** Resolves once at most `count` read-backs are in flight (tests that need the newest forces). */
-  settleStats(count = 0): Promise<void> {
-    return this.statsRing.settle(count);
+  awaitStats(count = 0): Promise<void> {
+    return this.statsRing.drainTo(count);
   }
 
   /** Read-backs mapped and not yet resolved. */
@@ -614,7 +614,7 @@ export class GpuSolver {
       this.step(dt);
       remaining -= dt;
       steps++;
-      await this.statsRing.settle(1);
+      await this.statsRing.drainTo(1);
       const s = this.statsRing.latest;
       if (s && s.nonFinite > 0) throw new FluidUnstableError(s.step, s.nonFinite);
     }
@@ -623,10 +623,10 @@ export class GpuSolver {
 
   /** Waits for every submitted step, then reads the stats once more so latestStats is current (tests, benchmarks). */
   async finish(): Promise<void> {
-    await this.statsRing.settle(0);
+    await this.statsRing.drainTo(0);
     const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.finish' });
     this.submit(encoder);
-    await this.statsRing.settle(0);
+    await this.statsRing.drainTo(0);
     await this.device.queue.onSubmittedWorkDone();
   }
 

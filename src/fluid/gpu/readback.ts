@@ -181,7 +181,7 @@ export class StatsRing {
   }
 
   /** Waits until at most `count` reads are in flight (the CLI's throttle; the game does not call it). */
-  async settle(count = 0): Promise<void> {
+  async drainTo(count = 0): Promise<void> {
     while (this.pending.length > count) await this.pending[0];
   }
 

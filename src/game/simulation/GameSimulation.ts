@@ -178,8 +178,8 @@ export class GameSimulation {
    * Resolves once every pool's force for the next tick has arrived. Test mode awaits it before
    * each tick, so a result does not depend on how fast the GPU answers; play never waits.
    */
-  async settleWater(): Promise<void> {
-    await this.water.settle();
+  async awaitWaterForces(): Promise<void> {
+    await this.water.awaitForces();
   }
 
   get ballMesh(): Mesh {

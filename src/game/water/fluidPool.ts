@@ -111,7 +111,7 @@ export interface FluidPool {
   /** The resident floaters (body indices) damped while the pool relaxed in its newest tick: PoolRelaxation. */
   readonly relaxingResidents: readonly number[];
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
-  settle(): Promise<void>;
+  awaitForces(): Promise<void>;
   info(): PoolInfo;
   dispose(): void;
 }
@@ -496,7 +496,7 @@ export class CpuFluidPool implements FluidPool {
     return handedOut(this.forces.forBody(k, this.tickCount), this.compensating);
   }
 
-  settle(): Promise<void> {
+  awaitForces(): Promise<void> {
     return Promise.resolve();
   }
 

@@ -37,7 +37,7 @@ export const BEHIND_IN_FLIGHT = 3;
  * a tick maps at most one read-back buffer. The bodies' mean forces over the tick (impulses summed
  * on the GPU from beginForceAverage()) arrive with them 1–3 ticks later:
  * bodyForce(k) gives the force of tick t − lagTicks once it has arrived, else the newest there
- * is. settle() waits for what is in flight (test mode: results then do not depend on speed).
+ * is. awaitForces() waits for what is in flight (test mode: results then do not depend on speed).
  */
 export class GpuFluidPool implements FluidPool {
   readonly id: string;
@@ -209,8 +209,8 @@ export class GpuFluidPool implements FluidPool {
     return handedOut(this.forces.forBody(k, this.tickCount), this.compensating);
   }
 
-  async settle(): Promise<void> {
-    await this.solver.settleStats(0);
+  async awaitForces(): Promise<void> {
+    await this.solver.awaitStats(0);
     this.collect();
   }
 

@@ -115,8 +115,8 @@ export class LevelWater {
   }
 
   /** Resolves once every pool's force for the next tick has arrived (test mode awaits it; play never waits). */
-  async settle(): Promise<void> {
-    await Promise.all(this.pools.map((p) => p.settle()));
+  async awaitForces(): Promise<void> {
+    await Promise.all(this.pools.map((p) => p.awaitForces()));
   }
 
   /**

@@ -122,7 +122,7 @@ export class WorkerFluidPool implements FluidPool {
     return handedOut(this.forces.forBody(k, this.tickCount), this.compensating);
   }
 
-  settle(): Promise<void> {
+  awaitForces(): Promise<void> {
     if (this.inFlight === null) return Promise.resolve();
     return new Promise((resolve) => this.waiters.push(resolve));
   }

@@ -75,7 +75,7 @@ describe('a floating plank (CPU reference)', () => {
         },
       ],
       // The pool settles around the held plank first: released unsettled, it read 0.548 (0.560 settled).
-      settle: 0.5,
+      relaxSeconds: 0.5,
       duration: 1,
       recordEvery: 1,
     });

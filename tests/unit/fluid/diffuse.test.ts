@@ -17,7 +17,7 @@ function stillPool(): CpuSolver {
         domain: { min: [0, 0, 0], max: [0.3, 0.5, 0.3] },
         spacing: d,
         fluid: [{ min: [0, 0, 0], max: [0.3, POOL_TOP, 0.3] }],
-        settle: 0.3,
+        relaxSeconds: 0.3,
         duration: 1,
         recordEvery: 1,
       }),

@@ -12,7 +12,7 @@ describe('hydrostatics (CPU reference)', () => {
     // the spiky density conserves energy, and only α damps that mode. Müller's poly6 density took it
     // below 5% of its peak within 2 s, damping coherent modes while it fed noise
     // (docs/water-coupling.md, "The fix").
-    const scene = { ...loadScene('resting-tank'), settle: 0.5 };
+    const scene = { ...loadScene('resting-tank'), relaxSeconds: 0.5 };
     const solver = new CpuSolver(buildScene(scene));
     const { restDensity: rho0, particleMass } = solver.params;
     const g = 9.81;

@@ -4,15 +4,15 @@ import type { Vec3 } from '../../../src/core/vec';
 /**
  * Tanks of 6, 10 and 40 spacings across, 24 deep (6 thick): narrow tanks read 18–31% low before
  * the walls were placed where the scene says and sampled at d/2. Depth is measured from the fluid
- * box's top, since the box now holds its volume. The fluid settles for `settle` seconds before
- * t = 0 (the scene's damped settling), so the tank starts at rest instead of ringing.
+ * box's top, since the box now holds its volume. The fluid relaxes for `relaxSeconds` before t = 0
+ * (the scene's FIRE relaxation), so the tank starts at rest instead of ringing.
  */
 export function hydrostaticTank(
   columns: number,
   d = 0.01,
   depthSpacings = 24,
   thicknessSpacings = 6,
-  settle = 1,
+  relaxSeconds = 1,
 ) {
   const width = columns * d;
   const depth = depthSpacings * d;
@@ -25,7 +25,7 @@ export function hydrostaticTank(
     domain: { min: [0, 0, 0], max: [width, depth + 6 * d, thickness] },
     spacing: d,
     fluid: [{ min: [0, 0, 0], max: [width, depth, thickness] }],
-    settle,
+    relaxSeconds,
     duration: 0.6,
     recordEvery: 0.01,
     probes: { pressure: probes },

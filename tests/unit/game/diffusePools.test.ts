@@ -47,14 +47,14 @@ describe('pools with diffuse particles', () => {
     expect(gpu.diffuse).not.toBeNull();
     expect(off.diffuse).toBeNull();
     for (let t = 0; t < 30; t++) {
-      await gpu.settle(); // test mode: every tick runs (in play a late GPU holds the water instead)
+      await gpu.awaitForces(); // test mode: every tick runs (in play a late GPU holds the water instead)
       // Asking for the counts before the last tick makes it read them back, never waited for.
       if (t === 29) expect(gpu.diffuseCounts()).toBeNull();
       gpu.tick([plunging(t)]);
     }
     expect(gpu.heldTicks).toBe(0);
     expect(gpu.diffuse!.stepCount).toBe(30);
-    await gpu.diffuse!.settleCounts();
+    await gpu.diffuse!.awaitCounts();
     const counts = gpu.diffuseCounts()!;
     console.log(
       `GPU pool after a plunge: ${JSON.stringify(counts)} (read back at step ${gpu.diffuse!.latestCounts!.step})`,

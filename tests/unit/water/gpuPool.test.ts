@@ -29,7 +29,7 @@ describe('GpuFluidPool', () => {
     // From 0.1 m above the surface to 0.4 m into it over one second.
     for (let t = 0; t < 120; t++) {
       const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
-      await gpu.settle();
+      await gpu.awaitForces();
       gpu.tick([ball]);
       cpu.tick([ball]);
       lifts.push([gpu.bodyForce(0).force[1], cpu.bodyForce(0).force[1]]);
@@ -64,7 +64,7 @@ describe('GpuFluidPool', () => {
     // gets it two ticks late, so the offset's velocity points up.
     for (let t = 0; t < 60; t++) {
       const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
-      await gpu.settle();
+      await gpu.awaitForces();
       gpu.tick([ball], dynamics);
       cpu.tick([ball], dynamics);
       if (t % 10 === 9) {
@@ -94,7 +94,7 @@ describe('GpuFluidPool', () => {
     // Each tick that ran simulated a whole tick; the held ones none.
     const ran = BEHIND_IN_FLIGHT + 3 - gpu.info().heldTicks;
     expect(heldAt).toBeCloseTo(ran / 120, 9);
-    await gpu.settle();
+    await gpu.awaitForces();
     gpu.tick([ball]);
     expect(gpu.behind).toBe(false);
     expect(gpu.info().subSteps).toBeGreaterThan(0);

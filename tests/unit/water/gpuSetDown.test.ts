@@ -28,11 +28,11 @@ describe('GPU coupling energy (Dawn, SwiftShader)', () => {
     );
     const step = async (ticks: number, hold?: [number, number, number]) => {
       for (let t = 0; t < ticks; t++) {
-        await sim.settleWater();
+        await sim.awaitWaterForces();
         if (hold) sim.placeBall(hold);
         sim.tick(NONE);
       }
-      await sim.settleWater();
+      await sim.awaitWaterForces();
       return sim.snapshot();
     };
     try {

@@ -69,7 +69,7 @@ describe('GpuDiffuse against the CPU reference (DiffuseParticles)', () => {
       p.cpuDiffuse.step(p.cpu, dt);
       p.gpu.step(dt);
       p.gpuDiffuse.step(dt);
-      await p.gpu.settleStats(1); // keeps SwiftShader's queue short; a game tick never waits
+      await p.gpu.awaitStats(1); // keeps SwiftShader's queue short; a game tick never waits
     }
   }
 
@@ -86,7 +86,7 @@ describe('GpuDiffuse against the CPU reference (DiffuseParticles)', () => {
     // Asked for, the counts also come back without waiting, with the steps they end.
     p.gpuDiffuse.requestCounts();
     p.gpuDiffuse.step(1e-3);
-    await p.gpuDiffuse.settleCounts();
+    await p.gpuDiffuse.awaitCounts();
     expect(p.gpuDiffuse.latestCounts?.step).toBe(p.gpuDiffuse.stepCount);
   });
 
