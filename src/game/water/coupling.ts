@@ -1,6 +1,6 @@
 import type { BodyForce } from '../../fluid/bodies';
 import { ADDED_MASS_COEFFICIENT, bodyVolume, submergedShare, type CoupledShape } from './addedMass';
-import type { BallState, BodyDynamics } from './fluidPool';
+import type { CoupledBodyState, BodyDynamics } from './fluidPool';
 import { TICK_SECONDS, GRAVITY, WATER_DENSITY } from '../../core/constants';
 import type { Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
@@ -59,7 +59,7 @@ export class InFlightOffsets {
   }
 
   /** Body k as the fluid should see it. */
-  shifted(k: number, state: BallState): BallState {
+  shifted(k: number, state: CoupledBodyState): CoupledBodyState {
     const o = this.offsets;
     return {
       ...state,
@@ -128,7 +128,7 @@ export interface CoupledForce {
 
 export class WaterCoupling {
   /** Every coupled body's state at the start of recent ticks, newest last. */
-  private readonly history: BallState[][] = [];
+  private readonly history: CoupledBodyState[][] = [];
   /** What each body got last tick: force and added mass (for the acceleration of the rest). */
   private readonly applied: (CoupledForce | null)[] = [];
   private readonly withAddedMass: boolean;
@@ -144,7 +144,7 @@ export class WaterCoupling {
   }
 
   /** Records the states the pools are given this tick (call once per tick, before forBody). */
-  startTick(states: readonly BallState[]): void {
+  startTick(states: readonly CoupledBodyState[]): void {
     this.history.push(states.slice(0, this.bodies.length).map((s) => ({ ...s })));
     if (this.history.length > HISTORY_TICKS) this.history.shift();
   }
@@ -156,7 +156,7 @@ export class WaterCoupling {
   }
 
   /** Body b's state `age` ticks before the newest, or null when not kept. */
-  private stateAt(b: number, age: number): BallState | null {
+  private stateAt(b: number, age: number): CoupledBodyState | null {
     const i = this.history.length - 1 - age;
     return i >= 0 ? this.history[i][b] : null;
   }

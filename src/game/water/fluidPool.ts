@@ -46,7 +46,7 @@ export class FluidPoolError extends Error {
 }
 
 /** A coupled body as the fluid sees it each tick (from Havok). */
-export type BallState = RigidBodyState;
+export type CoupledBodyState = RigidBodyState;
 
 /**
  * What a lock-step pool needs besides the pose to carry a body through its sub-steps: its mass in
@@ -102,7 +102,7 @@ export interface FluidPool {
    * rafts, then the moving platforms and gates in water: PoolScene.bodyIds order) in the state
    * Havok has it; throws FluidUnstableError.
    */
-  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void;
+  tick(bodies: readonly CoupledBodyState[], dynamics?: readonly BodyDynamics[]): void;
   /**
    * The fluid's force and torque on body k from `lagTicks` ticks ago, or the newest that has
    * arrived, with its age (WaterCoupling corrects it for what the body did since).
@@ -118,7 +118,7 @@ export interface FluidPool {
 
 /** Where a body is for the fluid this sub-step: moving along its velocity in reach, else parked. */
 export function bodyInFluid(
-  body: BallState,
+  body: CoupledBodyState,
   elapsed: number,
   present: boolean,
   parked: Vec3,
@@ -177,13 +177,13 @@ interface TickSolver {
  */
 export function runTick(
   solver: TickSolver,
-  bodies: readonly BallState[],
+  bodies: readonly CoupledBodyState[],
   slots: BodySlots,
   hooks: {
     prepare?: () => void;
     beforeStep?: (dt: number, last: boolean) => void;
     /** Where body k is `elapsed` into the tick (default: along its velocity from the tick's start). */
-    bodyAt?: (k: number, elapsed: number) => BallState;
+    bodyAt?: (k: number, elapsed: number) => CoupledBodyState;
   } = {},
 ): number {
   const present = solver.bodies.map((_, k) => strictlyInsideBox(bodies[k].position, slots.reach[k]));
@@ -271,7 +271,7 @@ export class PoolRelaxation {
   ) {}
 
   /** Whether the tick that starts at `poolSeconds` relaxes, with the bodies where Havok has them. */
-  relaxing(poolSeconds: number, bodies: readonly BallState[]): boolean {
+  relaxing(poolSeconds: number, bodies: readonly CoupledBodyState[]): boolean {
     if (
       !this.done &&
       // (A microsecond's slack: the pool's clock is a sum of sub-steps, rounded.)
@@ -409,7 +409,11 @@ export class CpuFluidPool implements FluidPool {
    * `applied`: the force Havok applies in this tick per body, where the caller applies the forces
    * with a lag of its own (the worker's page); absent, what this pool hands out next.
    */
-  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[], applied?: readonly Vec3[]): void {
+  tick(
+    bodies: readonly CoupledBodyState[],
+    dynamics?: readonly BodyDynamics[],
+    applied?: readonly Vec3[],
+  ): void {
     const s = this.solver;
     const relaxing = this.relaxation.relaxing(s.time, bodies);
     if (relaxing !== (s.relaxation !== null)) s.relaxation = relaxing ? new FireRelaxation() : null;

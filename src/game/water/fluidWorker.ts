@@ -1,5 +1,5 @@
 /// <reference lib="webworker" />
-import { CpuFluidPool, type BallState, type BodyDynamics, type PoolInfo } from './fluidPool';
+import { CpuFluidPool, type CoupledBodyState, type BodyDynamics, type PoolInfo } from './fluidPool';
 import type { BodyForce } from '../../fluid/bodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { PoolScene } from './poolScene';
@@ -16,7 +16,7 @@ export type WorkerRequest =
   | {
       type: 'tick';
       tick: number;
-      bodies: BallState[];
+      bodies: CoupledBodyState[];
       /** The bodies' dynamics and the forces the page applies in this tick: the in-flight offsets (coupling.ts). */
       dynamics?: BodyDynamics[];
       applied?: Vec3[];

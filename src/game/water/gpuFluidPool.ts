@@ -13,7 +13,7 @@ import {
   bodySlots,
   runTick,
   PoolRelaxation,
-  type BallState,
+  type CoupledBodyState,
   type BodyDynamics,
   type BodySlots,
   type FluidPool,
@@ -141,7 +141,7 @@ export class GpuFluidPool implements FluidPool {
     };
   }
 
-  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void {
+  tick(bodies: readonly CoupledBodyState[], dynamics?: readonly BodyDynamics[]): void {
     this.collect();
     const stats = this.solver.latestStats;
     if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);

@@ -10,7 +10,7 @@ import {
   CpuFluidPool,
   FluidPoolError,
   NO_FORCE,
-  type BallState,
+  type CoupledBodyState,
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
@@ -125,7 +125,7 @@ export class LevelWater {
    * kinds, which feel the water); returns each feeling body's force from COUPLING_LAG_TICKS ago,
    * combined over the pools. A pool that goes unstable is rebuilt at rest.
    */
-  tick(states: readonly BallState[], masses: readonly number[], tick: number): WaterTick {
+  tick(states: readonly CoupledBodyState[], masses: readonly number[], tick: number): WaterTick {
     const started = performance.now();
     this.coupling.startTick(states);
     const dynamics = masses.map((m, b) => this.coupling.dynamics(b, m));
@@ -170,7 +170,7 @@ export class LevelWater {
     k: number,
     cause: FluidUnstableError | FluidPoolError,
     tick: number,
-    states: readonly BallState[],
+    states: readonly CoupledBodyState[],
   ): void {
     const old = this.pools[k];
     this.rebuilding.add(k);

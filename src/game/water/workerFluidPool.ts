@@ -5,7 +5,7 @@ import {
   FluidPoolError,
   LaggedForces,
   handedOut,
-  type BallState,
+  type CoupledBodyState,
   type BodyDynamics,
   type FluidPool,
   type PoolInfo,
@@ -94,7 +94,7 @@ export class WorkerFluidPool implements FluidPool {
     for (const resolve of this.waiters.splice(0)) resolve();
   }
 
-  tick(bodies: readonly BallState[], dynamics?: readonly BodyDynamics[]): void {
+  tick(bodies: readonly CoupledBodyState[], dynamics?: readonly BodyDynamics[]): void {
     if (this.failure) throw this.failure;
     this.behind = this.inFlight !== null;
     if (this.behind) this.heldTicks++;

@@ -1,12 +1,12 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
+import { CpuFluidPool, type CoupledBodyState } from '../../../src/game/water/fluidPool';
 import { GpuFluidPool } from '../../../src/game/water/gpuFluidPool';
 import { poolScenes } from '../../../src/game/water/poolScene';
 import { testGpu } from '../fluid/gpu/gpuContext';
 import { poolLevel } from '../water/pools';
 
 /** The ball (radius 0.5 m) driven down through the surface at y = −0.5 at 3 m/s from tick 0. */
-function plunging(tick: number): BallState {
+function plunging(tick: number): CoupledBodyState {
   return {
     position: [0, 0.3 - (3 * tick) / 120, 0],
     orientation: [0, 0, 0, 1],

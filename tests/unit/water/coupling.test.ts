@@ -6,7 +6,7 @@ import {
   CpuFluidPool,
   POOL_RELAX_SECONDS,
   SLEEP_KINETIC_ENERGY,
-  type BallState,
+  type CoupledBodyState,
 } from '../../../src/game/water/fluidPool';
 import { IN_FLIGHT_SECONDS, InFlightOffsets, WaterCoupling } from '../../../src/game/water/coupling';
 import { loadHavokNode } from '../../../src/physics/havokNode';
@@ -149,7 +149,7 @@ describe('the water coupling does not pump energy (CPU fluid, a wood ball set do
 
 describe('the in-flight offsets and WaterCoupling (bookkeeping, no fluid)', () => {
   const dt = 1 / TICK_RATE;
-  const at = (y: number, vy = 0): BallState => ({
+  const at = (y: number, vy = 0): CoupledBodyState => ({
     position: [0, y, 0],
     orientation: [0, 0, 0, 1],
     velocity: [0, vy, 0],
@@ -210,7 +210,7 @@ describe("the worker's pool keeps the offsets from the forces its page applies",
     const dynamics = [{ mass: 300, otherAcceleration: [0, -GRAVITY, 0] as [number, number, number] }];
     // The ball lowered into the water at 0.5 m/s: the lift rises every tick, so forces are in flight.
     for (let t = 0; t < 40; t++) {
-      const ball: BallState = {
+      const ball: CoupledBodyState = {
         position: [0, 0.1 - t / 240, 0],
         orientation: [0, 0, 0, 1],
         velocity: [0, -0.5, 0],

@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { BEHIND_IN_FLIGHT, GpuFluidPool } from '../../../src/game/water/gpuFluidPool';
-import { CpuFluidPool, type BallState } from '../../../src/game/water/fluidPool';
+import { CpuFluidPool, type CoupledBodyState } from '../../../src/game/water/fluidPool';
 import { poolScenes } from '../../../src/game/water/poolScene';
 import { testGpu } from '../fluid/gpu/gpuContext';
 import { poolLevel } from './pools';
@@ -8,7 +8,7 @@ import { poolLevel } from './pools';
 /** These tests are about the coupling: spray, foam and bubbles would only cost SwiftShader time. */
 const NO_DIFFUSE = { diffuse: false } as const;
 
-const restingBall = (y: number): BallState => ({
+const restingBall = (y: number): CoupledBodyState => ({
   position: [0, y, 0],
   orientation: [0, 0, 0, 1],
   velocity: [0, 0, 0],
@@ -28,7 +28,7 @@ describe('GpuFluidPool', () => {
     const lifts: [number, number][] = [];
     // From 0.1 m above the surface to 0.4 m into it over one second.
     for (let t = 0; t < 120; t++) {
-      const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
+      const ball: CoupledBodyState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
       await gpu.awaitForces();
       gpu.tick([ball]);
       cpu.tick([ball]);
@@ -63,7 +63,7 @@ describe('GpuFluidPool', () => {
     // The ball lowered into the water at 0.5 m/s, as above: the lift rises each tick, and Havok
     // gets it two ticks late, so the offset's velocity points up.
     for (let t = 0; t < 60; t++) {
-      const ball: BallState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
+      const ball: CoupledBodyState = { ...restingBall(0.1 - t / 240), velocity: [0, -0.5, 0] };
       await gpu.awaitForces();
       gpu.tick([ball], dynamics);
       cpu.tick([ball], dynamics);

@@ -6,7 +6,7 @@ import { NEUTRAL_INPUT } from '../../../src/core/input';
 import type { GameEvent } from '../../../src/game/rules/events';
 import { GameSimulation } from '../../../src/game/simulation/GameSimulation';
 import type { PoolFactory } from '../../../src/game/water/levelWater';
-import { CpuFluidPool, FluidPoolError, type BallState } from '../../../src/game/water/fluidPool';
+import { CpuFluidPool, FluidPoolError, type CoupledBodyState } from '../../../src/game/water/fluidPool';
 import { failureFrom } from '../../../src/game/water/workerFluidPool';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { poolLevel } from './pools';
@@ -15,7 +15,7 @@ import { poolLevel } from './pools';
 class FailingPool extends CpuFluidPool {
   private ticks = 0;
   static failure: () => Error = () => new FluidUnstableError(5, 1);
-  override tick(bodies: readonly BallState[], ...rest: unknown[]): void {
+  override tick(bodies: readonly CoupledBodyState[], ...rest: unknown[]): void {
     if (++this.ticks === 5) throw FailingPool.failure();
     super.tick(bodies, ...(rest as []));
   }
