@@ -37,4 +37,3 @@ export type GameEvent =
   | { type: 'waterSlowed'; tick: number; pool: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };
 
-export type GameEventType = GameEvent['type'];

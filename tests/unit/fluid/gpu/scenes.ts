@@ -15,15 +15,3 @@ export function damBreakScene(
     recordEvery: 0.05,
   };
 }
-
-/** A tank at rest of the given depth. */
-export function restingTankScene(spacing: number, depth: number, width: number): SceneDescription {
-  return {
-    name: 'gpu-resting-tank',
-    domain: { min: [0, 0, 0], max: [width, depth * 1.4, width] },
-    spacing,
-    fluid: [{ min: [0, 0, 0], max: [width, depth, width] }],
-    duration: 1.5,
-    recordEvery: 0.05,
-  };
-}
