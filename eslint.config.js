@@ -85,6 +85,9 @@ export default tseslint.config(
       'node_modules/**',
       'test-results/**',
       'bench-results/**',
+      // AssemblyScript (its own types: f32, v128, load<T>), compiled by scripts/build-wasm.mjs, and its output.
+      'src/fluid/wasm/assembly/**',
+      'src/fluid/wasm/generated/**',
     ],
   },
   js.configs.recommended,

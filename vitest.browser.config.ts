@@ -18,7 +18,8 @@ export default defineConfig({
     include: files.include,
     exclude: [...configDefaults.exclude, ...files.exclude],
     environment: 'node',
-    globalSetup: ['tests/browser/global-setup.ts'],
+    // The WASM fluid kernels (src/fluid/wasm) first, when missing or stale: the build imports them.
+    globalSetup: ['scripts/build-wasm.mjs', 'tests/browser/global-setup.ts'],
     testTimeout: 480_000,
     hookTimeout: 180_000,
     fileParallelism: true,

@@ -12,6 +12,8 @@ const files =
 // physics files run only under EOE_SUITE=full (`npm run test:full`, tests/suites.json).
 export default defineConfig({
   test: {
+    // Builds the WASM fluid kernels (src/fluid/wasm) when missing or stale: `npx vitest run` needs them.
+    globalSetup: ['scripts/build-wasm.mjs'],
     include: files.include,
     exclude: [...configDefaults.exclude, ...files.exclude],
     environment: 'node',

@@ -11,6 +11,12 @@ import { CellSort, GridGeometry, gather } from './grid';
 import { SphKernels } from './kernels';
 import type { FireRelaxation } from './relaxation';
 import { nextSubStep, setupSpacing, type FluidParams } from './params';
+import {
+  WasmSphKernels,
+  fluidKernelsModule,
+  fluidKernelsFailure,
+  type KernelChoice,
+} from './wasm/wasmKernels';
 import type { Box } from '../core/box';
 import type { Vec3 } from '../core/vec';
 
@@ -36,6 +42,12 @@ export interface FluidSetup {
   emitters?: EmitterSetup[];
   /** Open faces (no wall) and where particles leaving through them re-enter. */
   open?: OpenDomain;
+  /**
+   * The CPU solver's density and force kernels: 'js' (this file, the reference), 'wasm' (SIMD,
+   * src/fluid/wasm; throws if unavailable) or 'auto' (WASM where it loads, else 'js'). Default:
+   * CpuSolver.defaultKernels. The GPU solver ignores it.
+   */
+  kernels?: KernelChoice;
 }
 
 /** Thrown when a value goes non-finite: the state is kept as it was before the bad step. */
@@ -76,6 +88,9 @@ export const SAFETY_NET_RESTITUTION = 0.3;
  * Layout: structure of arrays, vectors as vec4 (the GPU's alignment).
  */
 export class CpuSolver {
+  /** The kernels a solver gets when its setup names none (the sim CLI's --solver sets it). */
+  static defaultKernels: KernelChoice = 'auto';
+
   readonly params: FluidParams;
   readonly domain: Box;
   readonly kernels: SphKernels;
@@ -146,6 +161,8 @@ export class CpuSolver {
   private maxSpeed = 0;
   /** True once densities/accelerations correspond to the current positions. */
   private forcesCurrent = false;
+  /** The WASM SIMD kernels, or null when the TypeScript ones run. */
+  private readonly wasm: WasmSphKernels | null;
 
   constructor(setup: FluidSetup) {
     this.params = setup.params;
@@ -191,6 +208,29 @@ export class CpuSolver {
     this.boundary = new Float32Array(setup.boundary.length);
     gather(setup.boundary, this.boundary, boundarySort.order, this.boundaryCount, 4);
     this.boundaryCellStarts = Uint32Array.from(boundarySort.cellStarts);
+    this.wasm = this.createWasmKernels(setup.kernels ?? CpuSolver.defaultKernels, samples);
+  }
+
+  private createWasmKernels(choice: KernelChoice, bodySamples: number): WasmSphKernels | null {
+    if (choice === 'js') return null;
+    const module = fluidKernelsModule();
+    if (!module) {
+      if (choice === 'wasm') throw new Error(`WASM fluid kernels unavailable: ${fluidKernelsFailure()}`);
+      return null;
+    }
+    return new WasmSphKernels(
+      module,
+      this.count,
+      this.grid,
+      this.boundary,
+      this.boundaryCellStarts,
+      bodySamples,
+    );
+  }
+
+  /** Which kernels this solver runs: 'wasm' (SIMD) or 'js' (the TypeScript reference). */
+  get kernelBackend(): 'js' | 'wasm' {
+    return this.wasm ? 'wasm' : 'js';
   }
 
   /** Speed of sound c = √k. */
@@ -240,6 +280,10 @@ export class CpuSolver {
 
   /** ρ and p of every particle, and the neighbour lists; needs sortParticles() first. */
   computeDensities(): void {
+    if (this.wasm) {
+      this.computeDensitiesWasm(this.wasm);
+      return;
+    }
     const { positions: pos, densities, pressures, boundary, boundaryCellStarts: bStarts, rows, grid } = this;
     const starts = this.fluidSort.cellStarts;
     const { h, h2, densityCoefficient } = this.kernels;
@@ -327,8 +371,107 @@ export class CpuSolver {
     this.bodyNeighbours = bodyList;
   }
 
+  /** computeDensities on the WASM kernels: fluid, boundary and body samples; the body lists come back here. */
+  private computeDensitiesWasm(wasm: WasmSphKernels): void {
+    const hasBodies = this.bodies.length > 0;
+    if (hasBodies) {
+      const samples = this.bodies.reduce((sum, b) => sum + b.sampleCount, 0);
+      wasm.copyBodySamples(this.sortedBodySamples, samples, this.bodySort.cellStarts);
+    }
+    const { h, densityCoefficient } = this.kernels;
+    const { particleMass, restDensity, stiffness, clampNegativePressure } = this.params;
+    this.bodyNeighbours = wasm.computeDensities(
+      this.positions,
+      this.velocities,
+      this.fluidSort.cellStarts,
+      hasBodies,
+      { h, densityCoefficient, particleMass, restDensity, stiffness, clampNegativePressure },
+      this.densities,
+      this.pressures,
+      this.bodyNeighbourStarts,
+      this.bodyNeighbours,
+    );
+    if (!hasBodies) this.bodyNeighbourStarts.fill(0);
+  }
+
+  /**
+   * computeAccelerations on the WASM kernels (fluid pairs, boundary, gravity), then the body samples'
+   * share here in TypeScript (bodyAcceleration: few particles), and the step's largest a and v.
+   */
+  private computeAccelerationsWasm(wasm: WasmSphKernels): void {
+    const { h, h2, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
+    const {
+      particleMass: m,
+      restDensity: rho0,
+      viscosity: mu,
+      artificialViscosity: alpha,
+      gravity,
+      pressureGradientCorrection,
+      boundaryPressureCorrection,
+    } = this.params;
+    const pressureC = spikyC * pressureGradientCorrection;
+    const artificialFactor = 2 * m * alpha * this.speedOfSound * h * spikyC;
+    const acc = this.accelerations;
+    wasm.computeAccelerations(
+      {
+        h,
+        epsilonH2: 0.01 * h2,
+        pressureFactor: -m * pressureC,
+        artificialFactor,
+        muViscM: mu * m * viscC,
+        pressureC,
+        boundaryPressureCorrection,
+        wallDragScale: this.params.wallSlip === 'no-slip' ? (mu / rho0) * viscC : 0,
+        gravity,
+      },
+      acc,
+    );
+    for (const body of this.bodies) {
+      body.force.fill(0);
+      body.torque.fill(0);
+      body.contacts = 0;
+      body.lastContact = -1;
+    }
+    const { velocities: vel, densities: rho, pressures: p } = this;
+    const bodyStarts = this.bodyNeighbourStarts;
+    let maxA2 = 0;
+    let maxV2 = 0;
+    for (let i = 0; i < this.count; i++) {
+      if (bodyStarts[i + 1] > bodyStarts[i]) {
+        const rhoi = rho[i];
+        const piOverRho2 = p[i] / (rhoi * rhoi);
+        const [bax, bay, baz] = this.bodyAcceleration(
+          i,
+          piOverRho2 * pressureC * boundaryPressureCorrection,
+          artificialFactor / m,
+          1 / rhoi,
+        );
+        acc[4 * i] += bax;
+        acc[4 * i + 1] += bay;
+        acc[4 * i + 2] += baz;
+      }
+      const ax = acc[4 * i];
+      const ay = acc[4 * i + 1];
+      const az = acc[4 * i + 2];
+      const a2 = ax * ax + ay * ay + az * az;
+      if (a2 > maxA2) maxA2 = a2;
+      const vx = vel[4 * i];
+      const vy = vel[4 * i + 1];
+      const vz = vel[4 * i + 2];
+      const v2 = vx * vx + vy * vy + vz * vz;
+      if (v2 > maxV2) maxV2 = v2;
+    }
+    this.maxAcceleration = Math.sqrt(maxA2);
+    this.maxSpeed = Math.sqrt(maxV2);
+    for (const body of this.bodies) this.maxSpeed = Math.max(this.maxSpeed, body.maxPointSpeed);
+  }
+
   /** Accelerations from pressure, viscosity, boundaries and gravity; needs computeDensities() first. */
   computeAccelerations(): void {
+    if (this.wasm) {
+      this.computeAccelerationsWasm(this.wasm);
+      return;
+    }
     const { positions: pos, velocities: vel, accelerations: acc, densities: rho, pressures: p } = this;
     const { boundary } = this;
     const fluidStarts = this.fluidNeighbourStarts;
