@@ -1,4 +1,5 @@
 import { CpuSolver } from '../../src/fluid/cpuSolver';
+import type { KernelChoice } from '../../src/fluid/wasm/wasmKernels';
 import { buildScene, parseScene, type SceneDescription } from '../../src/fluid/scene';
 import { bruteForceNeighbours } from '../../testing/bruteForce';
 import { printTable } from './machine';
@@ -27,6 +28,7 @@ function column(spacing: number): SceneDescription {
 }
 
 export interface CpuTiming {
+  kernels: 'js' | 'wasm';
   particles: number;
   steps: number;
   msPerStep: number;
@@ -35,11 +37,21 @@ export interface CpuTiming {
   nsPerParticleStep: number;
   cpuNsPerParticleStep: number;
   meanNeighbours: number;
+  /** Wall time per step over particles × mean neighbours (itself included). */
+  nsPerNeighbour: number;
 }
 
+/** The two CPU kernels, named as the tables name them. */
+export const KERNELS: readonly ('js' | 'wasm')[] = ['js', 'wasm'];
+const KERNEL_NAMES = { js: 'TS', wasm: 'WASM SIMD' };
+
 /** Times `steps` solver steps after two warm-up steps (the JIT's first compile is not what we measure). */
-export function timeCpuSolver(scene: SceneDescription, steps: number): CpuTiming {
-  const solver = new CpuSolver(buildScene(scene));
+export function timeCpuSolver(
+  scene: SceneDescription,
+  steps: number,
+  kernels: KernelChoice = 'auto',
+): CpuTiming {
+  const solver = new CpuSolver({ ...buildScene(scene), kernels });
   solver.step();
   solver.step();
   solver.timings.neighbourSearchMs = 0;
@@ -55,7 +67,9 @@ export function timeCpuSolver(scene: SceneDescription, steps: number): CpuTiming
   let sum = 0;
   for (let i = 0; i < counts.length; i++) sum += counts[i];
   const n = solver.count;
+  const meanNeighbours = sum / n;
   return {
+    kernels: solver.kernelBackend,
     particles: n,
     steps,
     msPerStep: wallMs / steps,
@@ -63,7 +77,8 @@ export function timeCpuSolver(scene: SceneDescription, steps: number): CpuTiming
     restMsPerStep: restMs / steps,
     nsPerParticleStep: (wallMs * 1e6) / (steps * n),
     cpuNsPerParticleStep: ((cpu.user + cpu.system) * 1e3) / (steps * n),
-    meanNeighbours: sum / n,
+    meanNeighbours,
+    nsPerNeighbour: (wallMs * 1e6) / (steps * n * meanNeighbours),
   };
 }
 
@@ -83,30 +98,40 @@ export function runCpuBenchmark(quick: boolean): void {
     : [
         [8_000, 40],
         [32_000, 20],
-        [128_000, 8],
+        [130_000, 8],
       ];
   const rows: (string | number)[][] = [];
   const perParticle: number[] = [];
+  const speedups: string[] = [];
   for (const [target, steps] of sizes) {
     const scene = columnScene(target);
-    const t = timeCpuSolver(scene, steps);
     const brute = timeBruteForce(scene, 40_000);
-    perParticle.push(t.nsPerParticleStep);
-    rows.push([
-      t.particles,
-      t.meanNeighbours.toFixed(1),
-      t.msPerStep.toFixed(1),
-      t.neighbourMsPerStep.toFixed(2),
-      t.restMsPerStep.toFixed(1),
-      t.nsPerParticleStep.toFixed(0),
-      t.cpuNsPerParticleStep.toFixed(0),
-      brute === null ? 'n/a (O(n²))' : brute.toFixed(0),
-      brute === null ? '' : `${(brute / t.neighbourMsPerStep).toFixed(0)}×`,
-    ]);
+    const timings = KERNELS.map((k) => timeCpuSolver(scene, steps, k));
+    perParticle.push(timings[0].nsPerParticleStep);
+    for (const t of timings) {
+      rows.push([
+        KERNEL_NAMES[t.kernels],
+        t.particles,
+        t.meanNeighbours.toFixed(1),
+        t.msPerStep.toFixed(1),
+        t.neighbourMsPerStep.toFixed(2),
+        t.restMsPerStep.toFixed(1),
+        t.nsPerParticleStep.toFixed(0),
+        t.cpuNsPerParticleStep.toFixed(0),
+        t.nsPerNeighbour.toFixed(1),
+        t.kernels === 'js' ? '1.00×' : `${(timings[0].msPerStep / t.msPerStep).toFixed(2)}×`,
+        brute === null ? 'n/a (O(n²))' : brute.toFixed(0),
+        brute === null ? '' : `${(brute / t.neighbourMsPerStep).toFixed(0)}×`,
+      ]);
+    }
+    speedups.push(`${timings[0].particles}: ${(timings[0].msPerStep / timings[1].msPerStep).toFixed(2)}×`);
   }
-  console.log('\nCPU reference solver (one thread), a settling water column, h = 1.9·d');
+  console.log(
+    '\nCPU solver (one thread), a settling water column, h = 1.9·d: TypeScript and WASM SIMD kernels',
+  );
   printTable(
     [
+      'kernels',
       'particles',
       'neighbours',
       'ms/step',
@@ -114,15 +139,18 @@ export function runCpuBenchmark(quick: boolean): void {
       'rest ms',
       'ns/p/step',
       'cpu ns/p/step',
+      'ns/neighbour',
+      'speed-up',
       'brute-force search ms',
       'brute/grid',
     ],
     rows,
   );
+  console.log(`whole step, WASM over TS: ${speedups.join(', ')}`);
   if (perParticle.length > 1) {
     const base = perParticle[0];
     console.log(
-      `ns per particle-step relative to the smallest size: ${perParticle.map((v) => (v / base).toFixed(2)).join(', ')}`,
+      `TS ns per particle-step relative to the smallest size: ${perParticle.map((v) => (v / base).toFixed(2)).join(', ')}`,
     );
   }
 }
@@ -161,23 +189,33 @@ export function runBodiesBenchmark(quick: boolean): void {
       ];
   const rows: (string | number)[][] = [];
   for (const [target, steps] of sizes) {
-    const plain = timeCpuSolver(poolScene(target, false), steps);
-    const sphere = timeCpuSolver(poolScene(target, true), steps);
-    rows.push([
-      sphere.particles,
-      sphere.meanNeighbours.toFixed(1),
-      plain.msPerStep.toFixed(1),
-      sphere.msPerStep.toFixed(1),
-      (sphere.msPerStep - plain.msPerStep).toFixed(1),
-      `${(((sphere.msPerStep - plain.msPerStep) / sphere.msPerStep) * 100).toFixed(1)}%`,
-      sphere.nsPerParticleStep.toFixed(0),
-    ]);
+    const plainScene = poolScene(target, false);
+    const sphereScene = poolScene(target, true);
+    let jsMs = 0;
+    for (const kernels of KERNELS) {
+      const plain = timeCpuSolver(plainScene, steps, kernels);
+      const sphere = timeCpuSolver(sphereScene, steps, kernels);
+      if (kernels === 'js') jsMs = sphere.msPerStep;
+      rows.push([
+        KERNEL_NAMES[sphere.kernels],
+        sphere.particles,
+        sphere.meanNeighbours.toFixed(1),
+        plain.msPerStep.toFixed(1),
+        sphere.msPerStep.toFixed(1),
+        (sphere.msPerStep - plain.msPerStep).toFixed(1),
+        `${(((sphere.msPerStep - plain.msPerStep) / sphere.msPerStep) * 100).toFixed(1)}%`,
+        sphere.nsPerParticleStep.toFixed(0),
+        sphere.nsPerNeighbour.toFixed(1),
+        `${(jsMs / sphere.msPerStep).toFixed(2)}×`,
+      ]);
+    }
   }
   console.log(
     '\nA pool with a 700 kg/m³ sphere afloat (radius = pool width / 8), against the same pool without it',
   );
   printTable(
     [
+      'kernels',
       'particles',
       'neighbours',
       'ms/step no body',
@@ -185,6 +223,8 @@ export function runBodiesBenchmark(quick: boolean): void {
       'bodies ms',
       'bodies share',
       'ns/p/step',
+      'ns/neighbour',
+      'speed-up (sphere)',
     ],
     rows,
   );

@@ -176,30 +176,29 @@ function neighbourRows(xi: f32, yi: f32, zi: f32): i32 {
   return count;
 }
 
-/** Candidates in the rows of a cell-starts array: the list room one particle can need. */
-function candidates(starts: usize, rowCount: i32): u32 {
-  let total: u32 = 0;
-  for (let r = 0; r < rowCount; r++) {
-    const first = (<usize>load<i32>(rowFirst + ((<usize>r) << 2))) << 2;
-    const last = (<usize>(load<i32>(rowLast + ((<usize>r) << 2)) + 1)) << 2;
-    total += load<u32>(starts + last) - load<u32>(starts + first) + 4;
+// Appending the lanes kept (bit k of a 4-bit mask) to a list without a branch per lane: a 16-entry
+// table of byte shuffles packs them to the front of the index vector, which is stored whole; the cursor
+// then moves by their count. (A branch on "any lane kept" mispredicted often; a store per lane chained
+// every cursor update on the one before.)
+const compactTable = memory.data(16 * 16);
+for (let mask = 0; mask < 16; mask++) {
+  let slot = 0;
+  for (let lane = 0; lane < 4; lane++) {
+    if (((mask >> lane) & 1) == 0) continue;
+    for (let b = 0; b < 4; b++)
+      store<u8>(compactTable + (mask << 4) + (slot << 2) + b, <u8>((lane << 2) + b));
+    slot++;
   }
-  return total;
+  for (; slot < 4; slot++)
+    for (let b = 0; b < 4; b++) store<u8>(compactTable + (mask << 4) + (slot << 2) + b, <u8>b);
 }
 
-// Appends the lanes set in `mask` (bit k: candidate j + k) to a list, branch-free: every lane is
-// stored, the cursor moves past the kept ones only.
-function append(list: usize, cursor: u32, j: u32, mask: i32): u32 {
-  let c = cursor;
-  store<u32>(list + ((<usize>c) << 2), j);
-  c += <u32>(mask & 1);
-  store<u32>(list + ((<usize>c) << 2), j + 1);
-  c += <u32>((mask >> 1) & 1);
-  store<u32>(list + ((<usize>c) << 2), j + 2);
-  c += <u32>((mask >> 2) & 1);
-  store<u32>(list + ((<usize>c) << 2), j + 3);
-  c += <u32>((mask >> 3) & 1);
-  return c;
+function append(list: usize, cursor: u32, indices: v128, mask: i32): u32 {
+  v128.store(
+    list + ((<usize>cursor) << 2),
+    i8x16.swizzle(indices, v128.load(compactTable + ((<usize>mask) << 4))),
+  );
+  return cursor + <u32>popcnt(mask);
 }
 
 function hsum(v: v128): f32 {
@@ -208,16 +207,18 @@ function hsum(v: v128): f32 {
   );
 }
 
-/**
- * Scans one row's candidates [start, end) four at a time: adds Σ w·(h − r)³ (w: `weights`, or 1 when 0)
- * over those within h to `sum`, appends them to `list` (skipping `self`). Returns the new cursor; the sum
- * goes through the global `rowSum`.
- */
-let rowSum: v128 = f32x4.splat(0);
+/** The last scan's Σ w·(h − r)³; scan returns the list cursor, or OVERFLOW. */
+let scanSum: f32 = 0;
+const OVERFLOW: u32 = 0xffffffff;
 
-function scanRow(
-  start: u32,
-  end: u32,
+/**
+ * Scans the candidates in the neighbourhood's rows (cell starts `starts`, coordinates x, y, z as
+ * structure of arrays) four at a time: Σ w·(h − r)³ over those within h into scanSum (w from
+ * `weights`, or 1 when it is 0), and appends them to `list` from `cursor`, skipping `self`.
+ */
+function scan(
+  rowCount: i32,
+  starts: usize,
   x: usize,
   y: usize,
   z: usize,
@@ -229,29 +230,34 @@ function scanRow(
   h2: v128,
   list: usize,
   cursor: u32,
+  capacity: u32,
   self: u32,
 ): u32 {
-  let sum = rowSum;
+  let sum = f32x4.splat(0);
   let c = cursor;
   const lanes = i32x4(0, 1, 2, 3);
-  const endV = i32x4.splat(<i32>end);
   const selfV = i32x4.splat(<i32>self);
-  for (let j = start; j < end; j += 4) {
-    const at = (<usize>j) << 2;
-    const dx = f32x4.sub(xi, v128.load(x + at));
-    const dy = f32x4.sub(yi, v128.load(y + at));
-    const dz = f32x4.sub(zi, v128.load(z + at));
-    const r2 = f32x4.add(f32x4.add(f32x4.mul(dx, dx), f32x4.mul(dy, dy)), f32x4.mul(dz, dz));
-    const index = i32x4.add(i32x4.splat(<i32>j), lanes);
-    const inside = v128.and(f32x4.lt(r2, h2), i32x4.lt_s(index, endV));
-    const w = f32x4.sub(h, f32x4.sqrt(r2));
-    let w3 = f32x4.mul(f32x4.mul(w, w), w);
-    if (weights != 0) w3 = f32x4.mul(w3, v128.load(weights + at));
-    sum = f32x4.add(sum, v128.and(w3, inside));
-    const keep = i32x4.bitmask(v128.andnot(inside, i32x4.eq(index, selfV)));
-    if (keep != 0) c = append(list, c, j, keep);
+  for (let r = 0; r < rowCount; r++) {
+    const start = load<u32>(starts + ((<usize>load<i32>(rowFirst + ((<usize>r) << 2))) << 2));
+    const end = load<u32>(starts + ((<usize>(load<i32>(rowLast + ((<usize>r) << 2)) + 1)) << 2));
+    if (c + (end - start) + 4 > capacity) return OVERFLOW;
+    const endV = i32x4.splat(<i32>end);
+    for (let j = start; j < end; j += 4) {
+      const at = (<usize>j) << 2;
+      const dx = f32x4.sub(xi, v128.load(x + at));
+      const dy = f32x4.sub(yi, v128.load(y + at));
+      const dz = f32x4.sub(zi, v128.load(z + at));
+      const r2 = f32x4.add(f32x4.add(f32x4.mul(dx, dx), f32x4.mul(dy, dy)), f32x4.mul(dz, dz));
+      const index = i32x4.add(i32x4.splat(<i32>j), lanes);
+      const inside = v128.and(f32x4.lt(r2, h2), i32x4.lt_s(index, endV));
+      const w = f32x4.sub(h, f32x4.sqrt(r2));
+      let w3 = f32x4.mul(f32x4.mul(w, w), w);
+      if (weights != 0) w3 = f32x4.mul(w3, v128.load(weights + at));
+      sum = f32x4.add(sum, v128.and(w3, inside));
+      c = append(list, c, index, i32x4.bitmask(v128.andnot(inside, i32x4.eq(index, selfV))));
+    }
   }
-  rowSum = sum;
+  scanSum = hsum(sum);
   return c;
 }
 
@@ -282,76 +288,26 @@ export function computeDensities(
     const yf = load<f32>(ys + at);
     const zf = load<f32>(zs + at);
     const rowCount = neighbourRows(xf, yf, zf);
-    if (fluidCursor + candidates(cellStarts, rowCount) > fluidCapacity) return 1;
-    if (boundaryCursor + candidates(boundaryCellStarts, rowCount) > boundaryCapacity) return 2;
-    if (hasBodies && bodyCursor + candidates(bodyCellStarts, rowCount) > bodyCapacity) return 3;
     store<u32>(fluidStarts + at, fluidCursor);
     store<u32>(boundaryStarts + at, boundaryCursor);
     store<u32>(bodyStarts + at, bodyCursor);
     const xi = f32x4.splat(xf);
     const yi = f32x4.splat(yf);
     const zi = f32x4.splat(zf);
-    rowSum = f32x4.splat(0);
-    for (let r = 0; r < rowCount; r++) {
-      const first = (<usize>load<i32>(rowFirst + ((<usize>r) << 2))) << 2;
-      const last = (<usize>(load<i32>(rowLast + ((<usize>r) << 2)) + 1)) << 2;
-      fluidCursor = scanRow(
-        load<u32>(cellStarts + first),
-        load<u32>(cellStarts + last),
-        xs,
-        ys,
-        zs,
-        0,
-        xi,
-        yi,
-        zi,
-        h,
-        h2,
-        fluidList,
-        fluidCursor,
-        <u32>i,
-      );
+    // prettier-ignore
+    fluidCursor = scan(rowCount, cellStarts, xs, ys, zs, 0, xi, yi, zi, h, h2, fluidList, fluidCursor, fluidCapacity, <u32>i);
+    if (fluidCursor == OVERFLOW) return 1;
+    const fluidSum = scanSum;
+    // prettier-ignore
+    boundaryCursor = scan(rowCount, boundaryCellStarts, bx, by, bz, bpsi, xi, yi, zi, h, h2, boundaryList, boundaryCursor, boundaryCapacity, OVERFLOW);
+    if (boundaryCursor == OVERFLOW) return 2;
+    let boundarySum = scanSum;
+    if (hasBodies) {
+      // prettier-ignore
+      bodyCursor = scan(rowCount, bodyCellStarts, bodyX, bodyY, bodyZ, bodyPsi, xi, yi, zi, h, h2, bodyList, bodyCursor, bodyCapacity, OVERFLOW);
+      if (bodyCursor == OVERFLOW) return 3;
+      boundarySum += scanSum;
     }
-    const fluidSum = hsum(rowSum);
-    rowSum = f32x4.splat(0);
-    for (let r = 0; r < rowCount; r++) {
-      const first = (<usize>load<i32>(rowFirst + ((<usize>r) << 2))) << 2;
-      const last = (<usize>(load<i32>(rowLast + ((<usize>r) << 2)) + 1)) << 2;
-      boundaryCursor = scanRow(
-        load<u32>(boundaryCellStarts + first),
-        load<u32>(boundaryCellStarts + last),
-        bx,
-        by,
-        bz,
-        bpsi,
-        xi,
-        yi,
-        zi,
-        h,
-        h2,
-        boundaryList,
-        boundaryCursor,
-        0xffffffff,
-      );
-      if (!hasBodies) continue;
-      bodyCursor = scanRow(
-        load<u32>(bodyCellStarts + first),
-        load<u32>(bodyCellStarts + last),
-        bodyX,
-        bodyY,
-        bodyZ,
-        bodyPsi,
-        xi,
-        yi,
-        zi,
-        h,
-        h2,
-        bodyList,
-        bodyCursor,
-        0xffffffff,
-      );
-    }
-    const boundarySum = hsum(rowSum);
     const rho = densityCoefficient * (m * <f64>fluidSum + <f64>boundarySum);
     let p = k * (rho - rho0);
     if (clamp && p < 0) p = 0;
