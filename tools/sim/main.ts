@@ -1,5 +1,8 @@
 /**
- * npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu] [--adapter auto|swiftshader|system]
+ * npm run sim -- SCENE.json [--out RESULT.json] [--solver wasm|js|gpu|cpu] [--adapter auto|swiftshader|system]
+ * --solver: wasm, the CPU solver on its WASM SIMD kernels (src/fluid/wasm); js, on the TypeScript
+ * reference kernels; gpu, the WGSL solver; cpu (the default), the CPU solver on the fastest kernels
+ * that load here (wasm, else js). The GPU is never the default: headless it may be a software adapter.
  * Runs a scene headless, shows progress on stderr, writes the JSON result (docs/scene-format.md).
  * Bad input: one line on stderr naming the file, the field and the reason, exit code 2.
  */
@@ -8,12 +11,17 @@ import { Presets, SingleBar } from 'cli-progress';
 import type { GpuContext } from '../../src/fluid/gpu/context';
 import type { AdapterChoice } from '../../src/fluid/gpu/node';
 import { runSceneOnCpu, type RunOptions, type SimulationResult } from '../../src/fluid/run';
+import { CpuSolver } from '../../src/fluid/cpuSolver';
 import { buildScene, SceneError, type SceneDescription } from '../../src/fluid/scene';
+import { fluidKernelsFailure, fluidKernelsModule, type KernelChoice } from '../../src/fluid/wasm/wasmKernels';
 import { exitIfUsageError, parseCli, UsageError } from '../cli';
 import { loadSceneFile, memoryBudgetBytes } from './loadScene';
 
 const USAGE =
-  'usage: npm run sim -- SCENE.json [--out RESULT.json] [--solver cpu|gpu] [--adapter auto|swiftshader|system]';
+  'usage: npm run sim -- SCENE.json [--out RESULT.json] [--solver wasm|js|gpu|cpu] [--adapter auto|swiftshader|system]';
+
+/** The CPU solver's kernels for each --solver that names the CPU solver. */
+const CPU_KERNELS: Record<string, KernelChoice> = { cpu: 'auto', wasm: 'wasm', js: 'js' };
 
 /** --adapter: the GPU solver's adapter (default auto); an error with --solver cpu. */
 function adapterChoice(solver: string, adapter: string | undefined): AdapterChoice | undefined {
@@ -31,12 +39,12 @@ async function runOn(
   scene: SceneDescription,
   options: RunOptions,
 ): Promise<SimulationResult> {
-  if (solver === 'cpu') return runSceneOnCpu(scene, options);
+  if (solver in CPU_KERNELS) return runSceneOnCpu(scene, options);
   if (solver === 'gpu') {
     const { runSceneOnGpu } = await import('../../src/fluid/gpu/run');
     return runSceneOnGpu(scene, { ...options, context });
   }
-  throw new UsageError(`--solver: expected "cpu" or "gpu", got "${solver}"`);
+  throw new UsageError(`--solver: expected "wasm", "js", "gpu" or "cpu", got "${solver}"`);
 }
 
 async function main(argv: string[]): Promise<void> {
@@ -53,6 +61,16 @@ async function main(argv: string[]): Promise<void> {
   if (!file || extra.length > 0) throw new UsageError(USAGE);
   const solver = parsed.values.solver ?? 'cpu';
   const adapter = adapterChoice(solver, parsed.values.adapter);
+  if (solver in CPU_KERNELS) {
+    if (solver === 'wasm' && !fluidKernelsModule())
+      throw new UsageError(`--solver wasm: the WASM kernels do not load here (${fluidKernelsFailure()})`);
+    // Before buildScene: its settling runs the CPU solver too.
+    CpuSolver.defaultKernels = CPU_KERNELS[solver];
+    const kernels = solver === 'js' || !fluidKernelsModule() ? 'TypeScript' : 'WASM SIMD';
+    process.stderr.write(`solver: CPU, ${kernels} kernels\n`);
+  } else if (solver !== 'gpu') {
+    throw new UsageError(`--solver: expected "wasm", "js", "gpu" or "cpu", got "${solver}"`);
+  }
   const scene = loadSceneFile(file);
   const unsunk = scene.emitters?.findIndex((e) => !e.sink) ?? -1;
   if (solver === 'gpu' && unsunk >= 0)
