@@ -14,6 +14,12 @@ export {
 export { sampleOrientedBoxSurface, sampleSphereSurface, rampBox, type OrientedBox } from './geometry';
 export { RigidBody, type RigidBodySetup, type RigidBodyState, type BodyForce } from './bodies';
 export { CpuSolver, FluidUnstableError, type FluidSetup } from './cpuSolver';
+export {
+  loadFluidKernels,
+  fluidKernelsModule,
+  wasmSimdSupported,
+  type KernelChoice,
+} from './wasm/wasmKernels';
 export * from './diagnostics';
 export * from './scene';
 export * from './run';

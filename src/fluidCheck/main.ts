@@ -8,6 +8,7 @@ import { browserShaderFiles } from '../fluid/gpu/browserShaders';
 import { requestGpuContext } from '../fluid/gpu/context';
 import { GpuSolver } from '../fluid/gpu/gpuSolver';
 import { buildScene, parseScene } from '../fluid/scene';
+import { loadFluidKernels } from '../fluid/wasm/wasmKernels';
 import { maxDensityError, meanDisplacement, meanPositionDifference } from './compare';
 
 export interface FluidCheckReport {
@@ -44,6 +45,8 @@ async function run(): Promise<FluidCheckReport> {
     duration: STEPS * TIME_STEP,
     recordEvery: STEPS * TIME_STEP,
   });
+  // The CPU solver on its WASM kernels where they load (compiled asynchronously: this is a page's main thread).
+  await loadFluidKernels();
   const setup = buildScene(scene);
   const ctx = await requestGpuContext(navigator.gpu, browserShaderFiles);
   const gpu = await GpuSolver.create(ctx, setup);

@@ -9,6 +9,8 @@ export interface DebugInfo {
   pools: {
     id: string;
     solver: string;
+    /** A CPU pool's kernels (wasm or js). */
+    kernels?: string;
     particles: number;
     subSteps: number;
     heldTicks: number;
@@ -48,7 +50,7 @@ export class DebugOverlay {
       `fluid ${info.fluidMsPerTick.toFixed(2)} ms/tick`,
       ...info.pools.map(
         (p) =>
-          `${p.id}: ${p.solver}, ${p.particles.toLocaleString('en')} particles, ${p.subSteps} sub-steps` +
+          `${p.id}: ${p.solver}${p.kernels ? ` (${p.kernels})` : ''}, ${p.particles.toLocaleString('en')} particles, ${p.subSteps} sub-steps` +
           `, ${p.simulatedSeconds.toFixed(1)} s simulated${p.heldTicks ? `, ${p.heldTicks} ticks held` : ''}` +
           (p.sleeping ? ', asleep' : '') +
           (p.failure ? `, no water: ${p.failure}` : ''),

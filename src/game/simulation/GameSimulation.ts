@@ -27,6 +27,7 @@ import type {
 } from './entities/movingElements';
 import { floatingBodies, type FloatingBody } from '../levels/floatingBodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
+import { loadFluidKernels } from '../../fluid/wasm/wasmKernels';
 import {
   CpuFluidPool,
   FluidPoolError,
@@ -77,7 +78,9 @@ export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
 /** A GPU that keeps falling behind is reported at most this often (ticks). */
 const SLOW_REPORT_TICKS = 10 * TICK_RATE;
 
-const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
+// The WASM kernels compiled first (asynchronously: a page's main thread may not compile them
+// synchronously); where they do not load, the pool runs the TypeScript kernels.
+const cpuPools: PoolFactory = (pool) => loadFluidKernels().then(() => new CpuFluidPool(pool));
 
 export interface GameSimulationOptions {
   scene: Scene;

@@ -24,6 +24,8 @@ export const COUPLING_LAG_TICKS = 2;
 export interface PoolInfo {
   id: string;
   solver: 'gpu' | 'cpu' | 'analytic';
+  /** A CPU pool's kernels: 'wasm' (SIMD, src/fluid/wasm) or 'js' (the TypeScript reference). */
+  kernels?: 'js' | 'wasm';
   particles: number;
   /** Fluid time simulated since the pool was built (s). */
   simulatedSeconds: number;
@@ -506,6 +508,7 @@ export class CpuFluidPool implements FluidPool {
     return {
       id: this.id,
       solver: 'cpu',
+      kernels: this.solver.kernelBackend,
       particles: this.solver.count,
       simulatedSeconds: this.solver.time,
       subSteps: this.lastSubSteps,
