@@ -22,6 +22,8 @@ export interface FluidCheckReport {
   meanDisplacementOverSpacing: number;
   nonFinite: number;
   escaped: number;
+  /** The CPU reference's kernels on this page: wasm once loadFluidKernels() resolved, else js. */
+  cpuKernels?: 'js' | 'wasm';
   error?: string;
 }
 
@@ -69,6 +71,7 @@ async function run(): Promise<FluidCheckReport> {
     meanDisplacementOverSpacing: meanDisplacement(setup.positions, cpu) / SPACING,
     nonFinite: state.stats.nonFinite,
     escaped: state.stats.escaped,
+    cpuKernels: cpu.kernelBackend,
   };
   gpu.dispose();
   ctx.device.destroy();
