@@ -133,6 +133,26 @@ describe('WASM SIMD kernels against the TypeScript reference', () => {
     }
   });
 
+  it('neighbour lists longer than first allotted grow, and the pass reruns: a block squeezed to a third of its size', () => {
+    const setup = buildScene(smallDamBreak());
+    // ~27× the neighbours of water at rest: past the 40 per particle each list is first sized for.
+    const positions = Float32Array.from(setup.positions);
+    for (let i = 0; i < positions.length / 4; i++)
+      for (let a = 0; a < 3; a++) positions[4 * i + a] = 0.02 + positions[4 * i + a] / 3;
+    const [js, wasm] = (['js', 'wasm'] as const).map(
+      (kernels) => new CpuSolver({ ...setup, positions, kernels }),
+    );
+    js.updateForces();
+    wasm.updateForces();
+    const mean = js.neighbourCounts().reduce((sum, c) => sum + c, 0) / js.count;
+    expect(mean).toBeGreaterThan(100);
+    for (let i = 0; i < js.count; i++)
+      expect(Math.abs(wasm.densities[i] - js.densities[i]) / js.densities[i]).toBeLessThan(1e-5);
+    const scale = maxAbs(js.accelerations);
+    for (let i = 0; i < 4 * js.count; i++)
+      expect(Math.abs(wasm.accelerations[i] - js.accelerations[i]) / scale).toBeLessThan(1e-4);
+  });
+
   it('positions within 0.1·d of the reference after 100 steps of the small dam break', () => {
     const scene = smallDamBreak();
     const [js, wasm] = (['js', 'wasm'] as const).map((k) => new CpuSolver(buildWith(scene, k)));
