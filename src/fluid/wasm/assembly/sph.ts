@@ -460,8 +460,13 @@ export function computeAccelerations(n: i32): void {
       const valid = f32x4.gt(r2, zero); // coincident: the spiky gradient is taken as 0
       const dist = f32x4.sqrt(r2);
       const q = f32x4.sub(h, dist);
-      const invRhoj = f32x4.div(f32x4.splat(1), rhoj);
-      const gradient = f32x4.div(f32x4.mul(q, q), dist);
+      // One division for three: 1/r, 1/ρ_j and 1/((r² + 0.01h²)(ρ_i + ρ_j)) from 1/(their product).
+      const artificialDenominator = f32x4.mul(f32x4.add(r2, epsilonH2), f32x4.add(rhoi, rhoj));
+      const distRhoj = f32x4.mul(dist, rhoj);
+      const inverse = f32x4.div(f32x4.splat(1), f32x4.mul(distRhoj, artificialDenominator));
+      const invRhoj = f32x4.mul(f32x4.mul(dist, artificialDenominator), inverse);
+      const gradient = f32x4.mul(f32x4.mul(q, q), f32x4.mul(f32x4.mul(rhoj, artificialDenominator), inverse));
+      const invArtificial = f32x4.mul(distRhoj, inverse);
       const pressureScale = v128.and(
         f32x4.mul(f32x4.add(piRho2, f32x4.mul(f32x4.mul(pj, invRhoj), invRhoj)), gradient),
         valid,
@@ -481,7 +486,7 @@ export function computeAccelerations(n: i32): void {
         f32x4.add(f32x4.add(f32x4.mul(dvx, dx), f32x4.mul(dvy, dy)), f32x4.mul(dvz, dz)),
       );
       const artificialScale = v128.and(
-        f32x4.div(f32x4.mul(approach, gradient), f32x4.mul(f32x4.add(r2, epsilonH2), f32x4.add(rhoi, rhoj))),
+        f32x4.mul(f32x4.mul(approach, gradient), invArtificial),
         v128.and(valid, f32x4.lt(approach, zero)),
       );
       ax = f32x4.add(ax, f32x4.mul(artificialScale, dx));
