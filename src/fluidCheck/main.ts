@@ -8,6 +8,7 @@ import { browserShaderFiles } from '../fluid/gpu/browserShaders';
 import { requestGpuContext } from '../fluid/gpu/context';
 import { GpuSolver } from '../fluid/gpu/gpuSolver';
 import { buildScene, parseScene } from '../fluid/scene';
+import { loadFluidKernels } from '../fluid/wasm/wasmKernels';
 import { maxDensityError, meanDisplacement, meanPositionDifference } from './compare';
 
 export interface FluidCheckReport {
@@ -21,6 +22,8 @@ export interface FluidCheckReport {
   meanDisplacementOverSpacing: number;
   nonFinite: number;
   escaped: number;
+  /** The CPU reference's kernels on this page: wasm once loadFluidKernels() resolved, else js. */
+  cpuKernels?: 'js' | 'wasm';
   error?: string;
 }
 
@@ -44,6 +47,8 @@ async function run(): Promise<FluidCheckReport> {
     duration: STEPS * TIME_STEP,
     recordEvery: STEPS * TIME_STEP,
   });
+  // The CPU solver on its WASM kernels where they load (compiled asynchronously: this is a page's main thread).
+  await loadFluidKernels();
   const setup = buildScene(scene);
   const ctx = await requestGpuContext(navigator.gpu, browserShaderFiles);
   const gpu = await GpuSolver.create(ctx, setup);
@@ -66,6 +71,7 @@ async function run(): Promise<FluidCheckReport> {
     meanDisplacementOverSpacing: meanDisplacement(setup.positions, cpu) / SPACING,
     nonFinite: state.stats.nonFinite,
     escaped: state.stats.escaped,
+    cpuKernels: cpu.kernelBackend,
   };
   gpu.dispose();
   ctx.device.destroy();

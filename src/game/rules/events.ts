@@ -36,4 +36,3 @@ export type GameEvent =
   /** A pool's GPU fell behind: its water slows down until it catches up (the game does not wait). */
   | { type: 'waterSlowed'; tick: number; pool: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };
-

@@ -1,4 +1,5 @@
 import { FluidUnstableError } from '../../fluid/cpuSolver';
+import { loadFluidKernels } from '../../fluid/wasm/wasmKernels';
 import { elementsOfType, type LevelData } from '../levels/levelSchema';
 import type { GameEvent } from '../rules/events';
 import { TICK_RATE } from '../../core/constants';
@@ -25,7 +26,9 @@ import { poolScenes, type PoolScene } from './poolScene';
 export type WaterMode = 'analytic' | 'cpu' | PoolFactory;
 export type PoolFactory = (pool: PoolScene) => Promise<FluidPool>;
 
-export const cpuPools: PoolFactory = (pool) => Promise.resolve(new CpuFluidPool(pool));
+// The WASM kernels compiled first (asynchronously: a page's main thread may not compile them
+// synchronously); where they do not load, the pool runs the TypeScript kernels.
+export const cpuPools: PoolFactory = (pool) => loadFluidKernels().then(() => new CpuFluidPool(pool));
 
 /** A GPU that keeps falling behind is reported at most this often (ticks). */
 const SLOW_REPORT_TICKS = 10 * TICK_RATE;
