@@ -1,7 +1,7 @@
 import { SHARED_STRUCTS } from './layout';
 
 /**
- * WGSL sources by file name without `.wgsl` (`common` plus one file per pass). How they are
+ * WGSL sources by file name without `.wgsl` (the shared files plus one file per pass). How they are
  * loaded is the caller's choice, so the solver runs in Vite and in Node alike:
  * browserShaders.ts uses import.meta.glob (Vite inlines the text), nodeShaders.ts reads the
  * files with fs (tsx, Vitest, the CLI).
@@ -41,14 +41,36 @@ export const PASS_NAMES = [...SOLVER_PASS_NAMES, ...DIFFUSE_PASS_NAMES] as const
 
 export type PassName = (typeof PASS_NAMES)[number];
 
-/** The module compiled for one pass: generated struct text, then common.wgsl, then the pass. */
+/** Shared WGSL that a pass pulls in with a line `#include <name>.wgsl`: the 3x3x3 cell walk. */
+export const INCLUDED_WGSL_NAMES = ['neighbourWalk'] as const;
+
+/** The files that are no pass: common.wgsl (every pass gets it, no line needed) and the included ones. */
+export const SHARED_WGSL_NAMES = ['common', ...INCLUDED_WGSL_NAMES] as const;
+
+const INCLUDE_LINE = /^#include\s+(\S+)\.wgsl[ \t]*$/gm;
+
+/**
+ * A pass's text with each `#include <name>.wgsl` line replaced by that shared file, so a piece of
+ * WGSL is written once and both loaders (Vite, fs) compile the same module. Shared files hold no
+ * includes of their own (one level keeps the order of declarations obvious).
+ */
+export function expandIncludes(files: ShaderFiles, source: string): string {
+  return source.replace(INCLUDE_LINE, (_line, name: string) => {
+    const text = (INCLUDED_WGSL_NAMES as readonly string[]).includes(name) ? files[name] : undefined;
+    if (text === undefined) throw new Error(`#include ${name}.wgsl: no such shared WGSL file was loaded`);
+    if (/^#include\s/m.test(text)) throw new Error(`#include ${name}.wgsl: shared files include nothing`);
+    return text;
+  });
+}
+
+/** The module compiled for one pass: generated struct text, then common.wgsl, then the pass with its includes. */
 export function assemblePass(files: ShaderFiles, name: PassName): string {
   const pass = files[name];
   const common = files.common;
   if (pass === undefined) throw new Error(`WGSL source for pass "${name}" was not loaded`);
   if (common === undefined) throw new Error('WGSL source common.wgsl was not loaded');
   const structs = SHARED_STRUCTS.map((s) => s.wgsl).join('\n');
-  return `// generated from layout.ts\n${structs}\n${common}\n${pass}`;
+  return `// generated from layout.ts\n${structs}\n${common}\n${expandIncludes(files, pass)}`;
 }
 
 /** `@group(0) @binding(N) var<...> name` declarations of a pass, as name by binding index. */

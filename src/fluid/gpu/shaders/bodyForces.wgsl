@@ -29,6 +29,20 @@ var<workgroup> anyNear: atomic<u32>;
 var<workgroup> groupNear: u32;
 var<workgroup> sharedTorques: array<vec3f, WORKGROUP_SIZE>;
 
+#include neighbourWalk.wgsl
+
+// Particle i, and its sums over the body samples around it (visitRow adds to them).
+var<private> xi: vec3f;
+var<private> vi: vec3f;
+var<private> rhoi: f32;
+var<private> pressureScale: f32;
+var<private> physical: f32;
+var<private> acceleration: vec3f;
+var<private> forces: array<vec3f, MAX_BODIES>;
+var<private> torques: array<vec3f, MAX_BODIES>;
+// Bit k: this particle has a sample of body k within h.
+var<private> touched: u32;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn bodyForces(
   @builtin(workgroup_id) wid: vec3u,
@@ -36,10 +50,6 @@ fn bodyForces(
   @builtin(local_invocation_index) lid: u32,
 ) {
   let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
-  var forces: array<vec3f, MAX_BODIES>;
-  var torques: array<vec3f, MAX_BODIES>;
-  // Bit k: this particle has a sample of body k within h.
-  var touched = 0u;
   // No early return: the reduction below needs every thread at its barriers.
   var near = false;
   if (i < params.count) {
@@ -51,50 +61,13 @@ fn bodyForces(
     }
   }
   if (near) {
-    let xi = sortedPositions[i].xyz;
-    let vi = sortedVelocities[i].xyz;
-    let rhoi = densities[i];
-    let pressureScale = params.boundaryPressureCoefficient * pressures[i] / (rhoi * rhoi);
-    let artificialPerMass = params.artificialViscosityFactor / params.particleMass;
-    let physical = params.viscosity / rhoi * params.viscosityLaplacianCoefficient / params.restDensity;
-    let h = params.h;
-    let epsilonH2 = 0.01 * params.h2;
-    let c = cellCoords(xi, params);
-    let lo = neighbourLo(c);
-    let hi = neighbourHi(c, params);
-    var a = vec3f(0.0);
-    for (var z = lo.z; z <= hi.z; z++) {
-      for (var y = lo.y; y <= hi.y; y++) {
-        let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-        for (var b = bodyCellStarts[rowBase + lo.x]; b < bodyCellStarts[rowBase + hi.x + 1u]; b++) {
-          let sample = bodySamples[3u * b];
-          let d = xi - sample.xyz;
-          let r2 = dot(d, d);
-          if (r2 >= params.h2 || r2 == 0.0) {
-            continue;
-          }
-          let dist = sqrt(r2);
-          let q = h - dist;
-          let psi = sample.w;
-          let gradient = q * q / dist;
-          let motion = bodySamples[3u * b + 1u];
-          let dv = motion.xyz - vi;
-          var radial = -pressureScale * psi * gradient;
-          let approach = -dot(dv, d);
-          if (approach < 0.0) {
-            radial += artificialPerMass * psi * approach * gradient / ((r2 + epsilonH2) * (rhoi + params.restDensity));
-          }
-          let pair = radial * d + (physical * psi * q) * dv;
-          a += pair;
-          let k = min(u32(motion.w), MAX_BODIES - 1u);
-          let f = -params.particleMass * pair;
-          forces[k] += f;
-          touched |= 1u << k;
-          torques[k] += cross(bodySamples[3u * b + 2u].xyz, f);
-        }
-      }
-    }
-    accelerations[i] = vec4f(accelerations[i].xyz + a, 0.0);
+    xi = sortedPositions[i].xyz;
+    vi = sortedVelocities[i].xyz;
+    rhoi = densities[i];
+    pressureScale = params.boundaryPressureCoefficient * pressures[i] / (rhoi * rhoi);
+    physical = params.viscosity / rhoi * params.viscosityLaplacianCoefficient / params.restDensity;
+    walkNeighbourRows(xi);
+    accelerations[i] = vec4f(accelerations[i].xyz + acceleration, 0.0);
   }
   let group = wid.x + wid.y * nwg.x;
   if (lid == 0u) {
@@ -133,5 +106,38 @@ fn bodyForces(
       bodyPartials[2u * (group * params.bodyCount + k) + 1u] = vec4f(sharedTorques[0], 0.0);
     }
     workgroupBarrier();
+  }
+}
+
+// One x-row of cells: each body sample within h, its pair's acceleration and reaction.
+fn visitRow(first: u32, end: u32) {
+  let h = params.h;
+  let epsilonH2 = 0.01 * params.h2;
+  let artificialPerMass = params.artificialViscosityFactor / params.particleMass;
+  for (var b = bodyCellStarts[first]; b < bodyCellStarts[end]; b++) {
+    let sample = bodySamples[3u * b];
+    let d = xi - sample.xyz;
+    let r2 = dot(d, d);
+    if (r2 >= params.h2 || r2 == 0.0) {
+      continue;
+    }
+    let dist = sqrt(r2);
+    let q = h - dist;
+    let psi = sample.w;
+    let gradient = q * q / dist;
+    let motion = bodySamples[3u * b + 1u];
+    let dv = motion.xyz - vi;
+    var radial = -pressureScale * psi * gradient;
+    let approach = -dot(dv, d);
+    if (approach < 0.0) {
+      radial += artificialPerMass * psi * approach * gradient / ((r2 + epsilonH2) * (rhoi + params.restDensity));
+    }
+    let pair = radial * d + (physical * psi * q) * dv;
+    acceleration += pair;
+    let k = min(u32(motion.w), MAX_BODIES - 1u);
+    let f = -params.particleMass * pair;
+    forces[k] += f;
+    touched |= 1u << k;
+    torques[k] += cross(bodySamples[3u * b + 2u].xyz, f);
   }
 }

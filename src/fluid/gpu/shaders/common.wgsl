@@ -22,16 +22,6 @@ fn cellIndex(c: vec3u, sp: SimParams) -> u32 {
   return c.x + sp.gridDims.x * (c.y + sp.gridDims.y * c.z);
 }
 
-// Lower and upper corner of the 3x3x3 neighbourhood, clipped to the grid. Since x varies
-// fastest, each (y, z) row of it is one contiguous range of sorted slots.
-fn neighbourLo(c: vec3u) -> vec3u {
-  return select(c - 1u, vec3u(0u), c == vec3u(0u));
-}
-
-fn neighbourHi(c: vec3u, sp: SimParams) -> vec3u {
-  return min(c + 1u, sp.gridDims - 1u);
-}
-
 // Inf and NaN have every exponent bit set; WGSL has no isnan, and x != x may be folded away.
 fn isNonFinite(x: f32) -> bool {
   return (bitcast<u32>(x) & 0x7f800000u) == 0x7f800000u;

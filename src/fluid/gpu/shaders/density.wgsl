@@ -2,7 +2,6 @@
 // + sum_b Psi_b (h - r)^3), W0 = kappa 15 / (pi h^6): spiky, the kernel whose gradient the forces use;
 // the fluid sum includes i itself, the boundary term is Akinci's Psi-weighted sum over wall and
 // body samples; p_i = k (rho_i - rho0), clamped at 0 when clampNegativePressure.
-// The neighbourhood is 9 contiguous x-rows of cells; the same cellStarts bound every row.
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> sortedPositions: array<vec4f>;
@@ -15,6 +14,13 @@
 @group(0) @binding(7) var<storage, read> bodySamples: array<vec4f>;
 @group(0) @binding(8) var<storage, read> bodyCellStarts: array<u32>;
 
+#include neighbourWalk.wgsl
+
+// The particle whose neighbours are summed, and its sums (visitRow adds to them).
+var<private> xi: vec3f;
+var<private> fluidSum: f32;
+var<private> boundarySum: f32;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn density(
   @builtin(workgroup_id) wid: vec3u,
@@ -25,47 +31,8 @@ fn density(
   if (i >= params.count) {
     return;
   }
-  let xi = sortedPositions[i].xyz;
-  let c = cellCoords(xi, params);
-  let lo = neighbourLo(c);
-  let hi = neighbourHi(c, params);
-  let h = params.h;
-  let h2 = params.h2;
-  var fluidSum = 0.0;
-  var boundarySum = 0.0;
-  for (var z = lo.z; z <= hi.z; z++) {
-    for (var y = lo.y; y <= hi.y; y++) {
-      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-      let first = rowBase + lo.x;
-      let end = rowBase + hi.x + 1u;
-      for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
-        let d = xi - sortedPositions[j].xyz;
-        let r2 = dot(d, d);
-        if (r2 < h2) {
-          let w = h - sqrt(r2);
-          fluidSum += w * w * w;
-        }
-      }
-      for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
-        let s = boundary[b];
-        let d = xi - s.xyz;
-        let r2 = dot(d, d);
-        if (r2 < h2) {
-          let w = h - sqrt(r2);
-          boundarySum += s.w * w * w * w;
-        }
-      }
-      for (var b = bodyCellStarts[first]; b < bodyCellStarts[end]; b++) {
-        let s = bodySamples[3u * b];
-        let d = xi - s.xyz;
-        let r2 = dot(d, d);
-        if (r2 < h2) {
-          let w = h - sqrt(r2);
-          boundarySum += s.w * w * w * w;
-        }
-      }
-    }
-  }
+  xi = sortedPositions[i].xyz;
+  walkNeighbourRows(xi);
   let rho = params.densityCoefficient * (params.particleMass * fluidSum + boundarySum);
   densities[i] = rho;
   var p = params.stiffness * (rho - params.restDensity);
@@ -73,4 +40,36 @@ fn density(
     p = 0.0;
   }
   pressures[i] = p;
+}
+
+// One x-row of cells: its fluid, wall and body samples within h (the same cell bounds each).
+fn visitRow(first: u32, end: u32) {
+  let h = params.h;
+  let h2 = params.h2;
+  for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+    let d = xi - sortedPositions[j].xyz;
+    let r2 = dot(d, d);
+    if (r2 < h2) {
+      let w = h - sqrt(r2);
+      fluidSum += w * w * w;
+    }
+  }
+  for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
+    let s = boundary[b];
+    let d = xi - s.xyz;
+    let r2 = dot(d, d);
+    if (r2 < h2) {
+      let w = h - sqrt(r2);
+      boundarySum += s.w * w * w * w;
+    }
+  }
+  for (var b = bodyCellStarts[first]; b < bodyCellStarts[end]; b++) {
+    let s = bodySamples[3u * b];
+    let d = xi - s.xyz;
+    let r2 = dot(d, d);
+    if (r2 < h2) {
+      let w = h - sqrt(r2);
+      boundarySum += s.w * w * w * w;
+    }
+  }
 }

@@ -21,6 +21,14 @@ const BUBBLE: u32 = 3u;
 
 var<workgroup> kindCounts: array<atomic<u32>, 4>;
 
+#include neighbourWalk.wgsl
+
+// The slot's position, and its fluid neighbours within h (visitRow adds to the sums).
+var<private> x: vec3f;
+var<private> neighbours: u32;
+var<private> weights: f32;
+var<private> average: vec3f;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn diffuseAdvect(
   @builtin(workgroup_id) wid: vec3u,
@@ -35,28 +43,8 @@ fn diffuseAdvect(
   var kind = NONE;
   if (p < diffuse.capacity && u32(diffuseVelocities[p].w) != NONE) {
     let state = diffusePositions[p];
-    let x = state.xyz;
-    let c = cellCoords(x, params);
-    let lo = neighbourLo(c);
-    let hi = neighbourHi(c, params);
-    var neighbours = 0u;
-    var weights = 0.0;
-    var average = vec3f(0.0);
-    for (var z = lo.z; z <= hi.z; z++) {
-      for (var y = lo.y; y <= hi.y; y++) {
-        let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-        for (var j = cellStarts[rowBase + lo.x]; j < cellStarts[rowBase + hi.x + 1u]; j++) {
-          let d = x - positions[j].xyz;
-          let q = params.h2 - dot(d, d);
-          if (q > 0.0) {
-            let w = q * q * q;
-            neighbours++;
-            weights += w;
-            average += w * velocities[j].xyz;
-          }
-        }
-      }
-    }
+    x = state.xyz;
+    walkNeighbourRows(x);
     kind = select(select(FOAM, BUBBLE, neighbours > diffuse.bubbleMinNeighbours), SPRAY,
       neighbours < diffuse.sprayMaxNeighbours);
     if (weights > 0.0) {
@@ -87,5 +75,19 @@ fn diffuseAdvect(
   workgroupBarrier();
   if (lid > 0u && lid < 4u) {
     atomicAdd(&diffuseCounters[lid], atomicLoad(&kindCounts[lid]));
+  }
+}
+
+// One x-row of cells: the poly6 weights (h^2 - r^2)^3 of its fluid neighbours within h.
+fn visitRow(first: u32, end: u32) {
+  for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+    let d = x - positions[j].xyz;
+    let q = params.h2 - dot(d, d);
+    if (q > 0.0) {
+      let w = q * q * q;
+      neighbours++;
+      weights += w;
+      average += w * velocities[j].xyz;
+    }
   }
 }

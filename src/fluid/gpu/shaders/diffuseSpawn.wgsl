@@ -35,6 +35,16 @@ fn clampMap(value: f32, lo: f32, hi: f32) -> f32 {
   return (min(value, hi) - min(value, lo)) / (hi - lo);
 }
 
+#include neighbourWalk.wgsl
+
+// Fluid slot i, what its neighbours are weighed against, and their sums (visitRow adds to them).
+var<private> xi: vec3f;
+var<private> vi: vec3f;
+var<private> nHat: vec3f;
+var<private> crest: bool;
+var<private> velocityDifference: f32;
+var<private> curvature: f32;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn diffuseSpawn(
   @builtin(workgroup_id) wid: vec3u,
@@ -45,48 +55,19 @@ fn diffuseSpawn(
   if (i >= params.count) {
     return;
   }
-  let vi = velocities[i].xyz;
+  vi = velocities[i].xyz;
   let speed2 = dot(vi, vi);
   let kinetic = clampMap(0.5 * speed2, diffuse.kineticMin, diffuse.kineticMax);
   if (kinetic <= 0.0) {
     return;
   }
-  let xi = positions[i].xyz;
+  xi = positions[i].xyz;
   let speed = sqrt(speed2);
   let ni = diffuseNormals[i];
   let onSurface = ni.w >= diffuse.surfaceThreshold;
-  let nHat = select(vec3f(0.0), ni.xyz / max(length(ni.xyz), 1e-30), onSurface);
-  let crest = onSurface && dot(vi, nHat) / speed >= diffuse.crestAlignment;
-  let h = params.h;
-  var velocityDifference = 0.0;
-  var curvature = 0.0;
-  let c = cellCoords(xi, params);
-  let lo = neighbourLo(c);
-  let hi = neighbourHi(c, params);
-  for (var z = lo.z; z <= hi.z; z++) {
-    for (var y = lo.y; y <= hi.y; y++) {
-      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-      for (var j = cellStarts[rowBase + lo.x]; j < cellStarts[rowBase + hi.x + 1u]; j++) {
-        let d = xi - positions[j].xyz;
-        let r2 = dot(d, d);
-        if (r2 >= params.h2 || r2 == 0.0) {
-          continue;
-        }
-        let r = sqrt(r2);
-        let weight = 1.0 - r / h;
-        let dv = vi - velocities[j].xyz;
-        let relative = length(dv);
-        if (relative > 0.0) {
-          velocityDifference += (relative - dot(dv, d) / r) * weight;
-        }
-        // Wave crests: surface neighbours below i's surface; those inside the fluid count as aligned.
-        let nj = diffuseNormals[j];
-        if (crest && dot(d, nHat) > 0.0 && nj.w >= diffuse.surfaceThreshold) {
-          curvature += (1.0 - dot(nHat, nj.xyz) / (nj.w / h)) * weight;
-        }
-      }
-    }
-  }
+  nHat = select(vec3f(0.0), ni.xyz / max(length(ni.xyz), 1e-30), onSurface);
+  crest = onSurface && dot(vi, nHat) / speed >= diffuse.crestAlignment;
+  walkNeighbourRows(xi);
   let trappedAir = clampMap(velocityDifference, diffuse.trappedAirMin, diffuse.trappedAirMax);
   let waveCrest = clampMap(curvature, diffuse.waveCrestMin, diffuse.waveCrestMax);
   let expected =
@@ -111,5 +92,29 @@ fn diffuseSpawn(
     diffusePositions[slot] = vec4f(xi + radial + along * axis, lifetime);
     // As the paper: the radial offset also spreads the velocity (by r_V per second at most).
     diffuseVelocities[slot] = vec4f(vi + radial, SPRAY);
+  }
+}
+
+// One x-row of cells: its fluid neighbours' trapped-air and wave-crest terms.
+fn visitRow(first: u32, end: u32) {
+  let h = params.h;
+  for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+    let d = xi - positions[j].xyz;
+    let r2 = dot(d, d);
+    if (r2 >= params.h2 || r2 == 0.0) {
+      continue;
+    }
+    let r = sqrt(r2);
+    let weight = 1.0 - r / h;
+    let dv = vi - velocities[j].xyz;
+    let relative = length(dv);
+    if (relative > 0.0) {
+      velocityDifference += (relative - dot(dv, d) / r) * weight;
+    }
+    // Wave crests: surface neighbours below i's surface; those inside the fluid count as aligned.
+    let nj = diffuseNormals[j];
+    if (crest && dot(d, nHat) > 0.0 && nj.w >= diffuse.surfaceThreshold) {
+      curvature += (1.0 - dot(nHat, nj.xyz) / (nj.w / h)) * weight;
+    }
   }
 }

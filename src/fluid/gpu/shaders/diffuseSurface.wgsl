@@ -14,6 +14,12 @@
 
 const PI: f32 = 3.14159265358979;
 
+#include neighbourWalk.wgsl
+
+// Slot i, and its unscaled normal (visitRow adds to it).
+var<private> xi: vec3f;
+var<private> n: vec3f;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn diffuseSurface(
   @builtin(workgroup_id) wid: vec3u,
@@ -24,38 +30,33 @@ fn diffuseSurface(
   if (i >= params.count) {
     return;
   }
-  let xi = positions[i].xyz;
-  let c = cellCoords(xi, params);
-  let lo = neighbourLo(c);
-  let hi = neighbourHi(c, params);
-  let h = params.h;
-  var n = vec3f(0.0);
-  for (var z = lo.z; z <= hi.z; z++) {
-    for (var y = lo.y; y <= hi.y; y++) {
-      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-      let first = rowBase + lo.x;
-      let end = rowBase + hi.x + 1u;
-      for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
-        let d = xi - positions[j].xyz;
-        let r2 = dot(d, d);
-        if (r2 < params.h2 && r2 > 0.0) {
-          let r = sqrt(r2);
-          n += d * (params.particleMass / densities[j] * (h - r) * (h - r) / r);
-        }
-      }
-      for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
-        let s = boundary[b];
-        let d = xi - s.xyz;
-        let r2 = dot(d, d);
-        if (r2 < params.h2 && r2 > 0.0) {
-          let r = sqrt(r2);
-          n += d * (s.w / params.restDensity * (h - r) * (h - r) / r);
-        }
-      }
-    }
-  }
+  xi = positions[i].xyz;
+  walkNeighbourRows(xi);
   // |grad W_spiky| = 45 / (pi h^6) (h - r)^2, its constant applied once.
+  let h = params.h;
   let h3 = h * h * h;
   let normal = n * (45.0 / (PI * h3 * h3));
   diffuseNormals[i] = vec4f(normal, h * length(normal));
+}
+
+// One x-row of cells: its fluid neighbours and wall samples.
+fn visitRow(first: u32, end: u32) {
+  let h = params.h;
+  for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+    let d = xi - positions[j].xyz;
+    let r2 = dot(d, d);
+    if (r2 < params.h2 && r2 > 0.0) {
+      let r = sqrt(r2);
+      n += d * (params.particleMass / densities[j] * (h - r) * (h - r) / r);
+    }
+  }
+  for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
+    let s = boundary[b];
+    let d = xi - s.xyz;
+    let r2 = dot(d, d);
+    if (r2 < params.h2 && r2 > 0.0) {
+      let r = sqrt(r2);
+      n += d * (s.w / params.restDensity * (h - r) * (h - r) / r);
+    }
+  }
 }

@@ -20,6 +20,19 @@
 @group(0) @binding(7) var<storage, read> boundaryCellStarts: array<u32>;
 @group(0) @binding(8) var<storage, read_write> accelerations: array<vec4f>;
 
+#include neighbourWalk.wgsl
+
+// Particle i, and its sums over the neighbourhood (visitRow adds to them).
+var<private> xi: vec3f;
+var<private> vi: vec3f;
+var<private> rhoi: f32;
+var<private> piOverRho2: f32;
+var<private> pressureSum: vec3f;
+var<private> viscositySum: vec3f;
+var<private> artificialSum: vec3f;
+var<private> boundarySum: vec3f;
+var<private> boundaryViscosityWeight: f32;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn forces(
   @builtin(workgroup_id) wid: vec3u,
@@ -30,61 +43,11 @@ fn forces(
   if (i >= params.count) {
     return;
   }
-  let xi = sortedPositions[i].xyz;
-  let vi = sortedVelocities[i].xyz;
-  let pi = pressures[i];
-  let rhoi = densities[i];
-  let piOverRho2 = pi / (rhoi * rhoi);
-  let h = params.h;
-  // The density pass's criterion r^2 < h^2 (the CPU reuses that pass's neighbour lists).
-  let h2 = params.h2;
-  let c = cellCoords(xi, params);
-  let lo = neighbourLo(c);
-  let hi = neighbourHi(c, params);
-  var pressureSum = vec3f(0.0);
-  var viscositySum = vec3f(0.0);
-  var artificialSum = vec3f(0.0);
-  let epsilonH2 = 0.01 * params.h2;
-  var boundarySum = vec3f(0.0);
-  var boundaryViscosityWeight = 0.0;
-  for (var z = lo.z; z <= hi.z; z++) {
-    for (var y = lo.y; y <= hi.y; y++) {
-      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-      let first = rowBase + lo.x;
-      let end = rowBase + hi.x + 1u;
-      for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
-        let d = xi - sortedPositions[j].xyz;
-        let r2 = dot(d, d);
-        if (r2 >= h2 || r2 == 0.0) {
-          continue;
-        }
-        let dist = sqrt(r2);
-        let q = h - dist;
-        let rhoj = densities[j];
-        let invRhoj = 1.0 / rhoj;
-        let gradient = (q * q) / dist;
-        pressureSum += ((piOverRho2 + pressures[j] * invRhoj * invRhoj) * gradient) * d;
-        let dv = sortedVelocities[j].xyz - vi;
-        viscositySum += (q * invRhoj) * dv;
-        let approach = -dot(dv, d);
-        if (approach < 0.0) {
-          artificialSum += ((approach * gradient) / ((r2 + epsilonH2) * (rhoi + rhoj))) * d;
-        }
-      }
-      for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
-        let s = boundary[b];
-        let d = xi - s.xyz;
-        let r2 = dot(d, d);
-        if (r2 >= h2 || r2 == 0.0) {
-          continue;
-        }
-        let dist = sqrt(r2);
-        let q = h - dist;
-        boundarySum += ((s.w * q * q) / dist) * d;
-        boundaryViscosityWeight += s.w * q;
-      }
-    }
-  }
+  xi = sortedPositions[i].xyz;
+  vi = sortedVelocities[i].xyz;
+  rhoi = densities[i];
+  piOverRho2 = pressures[i] / (rhoi * rhoi);
+  walkNeighbourRows(xi);
   let m = params.particleMass;
   let rho0 = params.restDensity;
   let pressureC = params.pressureGradientCoefficient;
@@ -98,4 +61,43 @@ fn forces(
     + params.artificialViscosityFactor * artificialSum + boundaryFactor * boundarySum - wallDrag * vi
     + params.gravity;
   accelerations[i] = vec4f(a, 0.0);
+}
+
+// One x-row of cells: its fluid neighbours and wall samples.
+fn visitRow(first: u32, end: u32) {
+  let h = params.h;
+  // The density pass's criterion r^2 < h^2 (the CPU reuses that pass's neighbour lists).
+  let h2 = params.h2;
+  let epsilonH2 = 0.01 * params.h2;
+  for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+    let d = xi - sortedPositions[j].xyz;
+    let r2 = dot(d, d);
+    if (r2 >= h2 || r2 == 0.0) {
+      continue;
+    }
+    let dist = sqrt(r2);
+    let q = h - dist;
+    let rhoj = densities[j];
+    let invRhoj = 1.0 / rhoj;
+    let gradient = (q * q) / dist;
+    pressureSum += ((piOverRho2 + pressures[j] * invRhoj * invRhoj) * gradient) * d;
+    let dv = sortedVelocities[j].xyz - vi;
+    viscositySum += (q * invRhoj) * dv;
+    let approach = -dot(dv, d);
+    if (approach < 0.0) {
+      artificialSum += ((approach * gradient) / ((r2 + epsilonH2) * (rhoi + rhoj))) * d;
+    }
+  }
+  for (var b = boundaryCellStarts[first]; b < boundaryCellStarts[end]; b++) {
+    let s = boundary[b];
+    let d = xi - s.xyz;
+    let r2 = dot(d, d);
+    if (r2 >= h2 || r2 == 0.0) {
+      continue;
+    }
+    let dist = sqrt(r2);
+    let q = h - dist;
+    boundarySum += ((s.w * q * q) / dist) * d;
+    boundaryViscosityWeight += s.w * q;
+  }
 }

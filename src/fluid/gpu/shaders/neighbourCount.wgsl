@@ -6,6 +6,11 @@
 @group(0) @binding(2) var<storage, read> cellStarts: array<u32>;
 @group(0) @binding(3) var<storage, read_write> neighbourCounts: array<u32>;
 
+#include neighbourWalk.wgsl
+
+var<private> xi: vec3f;
+var<private> count: u32;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn neighbourCount(
   @builtin(workgroup_id) wid: vec3u,
@@ -16,21 +21,16 @@ fn neighbourCount(
   if (i >= params.count) {
     return;
   }
-  let xi = sortedPositions[i].xyz;
-  let c = cellCoords(xi, params);
-  let lo = neighbourLo(c);
-  let hi = neighbourHi(c, params);
-  var count = 0u;
-  for (var z = lo.z; z <= hi.z; z++) {
-    for (var y = lo.y; y <= hi.y; y++) {
-      let rowBase = params.gridDims.x * (y + params.gridDims.y * z);
-      for (var j = cellStarts[rowBase + lo.x]; j < cellStarts[rowBase + hi.x + 1u]; j++) {
-        let d = xi - sortedPositions[j].xyz;
-        if (dot(d, d) < params.h2) {
-          count++;
-        }
-      }
+  xi = sortedPositions[i].xyz;
+  walkNeighbourRows(xi);
+  neighbourCounts[i] = count;
+}
+
+fn visitRow(first: u32, end: u32) {
+  for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
+    let d = xi - sortedPositions[j].xyz;
+    if (dot(d, d) < params.h2) {
+      count++;
     }
   }
-  neighbourCounts[i] = count;
 }

@@ -3,7 +3,13 @@ import { WgslReflect } from 'wgsl_reflect/wgsl_reflect.module.js';
 import { browserShaderFiles } from '../../../../src/fluid/gpu/browserShaders';
 import { loadShaderFilesFromDisk } from '../../../../src/fluid/gpu/nodeShaders';
 import { passNeeds, storageBufferCount } from '../../../../src/fluid/gpu/limits';
-import { PASS_NAMES, assemblePass, bindingNames } from '../../../../src/fluid/gpu/shaderSources';
+import {
+  PASS_NAMES,
+  SHARED_WGSL_NAMES,
+  assemblePass,
+  bindingNames,
+  expandIncludes,
+} from '../../../../src/fluid/gpu/shaderSources';
 
 describe('WGSL sources', () => {
   it('load the same through Vite (import.meta.glob) and through fs', () => {
@@ -14,7 +20,7 @@ describe('WGSL sources', () => {
 
   it('one file per pass, one entry point named as the file', () => {
     const files = loadShaderFilesFromDisk();
-    expect(Object.keys(files).sort()).toEqual([...PASS_NAMES, 'common'].sort());
+    expect(Object.keys(files).sort()).toEqual([...PASS_NAMES, ...SHARED_WGSL_NAMES].sort());
     for (const name of PASS_NAMES) {
       const entries = [...files[name].matchAll(/@compute[^]*?fn\s+(\w+)/g)].map((m) => m[1]);
       expect(entries, name).toEqual([name]);
@@ -22,7 +28,39 @@ describe('WGSL sources', () => {
       expect(files[name].split('\n').length, name).toBeLessThan(150);
       expect(bindingNames(assemblePass(files, name)).length).toBeGreaterThan(0);
     }
-    expect(files.common).not.toMatch(/@compute/);
+    for (const name of SHARED_WGSL_NAMES) expect(files[name], name).not.toMatch(/@compute/);
+  });
+
+  it('write the neighbour walk once: passes include neighbourWalk.wgsl, none walks the cells itself', () => {
+    const files = loadShaderFilesFromDisk();
+    const walkers = PASS_NAMES.filter((name) => files[name].includes('#include neighbourWalk.wgsl'));
+    expect(walkers.sort()).toEqual(
+      [
+        'bodyForces',
+        'density',
+        'diffuseAdvect',
+        'diffuseSpawn',
+        'diffuseSurface',
+        'forces',
+        'neighbourCount',
+      ].sort(),
+    );
+    for (const name of PASS_NAMES) {
+      expect(files[name], name).not.toMatch(/neighbourLo|neighbourHi|rowBase/);
+      const code = assemblePass(files, name);
+      expect(code, name).not.toMatch(/^#include/m);
+      expect(code.split('fn walkNeighbourRows(').length - 1, name).toBe(walkers.includes(name) ? 1 : 0);
+    }
+  });
+
+  it('expand an include line into the shared file, and refuse unknown or nested ones', () => {
+    const files = { neighbourWalk: 'fn walk() {}', common: '' };
+    expect(expandIncludes(files, 'a\n#include neighbourWalk.wgsl\nb')).toBe('a\nfn walk() {}\nb');
+    expect(expandIncludes(files, '// #include neighbourWalk.wgsl')).toBe('// #include neighbourWalk.wgsl');
+    expect(() => expandIncludes(files, '#include missing.wgsl')).toThrow(/missing\.wgsl/);
+    expect(() => expandIncludes(files, '#include common.wgsl')).toThrow(/common\.wgsl/);
+    const nested = { ...files, neighbourWalk: '#include neighbourWalk.wgsl' };
+    expect(() => expandIncludes(nested, '#include neighbourWalk.wgsl')).toThrow(/include nothing/);
   });
 
   // The solver reads bindings with regular expressions at run time (shaderSources.ts, limits.ts):
