@@ -6,35 +6,17 @@ import { Mesh } from '@babylonjs/core/Meshes/mesh';
 import { VertexData } from '@babylonjs/core/Meshes/mesh.vertexData';
 import { WebGPUDataBuffer } from '@babylonjs/core/Meshes/WebGPU/webgpuDataBuffer';
 import type { Scene } from '@babylonjs/core/scene';
+import { PARTICLE_SPRITE_VERTEX } from './waterSurface/shaders/particleSprite';
 
 /**
  * The pools' water drawn straight from the solver's GPU buffers: one camera-facing disc per
  * particle, its centre pulled from `positions` (vec4 per particle) by the vertex shader, its
  * colour from the speed in `velocities` (deep blue at rest, towards white foam where it moves
  * fast). Nothing is read back or copied through JavaScript per frame. Vertex pulling was 5–10×
- * faster than instancing on SwiftShader. The fallback of the water surface (waterSurface/).
+ * faster than instancing on SwiftShader. The fallback of the water surface (waterSurface/), whose
+ * sprite vertex stage it shares (same discs, same foam factor), with streaks off.
  */
-const VERTEX = /* wgsl */ `
-#include<sceneUboDeclaration>
-attribute position : vec3f;
-uniform radius : f32;
-uniform foamSpeed : f32;
-var<storage, read> particles : array<vec4f>;
-var<storage, read> particleVelocities : array<vec4f>;
-varying vCorner : vec2f;
-varying vFoam : f32;
-
-@vertex
-fn main(input : VertexInputs) -> FragmentInputs {
-  let index = vertexInputs.vertexIndex / 6u;
-  let centre = scene.view * vec4f(particles[index].xyz, 1.0);
-  let corner = vertexInputs.position.xy;
-  vertexOutputs.position = scene.projection * (centre + vec4f(corner * uniforms.radius, 0.0, 0.0));
-  vertexOutputs.vCorner = corner;
-  vertexOutputs.vFoam = clamp(length(particleVelocities[index].xyz) / uniforms.foamSpeed, 0.0, 1.0);
-}
-`;
-
+/** Lit discs: shaded by vCorner, which stays on the screen's axes while a sprite is not drawn out. */
 const FRAGMENT = /* wgsl */ `
 varying vCorner : vec2f;
 varying vFoam : f32;
@@ -99,10 +81,10 @@ export class WaterParticles {
     this.material = new ShaderMaterial(
       `${name}-particles`,
       scene,
-      { vertexSource: VERTEX, fragmentSource: FRAGMENT },
+      { vertexSource: PARTICLE_SPRITE_VERTEX, fragmentSource: FRAGMENT },
       {
         attributes: ['position'],
-        uniforms: ['radius', 'foamSpeed'],
+        uniforms: ['radius', 'foamSpeed', 'streakSeconds', 'maxStretch'],
         uniformBuffers: ['Scene'],
         storageBuffers: ['particles', 'particleVelocities'],
         shaderLanguage: ShaderLanguage.WGSL,
@@ -111,6 +93,9 @@ export class WaterParticles {
     this.material.backFaceCulling = false;
     this.material.setFloat('radius', source.spacing * 0.6);
     this.material.setFloat('foamSpeed', 3);
+    // Round discs, never drawn out along their motion.
+    this.material.setFloat('streakSeconds', 0);
+    this.material.setFloat('maxStretch', 1);
     this.material.setStorageBuffer('particles', externalStorage(source.positions));
     this.material.setStorageBuffer('particleVelocities', externalStorage(source.velocities));
     this.mesh.material = this.material;

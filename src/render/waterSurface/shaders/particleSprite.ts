@@ -1,12 +1,14 @@
 /**
- * The vertex stage of both sprite passes (depth and thickness): six vertices per particle, no
+ * The vertex stage of both sprite passes (depth and thickness) and of the fallback's lit discs
+ * (render/waterParticles.ts, with maxStretch 1): six vertices per particle, no
  * index buffer; the particle's centre is pulled from the solver's `positions` buffer (vec4 per
  * particle) and its speed from `velocities`, so nothing goes through JavaScript. The quad faces
  * the camera in view space; the fragment stages turn it into a sphere of radius `radius`, drawn out
  * along the particle's velocity across the screen into an ellipsoid as long as the way it moves in
  * `streakSeconds` (at most `maxStretch` times longer): the particles of a jet, a spacing or more
  * apart, then overlap into one column instead of a string of beads. `vStretch` carries the factor,
- * so the thickness pass keeps each particle's volume.
+ * so the thickness pass keeps each particle's volume. Only a drawn-out sprite turns along its
+ * motion: an unstretched one keeps its corners on the screen's axes, which the lit discs shade by.
  */
 export const PARTICLE_SPRITE_VERTEX = /* wgsl */ `
 #include<sceneUboDeclaration>
@@ -30,14 +32,15 @@ fn main(input : VertexInputs) -> FragmentInputs {
   let velocity = particleVelocities[index].xyz;
   let across = (scene.view * vec4f(velocity, 0.0)).xy;
   let speed = length(across);
-  let along = select(vec2f(1.0, 0.0), across / max(speed, 1e-6), speed > 1e-4);
   let stretch = 1.0 + min(speed * uniforms.streakSeconds / uniforms.radius, uniforms.maxStretch - 1.0);
+  let along = select(vec2f(1.0, 0.0), across / max(speed, 1e-6), speed > 1e-4 && stretch > 1.0);
   let offset = (along * (corner.x * stretch) + vec2f(-along.y, along.x) * corner.y) * uniforms.radius;
   vertexOutputs.position = scene.projection * vec4f(centre + vec3f(offset, 0.0), 1.0);
   vertexOutputs.vCorner = corner;
   vertexOutputs.vStretch = stretch;
   vertexOutputs.vCentre = centre;
-  // 0 below a fifth of foamSpeed, 1 from 0.8 foamSpeed up: fast water turns to foam.
+  // 0 below a fifth of foamSpeed, 1 from 0.8 foamSpeed up: fast water turns to foam, while the
+  // solver's small jitter in calm water stays clear, and the ramp has no edge to show as a band.
   vertexOutputs.vFoam = smoothstep(0.2, 0.8, length(velocity) / uniforms.foamSpeed);
 }
 `;
