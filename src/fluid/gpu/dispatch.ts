@@ -1,7 +1,7 @@
 /**
  * Workgroup grids: a 1D count above maxComputeWorkgroupsPerDimension (65,535 by default, i.e.
  * 4.2 M threads at 64 per group) becomes (x, y) with x·y ≥ groups; shaders flatten it back
- * (common.wgsl flatIndex) and guard the surplus. This removes the seed's 65,535 cap.
+ * (common.wgsl threadIndex, workgroupIndex) and guard the surplus. This removes the seed's 65,535 cap.
  */
 export function workgroupGrid(groups: number, maxPerDimension: number): [number, number] {
   const total = Math.max(1, Math.ceil(groups));

@@ -7,12 +7,8 @@
 @group(0) @binding(3) var<storage, read_write> sortKeys: array<vec2u>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn bitonicKeys(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let slot = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn bitonicKeys(thread: Thread) {
+  let slot = threadIndex(thread);
   if (slot >= 2u * stage.pairCount) {
     return;
   }

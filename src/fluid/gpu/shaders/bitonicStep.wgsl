@@ -12,12 +12,8 @@ fn keyLess(a: vec2u, b: vec2u) -> bool {
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn bitonicStep(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let t = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn bitonicStep(thread: Thread) {
+  let t = threadIndex(thread);
   if (t >= stage.pairCount) {
     return;
   }

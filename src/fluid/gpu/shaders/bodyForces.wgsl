@@ -44,12 +44,8 @@ var<private> torques: array<vec3f, MAX_BODIES>;
 var<private> touched: u32;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn bodyForces(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn bodyForces(thread: Thread) {
+  let i = threadIndex(thread);
   // No early return: the reduction below needs every thread at its barriers.
   var near = false;
   if (i < params.count) {
@@ -69,8 +65,8 @@ fn bodyForces(
     walkNeighbourRows(xi);
     accelerations[i] = vec4f(accelerations[i].xyz + acceleration, 0.0);
   }
-  let group = wid.x + wid.y * nwg.x;
-  if (lid == 0u) {
+  let group = workgroupIndex(thread);
+  if (thread.lid == 0u) {
     atomicStore(&anyNear, 0u);
   }
   workgroupBarrier();
@@ -78,11 +74,11 @@ fn bodyForces(
     atomicOr(&anyNear, 1u);
   }
   workgroupBarrier();
-  if (lid == 0u) {
+  if (thread.lid == 0u) {
     groupNear = atomicLoad(&anyNear);
   }
   if (workgroupUniformLoad(&groupNear) == 0u) {
-    if (lid == 0u) {
+    if (thread.lid == 0u) {
       for (var k = 0u; k < params.bodyCount; k++) {
         bodyPartials[2u * (group * params.bodyCount + k)] = vec4f(0.0);
         bodyPartials[2u * (group * params.bodyCount + k) + 1u] = vec4f(0.0);
@@ -91,17 +87,17 @@ fn bodyForces(
     return;
   }
   for (var k = 0u; k < params.bodyCount; k++) {
-    sharedForces[lid] = vec4f(forces[k], f32((touched >> k) & 1u));
-    sharedTorques[lid] = torques[k];
+    sharedForces[thread.lid] = vec4f(forces[k], f32((touched >> k) & 1u));
+    sharedTorques[thread.lid] = torques[k];
     workgroupBarrier();
     for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
-      if (lid < stride) {
-        sharedForces[lid] += sharedForces[lid + stride];
-        sharedTorques[lid] += sharedTorques[lid + stride];
+      if (thread.lid < stride) {
+        sharedForces[thread.lid] += sharedForces[thread.lid + stride];
+        sharedTorques[thread.lid] += sharedTorques[thread.lid + stride];
       }
       workgroupBarrier();
     }
-    if (lid == 0u) {
+    if (thread.lid == 0u) {
       bodyPartials[2u * (group * params.bodyCount + k)] = sharedForces[0];
       bodyPartials[2u * (group * params.bodyCount + k) + 1u] = vec4f(sharedTorques[0], 0.0);
     }

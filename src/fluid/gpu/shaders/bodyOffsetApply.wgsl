@@ -8,12 +8,8 @@
 @group(0) @binding(1) var<storage, read> bodyOffsets: array<vec4f>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn bodyOffsetApply(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let s = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn bodyOffsetApply(thread: Thread) {
+  let s = threadIndex(thread);
   if (s >= arrayLength(&bodySamples) / 3u) {
     return;
   }

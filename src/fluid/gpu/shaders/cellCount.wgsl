@@ -10,12 +10,8 @@
 @group(0) @binding(4) var<storage, read_write> cellCounts: array<atomic<u32>>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn cellCount(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn cellCount(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

@@ -4,10 +4,23 @@
 // Threads per workgroup of the per-particle passes; dispatch.ts uses the same number.
 const WORKGROUP_SIZE: u32 = 64u;
 
+// The builtins a pass's entry point takes, as its one parameter `thread: Thread`, so that
+// each pass does not list them again.
+struct Thread {
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+}
+
 // Workgroup counts above maxComputeWorkgroupsPerDimension (65,535) are dispatched as a
-// 2D grid (x, y); this flattens it back to one thread index.
-fn flatIndex(wid: vec3u, nwg: vec3u, lid: u32, groupSize: u32) -> u32 {
-  return (wid.x + wid.y * nwg.x) * groupSize + lid;
+// 2D grid (x, y); this flattens it back to one workgroup index.
+fn workgroupIndex(t: Thread) -> u32 {
+  return t.wid.x + t.wid.y * t.nwg.x;
+}
+
+// The thread's index in the whole dispatch, for a pass of WORKGROUP_SIZE threads per workgroup.
+fn threadIndex(t: Thread) -> u32 {
+  return workgroupIndex(t) * WORKGROUP_SIZE + t.lid;
 }
 
 // Cell coordinates of a point, clamped to the grid like GridGeometry.axisCell: points on

@@ -22,12 +22,8 @@ var<private> fluidSum: f32;
 var<private> boundarySum: f32;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn density(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn density(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

@@ -30,14 +30,10 @@ var<private> weights: f32;
 var<private> average: vec3f;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn diffuseAdvect(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let p = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
-  if (lid < 4u) {
-    atomicStore(&kindCounts[lid], 0u);
+fn diffuseAdvect(thread: Thread) {
+  let p = threadIndex(thread);
+  if (thread.lid < 4u) {
+    atomicStore(&kindCounts[thread.lid], 0u);
   }
   workgroupBarrier();
   var kind = NONE;
@@ -73,8 +69,8 @@ fn diffuseAdvect(
     atomicAdd(&kindCounts[kind], 1u);
   }
   workgroupBarrier();
-  if (lid > 0u && lid < 4u) {
-    atomicAdd(&diffuseCounters[lid], atomicLoad(&kindCounts[lid]));
+  if (thread.lid > 0u && thread.lid < 4u) {
+    atomicAdd(&diffuseCounters[thread.lid], atomicLoad(&kindCounts[thread.lid]));
   }
 }
 

@@ -46,12 +46,8 @@ var<private> velocityDifference: f32;
 var<private> curvature: f32;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn diffuseSpawn(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn diffuseSpawn(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

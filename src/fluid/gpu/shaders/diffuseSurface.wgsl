@@ -21,12 +21,8 @@ var<private> xi: vec3f;
 var<private> n: vec3f;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn diffuseSurface(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn diffuseSurface(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

@@ -19,12 +19,8 @@ fn inBox(p: vec3f, lo: vec3f, hi: vec3f) -> bool {
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn emit(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn emit(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

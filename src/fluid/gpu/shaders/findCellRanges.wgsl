@@ -10,12 +10,8 @@
 @group(0) @binding(3) var<storage, read_write> order: array<u32>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn findCellRanges(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let slot = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn findCellRanges(thread: Thread) {
+  let slot = threadIndex(thread);
   let n = params.count;
   if (slot >= n) {
     return;

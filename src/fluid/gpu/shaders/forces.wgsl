@@ -34,12 +34,8 @@ var<private> boundarySum: vec3f;
 var<private> boundaryViscosityWeight: f32;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn forces(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn forces(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

@@ -23,12 +23,8 @@ fn respawnSlot(k: u32) -> vec3f {
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn integrate(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn integrate(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

@@ -7,12 +7,8 @@
 @group(0) @binding(3) var<storage, read_write> sortedVelocities: array<vec4f>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn relaxSteer(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn relaxSteer(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

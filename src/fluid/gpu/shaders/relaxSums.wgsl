@@ -11,28 +11,24 @@
 var<workgroup> sums: array<vec3f, WORKGROUP_SIZE>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn relaxSums(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn relaxSums(thread: Thread) {
+  let i = threadIndex(thread);
   var s = vec3f(0.0);
   if (i < params.count) {
     let v = sortedVelocities[i].xyz;
     let a = accelerations[i].xyz;
     s = vec3f(dot(a, v), dot(v, v), dot(a, a));
   }
-  sums[lid] = s;
+  sums[thread.lid] = s;
   workgroupBarrier();
   for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
-    if (lid < stride) {
-      sums[lid] += sums[lid + stride];
+    if (thread.lid < stride) {
+      sums[thread.lid] += sums[thread.lid + stride];
     }
     workgroupBarrier();
   }
-  let group = wid.x + wid.y * nwg.x;
-  if (lid == 0u && group < arrayLength(&relaxPartials)) {
+  let group = workgroupIndex(thread);
+  if (thread.lid == 0u && group < arrayLength(&relaxPartials)) {
     relaxPartials[group] = vec4f(sums[0], 0.0);
   }
 }

@@ -11,12 +11,8 @@
 @group(0) @binding(7) var<storage, read_write> sortedIds: array<u32>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn reorder(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let slot = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn reorder(thread: Thread) {
+  let slot = threadIndex(thread);
   if (slot >= params.count) {
     return;
   }

@@ -9,13 +9,9 @@ const SCAN_BLOCK: u32 = 512u;
 @group(0) @binding(2) var<storage, read> blockSums: array<u32>;
 
 @compute @workgroup_size(256)
-fn scanAddBlockSums(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let blockIndex = wid.x + wid.y * nwg.x;
-  let first = blockIndex * SCAN_BLOCK + lid;
+fn scanAddBlockSums(thread: Thread) {
+  let blockIndex = workgroupIndex(thread);
+  let first = blockIndex * SCAN_BLOCK + thread.lid;
   let offset = blockSums[blockIndex];
   if (first < level.length) {
     data[first] += offset;

@@ -12,13 +12,9 @@ const SCAN_THREADS: u32 = 256u;
 var<workgroup> sums: array<u32, SCAN_THREADS>;
 
 @compute @workgroup_size(SCAN_THREADS)
-fn scanBlocks(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let blockIndex = wid.x + wid.y * nwg.x;
-  let first = 2u * (blockIndex * SCAN_THREADS + lid);
+fn scanBlocks(thread: Thread) {
+  let blockIndex = workgroupIndex(thread);
+  let first = 2u * (blockIndex * SCAN_THREADS + thread.lid);
   var a = 0u;
   var b = 0u;
   if (first < level.length) {
@@ -28,26 +24,26 @@ fn scanBlocks(
     b = data[first + 1u];
   }
   let own = a + b;
-  sums[lid] = own;
+  sums[thread.lid] = own;
   workgroupBarrier();
   // Inclusive Hillis-Steele scan; read, barrier, write, barrier keeps it race-free.
   for (var offset = 1u; offset < SCAN_THREADS; offset = offset << 1u) {
     var add = 0u;
-    if (lid >= offset) {
-      add = sums[lid - offset];
+    if (thread.lid >= offset) {
+      add = sums[thread.lid - offset];
     }
     workgroupBarrier();
-    sums[lid] = sums[lid] + add;
+    sums[thread.lid] = sums[thread.lid] + add;
     workgroupBarrier();
   }
-  let before = sums[lid] - own;
+  let before = sums[thread.lid] - own;
   if (first < level.length) {
     data[first] = before;
   }
   if (first + 1u < level.length) {
     data[first + 1u] = before + a;
   }
-  if (lid == SCAN_THREADS - 1u && 2u * blockIndex * SCAN_THREADS < level.length) {
-    blockSums[blockIndex] = sums[lid];
+  if (thread.lid == SCAN_THREADS - 1u && 2u * blockIndex * SCAN_THREADS < level.length) {
+    blockSums[blockIndex] = sums[thread.lid];
   }
 }

@@ -9,12 +9,8 @@
 @group(0) @binding(4) var<storage, read_write> order: array<u32>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn scatter(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn scatter(thread: Thread) {
+  let i = threadIndex(thread);
   if (i >= params.count) {
     return;
   }

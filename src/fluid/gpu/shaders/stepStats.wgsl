@@ -20,12 +20,8 @@ fn orderedBits(x: f32) -> u32 {
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn stepStats(
-  @builtin(workgroup_id) wid: vec3u,
-  @builtin(num_workgroups) nwg: vec3u,
-  @builtin(local_invocation_index) lid: u32,
-) {
-  let i = flatIndex(wid, nwg, lid, WORKGROUP_SIZE);
+fn stepStats(thread: Thread) {
+  let i = threadIndex(thread);
   var v2 = 0u;
   var a2 = 0u;
   if (i < params.count) {
@@ -34,17 +30,17 @@ fn stepStats(
     v2 = orderedBits(dot(v, v));
     a2 = orderedBits(dot(a, a));
   }
-  speeds[lid] = v2;
-  accels[lid] = a2;
+  speeds[thread.lid] = v2;
+  accels[thread.lid] = a2;
   workgroupBarrier();
   for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride = stride >> 1u) {
-    if (lid < stride) {
-      speeds[lid] = max(speeds[lid], speeds[lid + stride]);
-      accels[lid] = max(accels[lid], accels[lid + stride]);
+    if (thread.lid < stride) {
+      speeds[thread.lid] = max(speeds[thread.lid], speeds[thread.lid + stride]);
+      accels[thread.lid] = max(accels[thread.lid], accels[thread.lid + stride]);
     }
     workgroupBarrier();
   }
-  if (lid == 0u) {
+  if (thread.lid == 0u) {
     atomicMax(&stats[0], speeds[0]);
     atomicMax(&stats[1], accels[0]);
   }
