@@ -6,7 +6,11 @@ import { Mesh } from '@babylonjs/core/Meshes/mesh';
 import { VertexData } from '@babylonjs/core/Meshes/mesh.vertexData';
 import { WebGPUDataBuffer } from '@babylonjs/core/Meshes/WebGPU/webgpuDataBuffer';
 import type { Scene } from '@babylonjs/core/scene';
-import { PARTICLE_SPRITE_VERTEX } from './waterSurface/shaders/particleSprite';
+import {
+  PARTICLE_SPRITE_VARYINGS,
+  PARTICLE_SPRITE_VERTEX,
+  SPRITE_DISC_FRAGMENT_START,
+} from './waterSurface/shaders/particleSprite';
 
 /**
  * The pools' water drawn straight from the solver's GPU buffers: one camera-facing disc per
@@ -18,15 +22,11 @@ import { PARTICLE_SPRITE_VERTEX } from './waterSurface/shaders/particleSprite';
  */
 /** Lit discs: shaded by vCorner, which stays on the screen's axes while a sprite is not drawn out. */
 const FRAGMENT = /* wgsl */ `
-varying vCorner : vec2f;
-varying vFoam : f32;
+${PARTICLE_SPRITE_VARYINGS}
 
 @fragment
 fn main(input : FragmentInputs) -> FragmentOutputs {
-  let r2 = dot(fragmentInputs.vCorner, fragmentInputs.vCorner);
-  if (r2 > 1.0) {
-    discard;
-  }
+${SPRITE_DISC_FRAGMENT_START}
   // A sphere's normal across the disc, lit from above and behind the viewer.
   let normal = vec3f(fragmentInputs.vCorner, sqrt(1.0 - r2));
   let light = 0.45 + 0.55 * max(dot(normal, normalize(vec3f(0.25, 0.6, 0.75))), 0.0);

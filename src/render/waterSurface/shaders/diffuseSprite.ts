@@ -1,3 +1,5 @@
+import { SPRITE_DISC_FRAGMENT_START } from './particleSprite';
+
 /**
  * The diffuse pass (spray, foam and bubbles: fluid/gpu/gpuDiffuse.ts): six vertices per ring slot,
  * no index buffer; the slot's centre and lifetime are pulled from `diffusePositions` (x, y, z,
@@ -53,10 +55,7 @@ varying vKind : f32;
 
 @fragment
 fn main(input : FragmentInputs) -> FragmentOutputs {
-  let r2 = dot(fragmentInputs.vCorner, fragmentInputs.vCorner);
-  if (r2 > 1.0) {
-    discard;
-  }
+${SPRITE_DISC_FRAGMENT_START}
   let pixel = fragmentInputs.position.xy;
   let sceneSize = vec2f(textureDimensions(sceneDepthSampler));
   let opaque = textureLoad(sceneDepthSampler, vec2u(pixel * uniforms.texelSize * sceneSize), 0).r;

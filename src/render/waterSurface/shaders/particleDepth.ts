@@ -1,3 +1,5 @@
+import { PARTICLE_SPRITE_VARYINGS, SPRITE_DISC_FRAGMENT_START } from './particleSprite';
+
 /**
  * Pass 1, particleDepth: each particle a sphere; the nearest sphere's front surface wins the depth
  * test (its true depth is written as frag_depth), and the colour target (RG32F) keeps its
@@ -6,17 +8,11 @@
 export const PARTICLE_DEPTH_FRAGMENT = /* wgsl */ `
 #include<sceneUboDeclaration>
 uniform radius : f32;
-varying vCorner : vec2f;
-varying vCentre : vec3f;
-varying vFoam : f32;
-varying vStretch : f32;
+${PARTICLE_SPRITE_VARYINGS}
 
 @fragment
 fn main(input : FragmentInputs) -> FragmentOutputs {
-  let r2 = dot(fragmentInputs.vCorner, fragmentInputs.vCorner);
-  if (r2 > 1.0) {
-    discard;
-  }
+${SPRITE_DISC_FRAGMENT_START}
   // The sphere's front surface (view space is left-handed: +z looks away from the camera).
   let surface = fragmentInputs.vCentre +
     vec3f(fragmentInputs.vCorner * uniforms.radius, -sqrt(1.0 - r2) * uniforms.radius);

@@ -1,4 +1,22 @@
 /**
+ * What the sprite vertex stage hands its fragment stages, declared once for both sides: the
+ * corner in [−1, 1]² across the sprite, its view-space centre, its foam factor and stretch.
+ */
+export const PARTICLE_SPRITE_VARYINGS = /* wgsl */ `varying vCorner : vec2f;
+varying vCentre : vec3f;
+varying vFoam : f32;
+varying vStretch : f32;`;
+
+/**
+ * The first lines of every sprite fragment stage (the particles' and the diffuse ones'): r2, the
+ * squared distance from the sprite's centre in radii; corners of the quad outside the disc are dropped.
+ */
+export const SPRITE_DISC_FRAGMENT_START = /* wgsl */ `  let r2 = dot(fragmentInputs.vCorner, fragmentInputs.vCorner);
+  if (r2 > 1.0) {
+    discard;
+  }`;
+
+/**
  * The vertex stage of both sprite passes (depth and thickness) and of the fallback's lit discs
  * (render/waterParticles.ts, with maxStretch 1): six vertices per particle, no
  * index buffer; the particle's centre is pulled from the solver's `positions` buffer (vec4 per
@@ -19,10 +37,7 @@ uniform streakSeconds : f32;
 uniform maxStretch : f32;
 var<storage, read> particles : array<vec4f>;
 var<storage, read> particleVelocities : array<vec4f>;
-varying vCorner : vec2f;
-varying vCentre : vec3f;
-varying vFoam : f32;
-varying vStretch : f32;
+${PARTICLE_SPRITE_VARYINGS}
 
 @vertex
 fn main(input : VertexInputs) -> FragmentInputs {

@@ -1,3 +1,5 @@
+import { PARTICLE_SPRITE_VARYINGS, SPRITE_DISC_FRAGMENT_START } from './particleSprite';
+
 /**
  * Pass 2, particleThickness: additive sprites (no depth test) into RGBA16F. Each adds its share of
  * water along the view ray (r, metres) and that share times its foam factor (g), so g / r is the
@@ -10,17 +12,11 @@
 export const PARTICLE_THICKNESS_FRAGMENT = /* wgsl */ `
 uniform radius : f32;
 uniform thicknessScale : f32;
-varying vCorner : vec2f;
-varying vCentre : vec3f;
-varying vFoam : f32;
-varying vStretch : f32;
+${PARTICLE_SPRITE_VARYINGS}
 
 @fragment
 fn main(input : FragmentInputs) -> FragmentOutputs {
-  let r2 = dot(fragmentInputs.vCorner, fragmentInputs.vCorner);
-  if (r2 > 1.0) {
-    discard;
-  }
+${SPRITE_DISC_FRAGMENT_START}
   // A streaked sprite spreads the same volume over a disc vStretch times longer.
   let chord = exp(-4.5 * r2) * uniforms.thicknessScale / fragmentInputs.vStretch;
   fragmentOutputs.color = vec4f(chord, chord * fragmentInputs.vFoam, 0.0, 1.0);
