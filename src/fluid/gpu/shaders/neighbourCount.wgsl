@@ -8,6 +8,7 @@
 
 #include neighbourWalk.wgsl
 
+// Slot i, and how many fluid slots lie within h of it (visitRow counts them).
 var<private> xi: vec3f;
 var<private> count: u32;
 
@@ -22,6 +23,7 @@ fn neighbourCount(thread: Thread) {
   neighbourCounts[i] = count;
 }
 
+// One x-row of cells: its fluid slots within h.
 fn visitRow(first: u32, end: u32) {
   for (var j = cellStarts[first]; j < cellStarts[end]; j++) {
     let d = xi - sortedPositions[j].xyz;
