@@ -4,10 +4,23 @@
 // Threads per workgroup of the per-particle passes; dispatch.ts uses the same number.
 const WORKGROUP_SIZE: u32 = 64u;
 
+// The builtins a pass's entry point takes, as its one parameter `thread: Thread`, so that
+// each pass does not list them again.
+struct Thread {
+  @builtin(workgroup_id) wid: vec3u,
+  @builtin(num_workgroups) nwg: vec3u,
+  @builtin(local_invocation_index) lid: u32,
+}
+
 // Workgroup counts above maxComputeWorkgroupsPerDimension (65,535) are dispatched as a
-// 2D grid (x, y); this flattens it back to one thread index.
-fn flatIndex(wid: vec3u, nwg: vec3u, lid: u32, groupSize: u32) -> u32 {
-  return (wid.x + wid.y * nwg.x) * groupSize + lid;
+// 2D grid (x, y); this flattens it back to one workgroup index.
+fn workgroupIndex(t: Thread) -> u32 {
+  return t.wid.x + t.wid.y * t.nwg.x;
+}
+
+// The thread's index in the whole dispatch, for a pass of WORKGROUP_SIZE threads per workgroup.
+fn threadIndex(t: Thread) -> u32 {
+  return workgroupIndex(t) * WORKGROUP_SIZE + t.lid;
 }
 
 // Cell coordinates of a point, clamped to the grid like GridGeometry.axisCell: points on
@@ -20,16 +33,6 @@ fn cellCoords(p: vec3f, sp: SimParams) -> vec3u {
 // Linear cell index x + nx (y + ny z), as GridGeometry.cellIndexOf.
 fn cellIndex(c: vec3u, sp: SimParams) -> u32 {
   return c.x + sp.gridDims.x * (c.y + sp.gridDims.y * c.z);
-}
-
-// Lower and upper corner of the 3x3x3 neighbourhood, clipped to the grid. Since x varies
-// fastest, each (y, z) row of it is one contiguous range of sorted slots.
-fn neighbourLo(c: vec3u) -> vec3u {
-  return select(c - 1u, vec3u(0u), c == vec3u(0u));
-}
-
-fn neighbourHi(c: vec3u, sp: SimParams) -> vec3u {
-  return min(c + 1u, sp.gridDims - 1u);
 }
 
 // Inf and NaN have every exponent bit set; WGSL has no isnan, and x != x may be folded away.
