@@ -13,9 +13,9 @@ interface Measured {
   density: number;
   /** The ball's downward speed after its first tick of free fall from rest (m/s). */
   firstTick: number;
-  /** Mean pressure of the pool's particles 0.15–0.25 m above its floor, and their mean depth. */
+  /** The pool's pressure 0.3 m above its floor (mean of three points), and its fall per metre up from there to 0.6 m. */
   pressure: number;
-  depth: number;
+  gradient: number;
 }
 
 async function measure(gravity: number, density: number): Promise<Measured> {
@@ -30,7 +30,8 @@ async function measure(gravity: number, density: number): Promise<Measured> {
   const { CpuFluidPool } = await import('../../../src/game/water/fluidPool');
   const { poolScenes } = await import('../../../src/game/water/poolScene');
   const { FireRelaxation } = await import('../../../src/fluid/relaxation');
-  const { poolLevel, NONE, POOL_FLOOR, POOL_SURFACE } = await import('../water/pools');
+  const { probePressure } = await import('../../../src/fluid/diagnostics');
+  const { poolLevel, NONE, POOL_FLOOR } = await import('../water/pools');
   // Free fall: a ball spawned 40 m up with no pool, 30 ticks.
   const { sim, dispose } = await createHeadlessSimulation(poolLevel('rock', 40), await loadHavokNode());
   let firstTick: number;
@@ -40,26 +41,27 @@ async function measure(gravity: number, density: number): Promise<Measured> {
   } finally {
     dispose();
   }
-  // The water: the pool's fluid relaxed to rest (FIRE, as a game pool starts), then the pressures
-  // of its particles 0.15–0.25 m above the floor.
+  // The water: the pool's fluid relaxed to rest (FIRE, as a game pool starts), then its pressure
+  // interpolated at three points 0.3 m and 0.6 m above the floor (more than h from it).
   const [scene] = poolScenes(poolLevel('rock', 40, { spacing: 0.125 }));
   const solver = new CpuFluidPool(scene).solver;
   // A fixed count of steps, not of seconds: the step scales with 1/c, and c with √g.
   solver.relaxation = new FireRelaxation();
-  for (let step = 0; step < 1000; step++) solver.step();
+  for (let step = 0; step < 1500; step++) solver.step();
   solver.updateForces();
-  let sum = 0;
-  let y = 0;
-  let n = 0;
-  for (let i = 0; i < solver.count; i++) {
-    const height = solver.positions[4 * i + 1] - POOL_FLOOR;
-    if (height < 0.15 || height > 0.3) continue;
-    sum += solver.pressures[i];
-    y += POOL_SURFACE - solver.positions[4 * i + 1];
-    n++;
-  }
+  const at = (height: number) =>
+    [
+      [0, height, 0],
+      [0.3, height, -0.2],
+      [-0.25, height, 0.3],
+    ].reduce(
+      (sum, p) => sum + probePressure(solver, solver.grid, solver.kernels.h2, p as [number, number, number]),
+      0,
+    ) / 3;
+  const pressure = at(POOL_FLOOR + 0.3);
+  const gradient = (pressure - at(POOL_FLOOR + 0.6)) / 0.3;
   vi.doUnmock(CONSTANTS);
-  return { gravity, density, firstTick, pressure: sum / n, depth: y / n };
+  return { gravity, density, firstTick, pressure, gradient };
 }
 
 describe('gravity and water density come from one place', () => {
@@ -69,15 +71,15 @@ describe('gravity and water density come from one place', () => {
     for (const m of [earth, other])
       console.log(
         `g = ${m.gravity}, ρ0 = ${m.density}: after one tick of free fall ${m.firstTick.toFixed(5)} m/s (g·dt ${(m.gravity / 120).toFixed(5)}); ` +
-          `pressure at ${m.depth.toFixed(3)} m ${m.pressure.toFixed(0)} Pa (ρ0·g·depth ${(m.density * m.gravity * m.depth).toFixed(0)})`,
+          `pressure gradient ${m.gradient.toFixed(0)} Pa/m (ρ0·g ${(m.density * m.gravity).toFixed(0)})`,
       );
     for (const m of [earth, other]) {
       // One tick from rest: g·dt, less what Havok's first step takes (3.5% at both g: the ratio
       // below is the sharp check).
       expect(Math.abs(m.firstTick / (m.gravity / 120) - 1)).toBeLessThan(0.05);
-      // ρ0·g·depth, as an SPH tank 8 spacings deep reads it: 6% low at both g (the deep tanks of
-      // hydrostatics.test.ts hold 3%; shallow ones read 4–9% low, docs/water-coupling.md).
-      expect(Math.abs(m.pressure / (m.density * m.gravity * m.depth) - 1)).toBeLessThan(0.1);
+      // Hydrostatic: the pressure falls by ρ0·g per metre up (measured between two heights, so the
+      // relaxed surface's offset from the nominal one does not enter), within 5%.
+      expect(Math.abs(m.gradient / (m.density * m.gravity) - 1)).toBeLessThan(0.05);
     }
     // And the two differ by the ratios of g and of ρ0·g: one Havok, one solver, one discretisation
     // error (the sound speed scales with √g, so the relaxed particles sit alike in both pools).
