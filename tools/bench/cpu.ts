@@ -31,6 +31,7 @@ export interface CpuTiming {
   kernels: 'js' | 'wasm';
   particles: number;
   steps: number;
+  /** The median step (ms). */
   msPerStep: number;
   neighbourMsPerStep: number;
   restMsPerStep: number;
@@ -51,35 +52,62 @@ export function timeCpuSolver(
   steps: number,
   kernels: KernelChoice = 'auto',
 ): CpuTiming {
-  const solver = new CpuSolver({ ...buildScene(scene), kernels });
-  solver.step();
-  solver.step();
-  solver.timings.neighbourSearchMs = 0;
-  solver.timings.restMs = 0;
-  const cpu0 = process.cpuUsage();
-  const t0 = performance.now();
-  for (let s = 0; s < steps; s++) solver.step();
-  const wallMs = performance.now() - t0;
-  const cpu = process.cpuUsage(cpu0);
-  const { neighbourSearchMs, restMs } = solver.timings;
-  solver.updateForces(); // for the neighbour count only, after the timed steps
-  const counts = solver.neighbourCounts();
-  let sum = 0;
-  for (let i = 0; i < counts.length; i++) sum += counts[i];
-  const n = solver.count;
-  const meanNeighbours = sum / n;
-  return {
-    kernels: solver.kernelBackend,
-    particles: n,
-    steps,
-    msPerStep: wallMs / steps,
-    neighbourMsPerStep: neighbourSearchMs / steps,
-    restMsPerStep: restMs / steps,
-    nsPerParticleStep: (wallMs * 1e6) / (steps * n),
-    cpuNsPerParticleStep: ((cpu.user + cpu.system) * 1e3) / (steps * n),
-    meanNeighbours,
-    nsPerNeighbour: (wallMs * 1e6) / (steps * n * meanNeighbours),
-  };
+  return timeCpuSolvers(scene, steps, [kernels])[0];
+}
+
+/**
+ * Times solvers on the same scene, one per kernel choice, their steps interleaved (one step of each
+ * in turn), so a burst of another process's load falls on all of them alike and their ratio holds.
+ * Each reports its median step, not the mean: a burst inflates a few steps.
+ */
+export function timeCpuSolvers(
+  scene: SceneDescription,
+  steps: number,
+  kernels: readonly KernelChoice[],
+): CpuTiming[] {
+  const setup = buildScene(scene);
+  const solvers = kernels.map((k) => new CpuSolver({ ...setup, kernels: k }));
+  for (const solver of solvers) {
+    solver.step();
+    solver.step();
+    solver.timings.neighbourSearchMs = 0;
+    solver.timings.restMs = 0;
+  }
+  const stepMs = solvers.map((): number[] => []);
+  const cpuMicros = solvers.map(() => 0);
+  for (let s = 0; s < steps; s++) {
+    solvers.forEach((solver, k) => {
+      const cpu0 = process.cpuUsage();
+      const t0 = performance.now();
+      solver.step();
+      stepMs[k].push(performance.now() - t0);
+      const cpu = process.cpuUsage(cpu0);
+      cpuMicros[k] += cpu.user + cpu.system;
+    });
+  }
+  return solvers.map((solver, k) => {
+    const times = stepMs[k].sort((a, b) => a - b);
+    const medianMs = (times[(steps - 1) >> 1] + times[steps >> 1]) / 2;
+    const { neighbourSearchMs, restMs } = solver.timings;
+    solver.updateForces(); // for the neighbour count only, after the timed steps
+    const counts = solver.neighbourCounts();
+    let sum = 0;
+    for (let i = 0; i < counts.length; i++) sum += counts[i];
+    const n = solver.count;
+    const meanNeighbours = sum / n;
+    return {
+      kernels: solver.kernelBackend,
+      particles: n,
+      steps,
+      msPerStep: medianMs,
+      neighbourMsPerStep: neighbourSearchMs / steps,
+      restMsPerStep: restMs / steps,
+      nsPerParticleStep: (medianMs * 1e6) / n,
+      cpuNsPerParticleStep: (cpuMicros[k] * 1e3) / (steps * n),
+      meanNeighbours,
+      nsPerNeighbour: (medianMs * 1e6) / (n * meanNeighbours),
+    };
+  });
 }
 
 /** Brute-force O(n²) neighbour search time (ms), where it finishes in reasonable time. */
@@ -106,7 +134,7 @@ export function runCpuBenchmark(quick: boolean): void {
   for (const [target, steps] of sizes) {
     const scene = columnScene(target);
     const brute = timeBruteForce(scene, 40_000);
-    const timings = KERNELS.map((k) => timeCpuSolver(scene, steps, k));
+    const timings = timeCpuSolvers(scene, steps, KERNELS);
     perParticle.push(timings[0].nsPerParticleStep);
     for (const t of timings) {
       rows.push([
@@ -191,11 +219,12 @@ export function runBodiesBenchmark(quick: boolean): void {
   for (const [target, steps] of sizes) {
     const plainScene = poolScene(target, false);
     const sphereScene = poolScene(target, true);
-    let jsMs = 0;
-    for (const kernels of KERNELS) {
-      const plain = timeCpuSolver(plainScene, steps, kernels);
-      const sphere = timeCpuSolver(sphereScene, steps, kernels);
-      if (kernels === 'js') jsMs = sphere.msPerStep;
+    const plains = timeCpuSolvers(plainScene, steps, KERNELS);
+    const spheres = timeCpuSolvers(sphereScene, steps, KERNELS);
+    const jsMs = spheres[0].msPerStep;
+    for (let k = 0; k < KERNELS.length; k++) {
+      const plain = plains[k];
+      const sphere = spheres[k];
       rows.push([
         KERNEL_NAMES[sphere.kernels],
         sphere.particles,
