@@ -86,6 +86,8 @@ export const SAFETY_NET_RESTITUTION = 0.3;
  *   4. time step (fixed or CFL-adaptive), while relaxing FIRE's steer (relaxation.ts), symplectic Euler,
  *      the domain box as a safety net.
  * Layout: structure of arrays, vectors as vec4 (the GPU's alignment).
+ * Steps 2 and 3 run on the TypeScript kernels below (the reference) or on the WASM SIMD ones
+ * (src/fluid/wasm, docs/wasm-kernels.md): FluidSetup.kernels, default WASM where it loads.
  */
 export class CpuSolver {
   /** The kernels a solver gets when its setup names none (the sim CLI's --solver sets it). */
