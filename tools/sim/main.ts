@@ -66,8 +66,6 @@ async function main(argv: string[]): Promise<void> {
       throw new UsageError(`--solver wasm: the WASM kernels do not load here (${fluidKernelsFailure()})`);
     // Before buildScene: its settling runs the CPU solver too.
     CpuSolver.defaultKernels = CPU_KERNELS[solver];
-    const kernels = solver === 'js' || !fluidKernelsModule() ? 'TypeScript' : 'WASM SIMD';
-    process.stderr.write(`solver: CPU, ${kernels} kernels\n`);
   } else if (solver !== 'gpu') {
     throw new UsageError(`--solver: expected "wasm", "js", "gpu" or "cpu", got "${solver}"`);
   }
@@ -86,6 +84,11 @@ async function main(argv: string[]): Promise<void> {
     throw e;
   }
 
+  if (solver in CPU_KERNELS) {
+    // Named once the scene is good: a bad one's error stays the only line on stderr.
+    const kernels = solver === 'js' || !fluidKernelsModule() ? 'TypeScript' : 'WASM SIMD';
+    process.stderr.write(`solver: CPU, ${kernels} kernels\n`);
+  }
   let context: GpuContext | undefined;
   if (adapter) {
     // Made here, not by runSceneOnGpu, to honour --adapter and to name the adapter before the bar starts.
