@@ -11,7 +11,7 @@ describe('the GPU fluid solver in the browser (navigator.gpu, SwiftShader)', () 
     await browser?.close();
   });
 
-  it('matches the CPU reference: densities within 1e-4, positions after 100 steps within 0.1 × spacing', async () => {
+  it('matches the CPU reference (on the WASM kernels): densities within 1e-4, positions after 100 steps within 0.1 × spacing', async () => {
     const page = await browser.newPage();
     const errors = collectErrors(page);
     await page.goto(`${inject('baseUrl')}fluid-check.html`);
@@ -19,6 +19,8 @@ describe('the GPU fluid solver in the browser (navigator.gpu, SwiftShader)', () 
     const report = await page.evaluate(() => window.fluidCheck!);
     expect(report.error).toBeUndefined();
     expect(report.adapter.toLowerCase()).toContain('swiftshader');
+    // Its CPU reference runs on the WASM SIMD kernels (src/fluid/wasm) on the page's main thread.
+    expect(report.cpuKernels).toBe('wasm');
     expect(report.particles).toBeGreaterThan(500);
     expect(report.maxDensityError).toBeLessThan(1e-4);
     expect(report.meanPositionDifferenceOverSpacing).toBeLessThan(0.1);
