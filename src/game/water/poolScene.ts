@@ -186,10 +186,9 @@ const SINK_MIN_HALF_WIDTH = 1.5;
 
 /**
  * Where a geyser's jet draws its water from: the lower half of the pool around its own foot, as a
- * pump sucks in what its fountain rains back. A jet moves A·v of water a second (20 m³/s for level
- * 3's 0.9 m nozzle at 7.7 m/s): drawn from the far half of the pool, as it first was, that much
- * current ran the length of the pool, and once that half ran short the CPU took the farthest
- * particles, the surface under a raft moored at the far end, which sank.
+ * pump sucks in what its fountain rains back. A jet moves A·v of water a second (about 8 m³/s for
+ * level 3's 0.6 m nozzle at √(2·g·2.5 m) = 7 m/s); drawn from farther away, that much current
+ * would run the length of the pool.
  */
 function sinkFor(nozzle: Vec3, radius: number, water: Box): Box {
   const half = Math.max(SINK_RADII * radius, SINK_MIN_HALF_WIDTH);
