@@ -457,6 +457,21 @@ export class GpuSolver {
     this.offsetAdvanceRequested = true;
   }
 
+  /**
+   * The fluid's kinetic energy per kilogram, ½·mean(|v|²) (J/kg), from a read-back of the
+   * velocities alone (resolves after all submitted work; the game never waits on it).
+   */
+  async readKineticEnergyPerKg(): Promise<number> {
+    const b = this.buffers;
+    const [raw] = await this.reader.read([
+      { buffer: this.forcesCurrent ? b.sortedVelocities : b.velocities, size: 16 * this.count },
+    ]);
+    const v = new Float32Array(raw);
+    let sum = 0;
+    for (let i = 0; i < this.count; i++) sum += v[4 * i] ** 2 + v[4 * i + 1] ** 2 + v[4 * i + 2] ** 2;
+    return (0.5 * sum) / Math.max(1, this.count);
+  }
+
   /** Each body's in-flight offset: dx and dv (tests; a read-back the game never waits on). */
   async readBodyOffsets(): Promise<{ position: number[]; velocity: number[] }[]> {
     const [raw] = await this.reader.read([

@@ -13,6 +13,7 @@ import {
   bodySlots,
   runTick,
   PoolRelaxation,
+  PoolSleep,
   type CoupledBodyState,
   type BodyDynamics,
   type BodySlots,
@@ -39,6 +40,12 @@ export const BEHIND_IN_FLIGHT = 3;
  * bodyForce(k) gives the force of tick t − lagTicks once it has arrived, else the newest there
  * is. awaitForces() waits for what is in flight (test mode: results then do not depend on speed).
  */
+/**
+ * A quiet GPU pool's water energy is sampled this often (ticks), by a read-back of its velocities
+ * that no tick waits for; PoolSleep then sees the newest sample taken since the pool fell quiet.
+ */
+export const SLEEP_SAMPLE_TICKS = 15;
+
 export class GpuFluidPool implements FluidPool {
   readonly id: string;
   private readonly slots: BodySlots;
@@ -47,6 +54,12 @@ export class GpuFluidPool implements FluidPool {
   private readonly forces: LaggedForces;
   private tickCount = 0;
   private readonly relaxation: PoolRelaxation;
+  private readonly sleep = new PoolSleep();
+  /** The newest kinetic energy per kg sampled in the current quiet spell (Infinity: none yet). */
+  private quietKinetic = Infinity;
+  /** Counts quiet spells: a sample that lands after its spell ended is dropped. */
+  private quietSpell = 0;
+  private sampling = false;
   private lastSubSteps = 0;
   ballContacts = 0;
   /** Whether the newest tick moved the bodies' samples by their in-flight offsets (dynamics given). */
@@ -155,7 +168,21 @@ export class GpuFluidPool implements FluidPool {
       return;
     }
     const s = this.solver;
-    s.setRelaxing(this.relaxation.relaxing(s.time, bodies));
+    const relaxing = this.relaxation.relaxing(s.time, bodies);
+    if (this.asleep(relaxing, bodies)) {
+      // Asleep: nothing is submitted; the clock runs (emitters' schedules read it), no force on anyone.
+      s.time += TICK_SECONDS;
+      this.lastSubSteps = 0;
+      this.ballContacts = 0;
+      this.forces.record(
+        this.tickCount,
+        s.bodies.map(() => ({ force: [0, 0, 0] as Vec3, torque: [0, 0, 0] as Vec3, contacts: 0 })),
+      );
+      this.compensating = dynamics !== undefined;
+      this.tickCount++;
+      return;
+    }
+    s.setRelaxing(relaxing);
     s.beginForceAverage();
     // In-flight offsets (coupling.ts): what Havok applies in this tick is the force handed out
     // next; the GPU moves each body's samples by what it has pushed beyond that.
@@ -179,6 +206,32 @@ export class GpuFluidPool implements FluidPool {
     });
     this.diffuse?.step(TICK_SECONDS);
     this.tickCount++;
+  }
+
+  /**
+   * PoolSleep on the GPU: quiet is no body in reach, no emitter on and not relaxing, as on the CPU;
+   * the water's energy comes from a velocity read-back every SLEEP_SAMPLE_TICKS while quiet.
+   */
+  private asleep(relaxing: boolean, bodies: readonly CoupledBodyState[]): boolean {
+    const s = this.solver;
+    const quiet =
+      !relaxing &&
+      !bodies.some((b, k) => strictlyInsideBox(b.position, this.slots.reach[k])) &&
+      !s.emitters.some((e) => e.isOn(s.time));
+    if (!quiet && this.quietKinetic !== Infinity) this.quietKinetic = Infinity;
+    if (!quiet) this.quietSpell++;
+    else if (!this.sleep.asleep && !this.sampling && this.tickCount % SLEEP_SAMPLE_TICKS === 0) {
+      const spell = this.quietSpell;
+      this.sampling = true;
+      void s.readKineticEnergyPerKg().then(
+        (kinetic) => {
+          this.sampling = false;
+          if (spell === this.quietSpell) this.quietKinetic = kinetic;
+        },
+        () => (this.sampling = false),
+      );
+    }
+    return this.sleep.update(quiet, () => this.quietKinetic);
   }
 
   /** Files the newest read-back under the tick it ended. */
@@ -222,6 +275,7 @@ export class GpuFluidPool implements FluidPool {
       simulatedSeconds: this.solver.time,
       subSteps: this.lastSubSteps,
       heldTicks: this.heldTicks,
+      sleeping: this.sleep.asleep,
     };
   }
 

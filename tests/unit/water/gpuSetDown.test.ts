@@ -18,7 +18,7 @@ const R = BALL_MATERIALS.wood.radius;
  * off: they do not act on the water, and would only cost SwiftShader time.
  */
 describe('GPU coupling energy (Dawn, SwiftShader)', () => {
-  it('a wood ball set down on a GPU pool at rest: water and ball come to rest, the ball afloat', async () => {
+  it('a GPU pool at rest falls asleep and submits nothing; a wood ball set down wakes it, and water and ball come to rest, the ball afloat', async () => {
     const gpu = await testGpu();
     const { sim, dispose } = await createHeadlessSimulation(
       poolLevel('wood', 30, { spacing: 0.125 }),
@@ -38,9 +38,29 @@ describe('GPU coupling energy (Dawn, SwiftShader)', () => {
     try {
       const pool = sim.fluidPools[0];
       if (!(pool instanceof GpuFluidPool)) throw new Error('the pool did not start on the GPU');
-      // The ball held far above while the pool relaxes, then set down 5 cm above the water.
-      await step((POOL_RELAX_SECONDS + 0.1) * TICK_RATE, [0, 30, 0]);
+      // The ball held far above while the pool relaxes; the still pool then falls asleep (PoolSleep
+      // on the GPU: its energy from velocity read-backs) and submits nothing while it sleeps.
+      await step(POOL_RELAX_SECONDS * TICK_RATE, [0, 30, 0]);
+      const limit = 3 * TICK_RATE;
+      let t = 0;
+      while (!pool.info().sleeping && t < limit) {
+        await step(1, [0, 30, 0]);
+        t++;
+      }
+      console.log(`GPU pool asleep ${(t / TICK_RATE).toFixed(2)} s after its relaxation`);
+      expect(pool.info().sleeping, `still awake ${limit} ticks after relaxing`).toBe(true);
+      const before = await pool.solver.readState();
+      const clock = pool.solver.time;
+      await step(30, [0, 30, 0]);
+      const after = await pool.solver.readState();
+      expect(pool.info()).toMatchObject({ sleeping: true, subSteps: 0 });
+      expect(after.positions).toEqual(before.positions);
+      expect(pool.solver.time - clock).toBeCloseTo(30 / TICK_RATE, 6);
+      // Set down 5 cm above the water: the pool wakes the same tick, and the ball floats as below.
       sim.placeBall([0, POOL_SURFACE + R + 0.05, 0]);
+      await step(1);
+      expect(pool.info().sleeping).toBe(false);
+      expect(pool.info().subSteps).toBeGreaterThan(0);
       // Every quarter second: the water's energy per kg and the ball's speed; means per second.
       const energy: number[] = [];
       const speeds: number[] = [];
