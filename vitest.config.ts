@@ -14,6 +14,7 @@ export default defineConfig({
   test: {
     // Builds the WASM fluid kernels (src/fluid/wasm) when missing or stale: `npx vitest run` needs them.
     globalSetup: ['scripts/build-wasm.mjs'],
+    setupFiles: ['tests/fluidKernels.setup.ts'],
     include: files.include,
     exclude: [...configDefaults.exclude, ...files.exclude],
     environment: 'node',

@@ -19,8 +19,9 @@ export function balanceDensityAtWalls(
 ): void {
   if (setup.boundary.length === 0) return;
   const maxMove = 0.05 * spacing;
-  // One solver for every iteration: each needs only the sort and the densities.
-  const solver = new CpuSolver({ ...setup, bodies: [] });
+  // One solver for every iteration: each needs only the sort and the densities. On the reference
+  // kernels, as relaxFluid: a scene's initial state does not depend on which kernels load.
+  const solver = new CpuSolver({ ...setup, bodies: [], kernels: 'js' });
   for (let it = 0; it < iterations; it++) {
     solver.sortParticles();
     solver.computeDensities();
@@ -96,10 +97,21 @@ function writePositionsBack(solver: CpuSolver, setup: FluidSetup): void {
  * is only near that minimum: released as built, a 6-column tank at rest rearranged, then rang at
  * its acoustic period (±50–80% of ρ0·g·depth at a probe) with kinetic energy ~1e-3 J/kg.
  * Writes the relaxed positions into `setup` (velocities are left as the scene set them).
+ * Game pools relax in their own solver instead (CpuFluidPool), on whatever kernels it runs.
  */
 export function relaxFluid(setup: FluidSetup, seconds: number): void {
   if (seconds <= 0) return;
-  const solver = new CpuSolver({ ...setup, velocities: undefined, emitters: [], integrateBodies: false });
+  // On the TypeScript reference kernels whatever the setup asks: FIRE's path to the minimum is
+  // chaotic (positions moved by 1e-7 m before relaxing moved a 6-column tank's probes by up to 2%
+  // of ρ0·g·depth afterwards), so on the f32 WASM kernels a scene would settle into another state,
+  // and the same scene would start differently where WASM loads and where it does not.
+  const solver = new CpuSolver({
+    ...setup,
+    velocities: undefined,
+    emitters: [],
+    integrateBodies: false,
+    kernels: 'js',
+  });
   solver.relaxation = new FireRelaxation();
   while (solver.time < seconds) solver.step(undefined, seconds - solver.time + 1e-12);
   writePositionsBack(solver, setup);

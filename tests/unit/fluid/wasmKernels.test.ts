@@ -26,15 +26,9 @@ const MARTIN_MOYCE: readonly (readonly [number, number])[] = [
   [2.51, 3.0],
 ];
 
-/** Builds the scene (and its settling) with the given kernels, as a game pool would be built. */
+/** The scene's setup on the given kernels (its settling runs on the reference kernels either way: relaxFluid). */
 function buildWith(scene: SceneDescription, kernels: 'js' | 'wasm'): FluidSetup {
-  const previous = CpuSolver.defaultKernels;
-  CpuSolver.defaultKernels = kernels;
-  try {
-    return { ...buildScene(scene), kernels };
-  } finally {
-    CpuSolver.defaultKernels = previous;
-  }
+  return { ...buildScene(scene), kernels };
 }
 
 /** A small dam break (a column 8 spacings wide, 16 high, 6 thick) with no-slip walls and water's viscosity ×50. */
