@@ -7,7 +7,13 @@ import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 
-const { values } = parseArgs({ options: { lanes: { type: 'string', default: '2' } } });
+// --without unit|browser|routes leaves a kind of job out (a local run whose routes were just recorded).
+const { values } = parseArgs({
+  options: {
+    lanes: { type: 'string', default: '2' },
+    without: { type: 'string', multiple: true, default: [] },
+  },
+});
 const lanes = Number(values.lanes);
 if (!Number.isInteger(lanes) || lanes < 1)
   throw new Error(`--lanes: a whole number ≥ 1, not ${values.lanes}`);
@@ -16,21 +22,26 @@ const full = { ...process.env, EOE_SUITE: 'full' };
 
 const jobs = [
   ...Object.entries(suites.unit).map(([file, { seconds }]) => ({
+    kind: 'unit',
     name: file,
     seconds,
     command: ['npx', 'vitest', 'run', '--maxWorkers=1', file],
   })),
   {
+    kind: 'browser',
     name: 'browser: ' + Object.keys(suites.browser).join(', '),
     seconds: Object.values(suites.browser).reduce((sum, { seconds }) => sum + seconds, 0),
     command: ['npx', 'vitest', 'run', '--maxWorkers=1', '--config', 'vitest.browser.config.ts'],
   },
   ...Object.entries(suites.routes).map(([level, { seconds }]) => ({
+    kind: 'routes',
     name: `SPH route: ${level}`,
     seconds,
     command: ['npx', 'tsx', 'tools/replays/check.ts', '--sph', level],
   })),
-].sort((a, b) => b.seconds - a.seconds);
+]
+  .filter((job) => !values.without.includes(job.kind))
+  .sort((a, b) => b.seconds - a.seconds);
 
 function run(job) {
   return new Promise((resolve) => {
