@@ -61,6 +61,11 @@ export interface BodyDynamics {
 }
 
 /** What a pool hands out before any force has arrived. */
+/** What a sleeping pool hands each of its `bodies` for a tick: no force, no torque, no contact. */
+export function sleepingForces(bodies: number): BodyForce[] {
+  return Array.from({ length: bodies }, () => ({ force: [0, 0, 0], torque: [0, 0, 0], contacts: 0 }));
+}
+
 export const NO_FORCE: Readonly<ArrivedForce> = {
   force: [0, 0, 0],
   torque: [0, 0, 0],
@@ -425,10 +430,7 @@ export class CpuFluidPool implements FluidPool {
       // Asleep: the clock runs (emitters' schedules read it), nothing moves, no force on anyone.
       s.time += TICK_SECONDS;
       this.lastSubSteps = 0;
-      this.forces.record(
-        this.tickCount,
-        s.bodies.map(() => ({ force: [0, 0, 0] as Vec3, torque: [0, 0, 0] as Vec3, contacts: 0 })),
-      );
+      this.forces.record(this.tickCount, sleepingForces(s.bodies.length));
       this.compensating = dynamics !== undefined;
       this.tickCount++;
       return;

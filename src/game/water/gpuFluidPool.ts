@@ -14,6 +14,7 @@ import {
   runTick,
   PoolRelaxation,
   PoolSleep,
+  sleepingForces,
   type CoupledBodyState,
   type BodyDynamics,
   type BodySlots,
@@ -174,10 +175,7 @@ export class GpuFluidPool implements FluidPool {
       s.time += TICK_SECONDS;
       this.lastSubSteps = 0;
       this.ballContacts = 0;
-      this.forces.record(
-        this.tickCount,
-        s.bodies.map(() => ({ force: [0, 0, 0] as Vec3, torque: [0, 0, 0] as Vec3, contacts: 0 })),
-      );
+      this.forces.record(this.tickCount, sleepingForces(s.bodies.length));
       this.compensating = dynamics !== undefined;
       this.tickCount++;
       return;
