@@ -396,11 +396,8 @@ export class CpuSolver {
     if (!hasBodies) this.bodyNeighbourStarts.fill(0);
   }
 
-  /**
-   * computeAccelerations on the WASM kernels (fluid pairs, boundary, gravity), then the body samples'
-   * share here in TypeScript (bodyAcceleration: few particles), and the step's largest a and v.
-   */
-  private computeAccelerationsWasm(wasm: WasmSphKernels): void {
+  /** The force pass's constants, shared by the TypeScript and WASM paths. */
+  private forceTerms() {
     const { h, h2, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
     const {
       particleMass: m,
@@ -411,8 +408,38 @@ export class CpuSolver {
       pressureGradientCorrection,
       boundaryPressureCorrection,
     } = this.params;
-    const pressureC = spikyC * pressureGradientCorrection;
-    const artificialFactor = 2 * m * alpha * this.speedOfSound * h * spikyC;
+    return {
+      h,
+      h2,
+      viscC,
+      m,
+      rho0,
+      mu,
+      gravity,
+      boundaryPressureCorrection,
+      pressureC: spikyC * pressureGradientCorrection,
+      // Monaghan: a_i += −Σ m Π_ij ∇W, Π_ij = −α c h (v_ij·r_ij) / ((r² + 0.01h²) ρ̄_ij), ρ̄ = (ρ_i + ρ_j)/2.
+      artificialFactor: 2 * m * alpha * this.speedOfSound * h * spikyC,
+    };
+  }
+
+  /** Zeroes every body's force, torque and contacts before a force pass sums them again. */
+  private resetBodyForces(): void {
+    for (const body of this.bodies) {
+      body.force.fill(0);
+      body.torque.fill(0);
+      body.contacts = 0;
+      body.lastContact = -1;
+    }
+  }
+
+  /**
+   * computeAccelerations on the WASM kernels (fluid pairs, boundary, gravity), then the body samples'
+   * share here in TypeScript (bodyAcceleration: few particles), and the step's largest a and v.
+   */
+  private computeAccelerationsWasm(wasm: WasmSphKernels): void {
+    const { h, h2, viscC, m, rho0, mu, gravity, pressureC, boundaryPressureCorrection, artificialFactor } =
+      this.forceTerms();
     const acc = this.accelerations;
     wasm.computeAccelerations(
       {
@@ -428,12 +455,7 @@ export class CpuSolver {
       },
       acc,
     );
-    for (const body of this.bodies) {
-      body.force.fill(0);
-      body.torque.fill(0);
-      body.contacts = 0;
-      body.lastContact = -1;
-    }
+    this.resetBodyForces();
     const { velocities: vel, densities: rho, pressures: p } = this;
     const bodyStarts = this.bodyNeighbourStarts;
     let maxA2 = 0;
@@ -480,29 +502,13 @@ export class CpuSolver {
     const boundaryStarts = this.boundaryNeighbourStarts;
     const fluidList = this.fluidNeighbours;
     const boundaryList = this.boundaryNeighbours;
-    const { h, h2, spikyGradientCoefficient: spikyC, viscosityLaplacianCoefficient: viscC } = this.kernels;
-    const {
-      particleMass: m,
-      restDensity: rho0,
-      viscosity: mu,
-      artificialViscosity: alpha,
-      gravity,
-      pressureGradientCorrection,
-      boundaryPressureCorrection,
-    } = this.params;
-    const pressureC = spikyC * pressureGradientCorrection;
+    const { h, h2, viscC, m, rho0, mu, gravity, pressureC, boundaryPressureCorrection, artificialFactor } =
+      this.forceTerms();
     const noSlip = this.params.wallSlip === 'no-slip';
     const epsilonH2 = 0.01 * h2;
-    // Monaghan: a_i += −Σ m Π_ij ∇W, Π_ij = −α c h (v_ij·r_ij) / ((r² + 0.01h²) ρ̄_ij), ρ̄ = (ρ_i + ρ_j)/2.
-    const artificialFactor = 2 * m * alpha * this.speedOfSound * h * spikyC;
     let maxA2 = 0;
     let maxV2 = 0;
-    for (const body of this.bodies) {
-      body.force.fill(0);
-      body.torque.fill(0);
-      body.contacts = 0;
-      body.lastContact = -1;
-    }
+    this.resetBodyForces();
     for (let i = 0; i < this.count; i++) {
       const xi = pos[4 * i];
       const yi = pos[4 * i + 1];
