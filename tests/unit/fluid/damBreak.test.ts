@@ -2,26 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { CpuSolver } from '../../../src/fluid/cpuSolver';
 import { frontPercentile } from '../../../src/fluid/diagnostics';
 import { buildScene, parseScene } from '../../../src/fluid/scene';
-
-/**
- * Martin & Moyce (1952), n² = 2 (a column of width a and height 2a): surge front Z/a against
- * T = t·√(2g/a), from their table.
- */
-export const MARTIN_MOYCE_N2_2: readonly (readonly [number, number])[] = [
-  [0.41, 1.11],
-  [0.84, 1.22],
-  [1.19, 1.44],
-  [1.43, 1.67],
-  [1.63, 1.89],
-  [1.83, 2.11],
-  [1.98, 2.33],
-  [2.2, 2.56],
-  [2.32, 2.78],
-  [2.51, 3.0],
-  [2.65, 3.22],
-  [2.83, 3.44],
-  [2.98, 3.67],
-];
+import { MARTIN_MOYCE_N2_2 } from './tanks';
 
 describe('dam break against Martin & Moyce 1952 (CPU reference)', () => {
   it('a column 20 spacings wide in a channel 10 thick: the surge front (99th percentile of x) is within 10% for T ≥ 1.4', () => {

@@ -4,6 +4,7 @@ import { frontPercentile, probePressure } from '../../../src/fluid/diagnostics';
 import { buildScene, parseScene, type SceneDescription } from '../../../src/fluid/scene';
 import { fluidKernelsModule, wasmSimdSupported } from '../../../src/fluid/wasm/wasmKernels';
 import { hydrostaticTank } from './tanks';
+import { MARTIN_MOYCE_N2_2 } from './tanks';
 
 /**
  * Twin tests: the WASM SIMD kernels (src/fluid/wasm) against the TypeScript reference on the same
@@ -11,20 +12,6 @@ import { hydrostaticTank } from './tanks';
  * first and drift apart as a chaotic run amplifies it: one-step quantities are compared tightly,
  * runs by their physics (position within 0.1·d over a short run, pressure, the surge front).
  */
-
-/** Martin & Moyce (1952), n² = 2: surge front Z/a against T = t·√(2g/a) (damBreak.test.ts's table, T ≤ 2.5). */
-const MARTIN_MOYCE: readonly (readonly [number, number])[] = [
-  [0.41, 1.11],
-  [0.84, 1.22],
-  [1.19, 1.44],
-  [1.43, 1.67],
-  [1.63, 1.89],
-  [1.83, 2.11],
-  [1.98, 2.33],
-  [2.2, 2.56],
-  [2.32, 2.78],
-  [2.51, 3.0],
-];
 
 /** The scene's setup on the given kernels (its settling runs on the reference kernels either way: relaxFluid). */
 function buildWith(scene: SceneDescription, kernels: 'js' | 'wasm'): FluidSetup {
@@ -202,7 +189,8 @@ describe('WASM SIMD kernels against the TypeScript reference', () => {
       recordEvery: 1,
     });
     const timeScale = Math.sqrt((2 * 9.81) / a);
-    const table = MARTIN_MOYCE;
+    // Martin & Moyce's first ten rows (T ≤ 2.51).
+    const table = MARTIN_MOYCE_N2_2.slice(0, 10);
     const fronts = (['js', 'wasm'] as const).map((kernels) => {
       const solver = new CpuSolver(buildWith(scene, kernels));
       const z = table.map(([T]) => {
