@@ -11,7 +11,7 @@ export interface FluidSnapshot {
 }
 
 /** Σ ½ m |v|² (J). */
-export function kineticEnergy(s: FluidSnapshot, particleMass: number): number {
+export function kineticEnergy(s: Pick<FluidSnapshot, 'count' | 'velocities'>, particleMass: number): number {
   let sum = 0;
   for (let i = 0; i < s.count; i++) {
     const vx = s.velocities[4 * i];

@@ -3,7 +3,7 @@ import { Emitter } from '../emitters';
 import { SceneError } from '../sceneSchema';
 import { openFaceMask, respawnDims, respawnVelocity, type OpenDomain } from '../recycle';
 import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../cpuSolver';
-import type { FluidSnapshot } from '../diagnostics';
+import { kineticEnergy, type FluidSnapshot } from '../diagnostics';
 import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
 import { nextSubStep, setupSpacing, type FluidParams } from '../params';
@@ -466,10 +466,9 @@ export class GpuSolver {
     const [raw] = await this.reader.read([
       { buffer: this.forcesCurrent ? b.sortedVelocities : b.velocities, size: 16 * this.count },
     ]);
-    const v = new Float32Array(raw);
-    let sum = 0;
-    for (let i = 0; i < this.count; i++) sum += v[4 * i] ** 2 + v[4 * i + 1] ** 2 + v[4 * i + 2] ** 2;
-    return (0.5 * sum) / Math.max(1, this.count);
+    return (
+      kineticEnergy({ count: this.count, velocities: new Float32Array(raw) }, 1) / Math.max(1, this.count)
+    );
   }
 
   /** Each body's in-flight offset: dx and dv (tests; a read-back the game never waits on). */

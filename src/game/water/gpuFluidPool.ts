@@ -216,9 +216,10 @@ export class GpuFluidPool implements FluidPool {
       !relaxing &&
       !bodies.some((b, k) => strictlyInsideBox(b.position, this.slots.reach[k])) &&
       !s.emitters.some((e) => e.isOn(s.time));
-    if (!quiet && this.quietKinetic !== Infinity) this.quietKinetic = Infinity;
-    if (!quiet) this.quietSpell++;
-    else if (!this.sleep.asleep && !this.sampling && this.tickCount % SLEEP_SAMPLE_TICKS === 0) {
+    if (!quiet) {
+      this.quietKinetic = Infinity;
+      this.quietSpell++;
+    } else if (!this.sleep.asleep && !this.sampling && this.tickCount % SLEEP_SAMPLE_TICKS === 0) {
       const spell = this.quietSpell;
       this.sampling = true;
       void s.readKineticEnergyPerKg().then(
