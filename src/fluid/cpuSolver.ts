@@ -407,6 +407,7 @@ export class CpuSolver {
       gravity,
       pressureGradientCorrection,
       boundaryPressureCorrection,
+      bodyPressureCorrection,
     } = this.params;
     return {
       h,
@@ -417,6 +418,7 @@ export class CpuSolver {
       mu,
       gravity,
       boundaryPressureCorrection,
+      bodyPressureCorrection,
       pressureC: spikyC * pressureGradientCorrection,
       // Monaghan: a_i += −Σ m Π_ij ∇W, Π_ij = −α c h (v_ij·r_ij) / ((r² + 0.01h²) ρ̄_ij), ρ̄ = (ρ_i + ρ_j)/2.
       artificialFactor: 2 * m * alpha * this.speedOfSound * h * spikyC,
@@ -438,8 +440,19 @@ export class CpuSolver {
    * share here in TypeScript (bodyAcceleration: few particles), and the step's largest a and v.
    */
   private computeAccelerationsWasm(wasm: WasmSphKernels): void {
-    const { h, h2, viscC, m, rho0, mu, gravity, pressureC, boundaryPressureCorrection, artificialFactor } =
-      this.forceTerms();
+    const {
+      h,
+      h2,
+      viscC,
+      m,
+      rho0,
+      mu,
+      gravity,
+      pressureC,
+      boundaryPressureCorrection,
+      bodyPressureCorrection,
+      artificialFactor,
+    } = this.forceTerms();
     const acc = this.accelerations;
     wasm.computeAccelerations(
       {
@@ -466,7 +479,7 @@ export class CpuSolver {
         const piOverRho2 = p[i] / (rhoi * rhoi);
         const [bax, bay, baz] = this.bodyAcceleration(
           i,
-          piOverRho2 * pressureC * boundaryPressureCorrection,
+          piOverRho2 * pressureC * bodyPressureCorrection,
           artificialFactor / m,
           1 / rhoi,
         );
@@ -502,8 +515,19 @@ export class CpuSolver {
     const boundaryStarts = this.boundaryNeighbourStarts;
     const fluidList = this.fluidNeighbours;
     const boundaryList = this.boundaryNeighbours;
-    const { h, h2, viscC, m, rho0, mu, gravity, pressureC, boundaryPressureCorrection, artificialFactor } =
-      this.forceTerms();
+    const {
+      h,
+      h2,
+      viscC,
+      m,
+      rho0,
+      mu,
+      gravity,
+      pressureC,
+      boundaryPressureCorrection,
+      bodyPressureCorrection,
+      artificialFactor,
+    } = this.forceTerms();
     const noSlip = this.params.wallSlip === 'no-slip';
     const epsilonH2 = 0.01 * h2;
     let maxA2 = 0;
@@ -617,7 +641,7 @@ export class CpuSolver {
       if (this.bodyNeighbourStarts[i + 1] > this.bodyNeighbourStarts[i]) {
         [bax, bay, baz] = this.bodyAcceleration(
           i,
-          piOverRho2 * pressureC * boundaryPressureCorrection,
+          piOverRho2 * pressureC * bodyPressureCorrection,
           artificialFactor / m,
           invRhoi,
         );

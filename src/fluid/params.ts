@@ -48,6 +48,8 @@ export interface FluidParams {
   densityKernelScale: number;
   /** β on the Akinci boundary pressure; boundaryPressureCorrection() in boundary.ts computes the value that holds the first layer at d/2. */
   boundaryPressureCorrection: number;
+  /** β on the same term for a rigid body's samples (the fluid's push on a body and the body's on it). */
+  bodyPressureCorrection: number;
 }
 
 /** Default h = 1.9·d: 27 neighbours on a cubic lattice, see defaultSmoothingRadius. */
@@ -208,6 +210,10 @@ export function resolveParams(overrides: Partial<FluidParams>, context: ParamCon
     // boundary.ts's β (1.83 at h = 1.9·d, 1.87 with samples at d/2) puts the layer at 0.53·d but made a 6-column tank read
     // 10% high and ring (KE 0.3 of its peak after 1.1 s); the default stays at Akinci's 1 (layer at 0.37·d).
     boundaryPressureCorrection: overrides.boundaryPressureCorrection ?? 1,
+    // boundaryPressureCorrection(h, d, d/2) on a body holds a fully submerged ball to ρVg (Akinci's 1:
+    // 0.86–0.90), but the balls then float 0.3–0.8·d high of the particles' surface, which sits that far
+    // under the pressure's p = 0 level (docs/water-coupling.md): not the default until the surface is.
+    bodyPressureCorrection: overrides.bodyPressureCorrection ?? 1,
     densityKernelScale: densityScale,
   };
 }

@@ -59,6 +59,7 @@ const paramsSchema = z
     clampNegativePressure: z.boolean({ error: 'expected true or false' }),
     pressureGradientCorrection: positive,
     boundaryPressureCorrection: positive,
+    bodyPressureCorrection: positive,
     densityKernelScale: positive,
   })
   .partial()

@@ -321,6 +321,8 @@ export class GpuSolver {
         kn.spikyGradientCoefficient *
         (p.pressureGradientCorrection ?? 1) *
         (p.boundaryPressureCorrection ?? 1),
+      bodyPressureCoefficient:
+        kn.spikyGradientCoefficient * (p.pressureGradientCorrection ?? 1) * (p.bodyPressureCorrection ?? 1),
     });
     this.device.queue.writeBuffer(this.buffers.params, 0, data);
   }

@@ -133,6 +133,7 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['spacing', 'f32', 'lattice spacing d'],
   ['respawnVelocity', 'vec3f', 'along gravity, sqrt(2 |g| d)'],
   ['emitterCount', 'u32', 'emitters (at most 8)'],
+  ['bodyPressureCoefficient', 'f32', 'pressureGradientCoefficient * bodyPressureCorrection'],
 ]);
 
 /** One level of the multi-level prefix scan. */

@@ -60,7 +60,7 @@ fn bodyForces(thread: Thread) {
     xi = sortedPositions[i].xyz;
     vi = sortedVelocities[i].xyz;
     rhoi = densities[i];
-    pressureScale = params.boundaryPressureCoefficient * pressures[i] / (rhoi * rhoi);
+    pressureScale = params.bodyPressureCoefficient * pressures[i] / (rhoi * rhoi);
     physical = params.viscosity / rhoi * params.viscosityLaplacianCoefficient / params.restDensity;
     walkNeighbourRows(xi);
     accelerations[i] = vec4f(accelerations[i].xyz + acceleration, 0.0);
