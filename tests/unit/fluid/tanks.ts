@@ -74,41 +74,6 @@ export function waterLevel(
 }
 
 /**
- * The free surface as the pressure sees it: where the interior's hydrostatic line p = ρ0·g·(y0 − y)
- * reaches p = 0, the mean of y + p/(ρ0·g) over particles where `away(x, z)` holds and more than 2h
- * from the top and bottom particles (the surface layer reads low: the spiky density's peak lets it
- * sink 0.3–0.4·d into the layer below, so waterLevel lies that far under this level). Archimedes'
- * depth is measured from here: a body feels the pressure, not where the top particles are.
- */
-export function hydrostaticLevel(
-  state: {
-    count: number;
-    positions: Float32Array;
-    pressures: Float32Array;
-    params: { restDensity: number; gravity: readonly number[]; smoothingRadius: number };
-  },
-  d: number,
-  away: (x: number, z: number) => boolean,
-): number {
-  const { positions: pos, pressures: p, params } = state;
-  const g = Math.hypot(params.gravity[0], params.gravity[1], params.gravity[2]);
-  const top = waterLevel(state, d, away) - d / 2;
-  let bottom = Infinity;
-  for (let i = 0; i < state.count; i++) bottom = Math.min(bottom, pos[4 * i + 1]);
-  const [from, to] = [bottom + 2 * params.smoothingRadius, top - 2 * params.smoothingRadius];
-  let sum = 0;
-  let n = 0;
-  for (let i = 0; i < state.count; i++) {
-    const y = pos[4 * i + 1];
-    if (y < from || y > to || !away(pos[4 * i], pos[4 * i + 2])) continue;
-    sum += y + p[i] / (params.restDensity * g);
-    n++;
-  }
-  if (n === 0) throw new Error('hydrostaticLevel: no interior particles (a pool shallower than 4h?)');
-  return sum / n;
-}
-
-/**
  * Martin & Moyce (1952), n² = 2 (a column of width a and height 2a): surge front Z/a against
  * T = t·√(2g/a), from their table.
  */
