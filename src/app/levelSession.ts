@@ -40,7 +40,8 @@ export interface GhostOptions {
 
 export interface WaterOptions {
   choice: WaterChoice;
-  quality: Quality;
+  /** 'auto': timed at the level's start (autoQuality.ts). */
+  quality: Quality | 'auto';
   /** How the GPU pools are drawn (default 'surface'); worker pools always draw instances. */
   render?: WaterRenderMode;
   /** The graphics preset, for the surface's cost (default 'medium'). */
@@ -97,6 +98,8 @@ export class LevelSession {
   private disposed = false;
   /** The rebuild after the last device loss (resolved when there was none). */
   private waterRestoring: Promise<void> = Promise.resolve();
+  /** The simulation's waterGeneration the view was built for. */
+  private shownGeneration = -1;
   /** The ball's rolling, impacts and splashes, followed tick by tick (src/audio/ballSounds.ts). */
   readonly ballSounds: BallSoundTracker;
 
@@ -159,7 +162,7 @@ export class LevelSession {
           settings,
           water: waterMode(engine, choice, water.diffuse ?? true),
           // The worker's CPU carries the low budget whatever the setting says.
-          waterQuality: choice === 'worker' ? 'low' : water.quality,
+          waterQuality: choice === 'worker' && water.quality !== 'auto' ? 'low' : water.quality,
           waterBudget: choice === 'worker' ? WORKER_POOL_BUDGET : undefined,
           // A GPU pool that cannot be rebuilt goes on in the CPU worker (at the worker's budget).
           fallbackWater: (pool) => WorkerFluidPool.create(pool),
@@ -256,6 +259,8 @@ export class LevelSession {
    * while paused); `alpha` is the fraction of the next tick already banked.
    */
   render(dtSeconds: number, alpha: number): void {
+    // A pool replaced since the view was built (a rebuild, `auto` quality): draw the new buffers.
+    if (this.shownGeneration !== this.simulation.waterGeneration) this.showWater();
     const ball = Vector3.Lerp(this.previousBall, this.currentBall, Math.min(1, Math.max(0, alpha)));
     if (dtSeconds > 0) this.camera.update(ball, this.latest.viewHeading, this.raised, dtSeconds);
     // Draw the ball where (and as turned as) it is between ticks, then put the mesh back exactly:
@@ -297,6 +302,7 @@ export class LevelSession {
 
   /** Draws every GPU pool from its own buffers (surface or particles), and the worker pools' as instances. */
   private showWater(): void {
+    this.shownGeneration = this.simulation.waterGeneration;
     this.waterView?.dispose();
     this.hideJets();
     for (const { look } of this.workerLooks) look.dispose();

@@ -17,6 +17,8 @@ export interface DebugInfo {
     simulatedSeconds: number;
     failure?: string;
     sleeping?: boolean;
+    /** `auto` water quality's choice (× medium's spacing) and why. */
+    auto?: { spacingScale: number; reason: string };
   }[];
 }
 
@@ -45,9 +47,11 @@ export class DebugOverlay {
 
   update(info: DebugInfo): void {
     if (!this.shown) return;
+    const auto = info.pools.find((p) => p.auto)?.auto;
     const lines = [
       `${info.fps.toFixed(0)} fps · ${info.device}`,
       `fluid ${info.fluidMsPerTick.toFixed(2)} ms/tick`,
+      ...(auto ? [`auto quality: ${auto.spacingScale.toFixed(2)}× medium's spacing (${auto.reason})`] : []),
       ...info.pools.map(
         (p) =>
           `${p.id}: ${p.solver}${p.kernels ? ` (${p.kernels})` : ''}, ${p.particles.toLocaleString('en')} particles, ${p.subSteps} sub-steps` +

@@ -674,7 +674,7 @@ export class GpuSolver {
       accelerations: new Float32Array(acc),
       ids: new Uint32Array(ids),
       cellStarts: new Uint32Array(starts),
-      stats: parseStats(stats, this.stepCount, this.bodies.length),
+      stats: { ...parseStats(stats, this.stepCount, this.bodies.length), landedAt: performance.now() },
     };
   }
 

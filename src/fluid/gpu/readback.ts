@@ -71,6 +71,8 @@ export interface StepStats {
   emitted: number;
   /** The fluid's force and torque on each body in that step, and their sums over the averaging window. */
   bodies: BodyStats[];
+  /** performance.now() when the read-back landed (what a pool's submission-to-read-back time ends at). */
+  landedAt: number;
 }
 
 export interface BodyStats {
@@ -105,7 +107,7 @@ function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] 
 }
 
 /** The stats buffer's bytes (STATS_BYTES, then BODY_STATS_BYTES per body) as StepStats of `step`. */
-export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): StepStats {
+export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): Omit<StepStats, 'landedAt'> {
   const u = new Uint32Array(bytes);
   const f = new Float32Array(bytes);
   return {
@@ -165,7 +167,8 @@ export class StatsRing {
       const bytes = slot.getMappedRange().slice(0);
       slot.unmap();
       this.free.push(slot);
-      if (!this.latest || step >= this.latest.step) this.latest = parseStats(bytes, step, this.bodies);
+      if (!this.latest || step >= this.latest.step)
+        this.latest = { ...parseStats(bytes, step, this.bodies), landedAt: performance.now() };
     };
     const done: Promise<void> = slot
       .mapAsync(GPUMapMode.READ)

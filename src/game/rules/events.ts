@@ -35,4 +35,6 @@ export type GameEvent =
   | { type: 'waterFailed'; tick: number; pool: string; reason: string; fallback: 'cpu' | 'none' }
   /** A pool's GPU fell behind: its water slows down until it catches up (the game does not wait). */
   | { type: 'waterSlowed'; tick: number; pool: string }
+  /** `auto` water quality timed the pools and chose a spacing (× medium's), saying why. */
+  | { type: 'waterQualityChosen'; tick: number; spacingScale: number; reason: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };

@@ -65,7 +65,8 @@ export interface GameSimulationOptions {
   settings?: Partial<GameSettings>;
   /** Default 'analytic'. */
   water?: WaterMode;
-  waterQuality?: Quality;
+  /** 'auto': timed at the start and rebuilt at the finest spacing that fits (autoQuality.ts). */
+  waterQuality?: Quality | 'auto';
   /** How the pools' lagged forces are made implicit (game/water/coupling.ts); default: all of it. */
   coupling?: CouplingOptions;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
@@ -170,6 +171,11 @@ export class GameSimulation {
   }
 
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
+  /** Changes whenever a pool is replaced (a rebuild, `auto` quality's choice): views of their buffers rebind. */
+  get waterGeneration(): number {
+    return this.water.generation;
+  }
+
   get fluidMsPerTick(): number {
     return this.water.msPerTick;
   }

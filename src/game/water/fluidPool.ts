@@ -37,6 +37,8 @@ export interface PoolInfo {
   failure?: string;
   /** At rest with nobody near: its ticks advance its clock only (PoolSleep). Absent: never sleeps. */
   sleeping?: boolean;
+  /** Under `auto` water quality, once chosen: the spacing (× medium's), the cost that chose it, and why. */
+  auto?: { spacingScale: number; measuredMs: number; reason: string };
 }
 
 /** A pool's solver failed for a reason other than instability (its worker threw): it is rebuilt the same way. */
@@ -120,6 +122,12 @@ export interface FluidPool {
   /** Resolves once the force the next tick will apply has arrived (test mode; immediate on the CPU). */
   awaitForces(): Promise<void>;
   info(): PoolInfo;
+  /**
+   * What the fluid cost in its latest measured tick (ms), for `auto` quality (autoQuality.ts): a CPU
+   * pool's step time, here or in its worker; on the GPU, from a tick's submission to the read-back
+   * of its forces. null until one is measured.
+   */
+  readonly fluidMs: number | null;
   dispose(): void;
 }
 
@@ -355,6 +363,7 @@ export class CpuFluidPool implements FluidPool {
   private readonly slots: BodySlots;
   private readonly forces: LaggedForces;
   private tickCount = 0;
+  fluidMs: number | null = null;
   private lastSubSteps = 0;
   private readonly relaxation: PoolRelaxation;
   private readonly sleep = new PoolSleep();
@@ -421,6 +430,7 @@ export class CpuFluidPool implements FluidPool {
     dynamics?: readonly BodyDynamics[],
     applied?: readonly Vec3[],
   ): void {
+    const started = performance.now();
     const s = this.solver;
     const relaxing = this.relaxation.relaxing(s.time, bodies);
     if (relaxing !== (s.relaxation !== null)) s.relaxation = relaxing ? new FireRelaxation() : null;
@@ -498,6 +508,7 @@ export class CpuFluidPool implements FluidPool {
         );
       });
     this.tickCount++;
+    this.fluidMs = performance.now() - started;
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {

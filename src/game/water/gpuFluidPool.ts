@@ -54,6 +54,9 @@ export class GpuFluidPool implements FluidPool {
   private readonly stepTicks = new Map<number, number>();
   private readonly forces: LaggedForces;
   private tickCount = 0;
+  /** When each tick still awaiting its read-back was submitted (performance.now()). */
+  private readonly submittedAt = new Map<number, number>();
+  fluidMs: number | null = null;
   private readonly relaxation: PoolRelaxation;
   private readonly sleep = new PoolSleep();
   /** The newest kinetic energy per kg sampled in the current quiet spell (Infinity: none yet). */
@@ -194,6 +197,7 @@ export class GpuFluidPool implements FluidPool {
         })),
         IN_FLIGHT_SECONDS,
       );
+    this.submittedAt.set(this.tickCount, performance.now());
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {
         if (!last) return;
@@ -253,7 +257,10 @@ export class GpuFluidPool implements FluidPool {
       ),
     );
     this.ballContacts = stats.bodies[BALL_BODY].contacts;
+    const submitted = this.submittedAt.get(tick);
+    if (submitted !== undefined) this.fluidMs = stats.landedAt - submitted;
     for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
+    for (const t of this.submittedAt.keys()) if (t <= tick) this.submittedAt.delete(t);
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {

@@ -15,7 +15,8 @@ import {
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
-import { poolScenes, type PoolScene } from './poolScene';
+import { AutoQualityProbe, type AutoChoice } from './autoQuality';
+import { poolScenes, type PoolScene, type WaterResolution } from './poolScene';
 
 /**
  * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools); a function
@@ -37,7 +38,8 @@ export interface LevelWaterOptions {
   level: LevelData;
   /** Default 'analytic'. */
   water?: WaterMode;
-  waterQuality?: Quality;
+  /** 'auto': medium's spacing, timed at the start and rebuilt at the finest that fits (autoQuality.ts). */
+  waterQuality?: Quality | 'auto';
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
   waterBudget?: number;
   /** What rebuilds a pool when `water`'s factory rejects: the app passes its CPU worker; default a CPU pool here. */
@@ -77,11 +79,20 @@ export class LevelWater {
   private disposed = false;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   msPerTick = 0;
+  /** Counts every replacement of a pool (a rebuild, `auto`'s choice): a view bound to their buffers rebinds. */
+  generation = 0;
+  /** The pools' resolution now (under `auto`, medium's spacing until the probe chooses). */
+  private resolution: WaterResolution;
+  private readonly autoProbe: AutoQualityProbe | null;
+  /** `auto` quality's choice and why, once made (state().water, the F3 overlay). */
+  autoChoice: AutoChoice | null = null;
 
   static async create(opts: LevelWaterOptions): Promise<LevelWater> {
     const mode = opts.water ?? 'analytic';
     const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
-    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality, undefined, opts.waterBudget) : [];
+    const scenes = makePool
+      ? poolScenes(opts.level, initialResolution(opts.waterQuality), undefined, opts.waterBudget)
+      : [];
     const pools: FluidPool[] = [];
     try {
       for (const scene of scenes) pools.push(await makePool!(scene));
@@ -100,6 +111,8 @@ export class LevelWater {
     private makePool: PoolFactory,
   ) {
     this.fallbackPool = opts.fallbackWater ?? cpuPools;
+    this.resolution = initialResolution(opts.waterQuality);
+    this.autoProbe = opts.waterQuality === 'auto' && pools.length > 0 ? new AutoQualityProbe(1) : null;
     this.coupling = new WaterCoupling(
       opts.shapes,
       scenes.map((p) => p.water),
@@ -155,7 +168,42 @@ export class LevelWater {
     const relaxingResidents = [...new Set(this.pools.flatMap((p) => p.relaxingResidents))];
     const forces = arrived.map((list, b) => this.coupling.forBody(b, list));
     this.msPerTick = performance.now() - started;
+    this.probeQuality(states, tick);
     return { forces, relaxingResidents };
+  }
+
+  /**
+   * `auto` quality: the pools' summed cost of this tick goes to the probe (null while any pool has
+   * none measured or is being rebuilt); once it chooses a spacing far enough from medium's, every
+   * pool is rebuilt at it around the bodies, the old ones running until the new are ready.
+   */
+  private probeQuality(states: readonly CoupledBodyState[], tick: number): void {
+    if (!this.autoProbe || this.autoChoice) return;
+    let ms: number | null = this.rebuilding.size > 0 ? null : 0;
+    for (const pool of this.pools) ms = ms === null || pool.fluidMs === null ? null : ms + pool.fluidMs;
+    const choice = this.autoProbe.record(ms);
+    if (!choice) return;
+    this.autoChoice = choice;
+    this.opts.emit({
+      type: 'waterQualityChosen',
+      tick,
+      spacingScale: choice.spacingScale,
+      reason: choice.reason,
+    });
+    if (!AutoQualityProbe.worthRebuilding(choice)) return;
+    this.resolution = { spacingScale: choice.spacingScale };
+    void this.rebuildAll(
+      this.makePool,
+      states.map((s) => s.position),
+    ).catch((error: unknown) => {
+      // The pools at medium's spacing keep running.
+      const why = error instanceof Error ? error.message : String(error);
+      this.autoChoice = {
+        ...choice,
+        spacingScale: 1,
+        reason: `${choice.reason}; the rebuild failed (${why}), medium kept`,
+      };
+    });
   }
 
   /** Whether the ball touches water this tick (paper dissolves); undefined under the analytic water. */
@@ -201,6 +249,7 @@ export class LevelWater {
         (pool) => {
           if (this.disposed) return pool.dispose();
           this.pools[k] = pool;
+          this.generation++;
           this.rebuilding.delete(k);
           this.failures.delete(k);
         },
@@ -215,16 +264,21 @@ export class LevelWater {
   async rebuildAll(makePool: PoolFactory, positions: readonly Vec3[]): Promise<void> {
     this.makePool = makePool;
     const fresh = await Promise.all(this.scenesAround(positions).map((scene) => makePool(scene)));
+    if (this.disposed) {
+      for (const pool of fresh) pool.dispose();
+      return;
+    }
     for (const pool of this.pools) pool.dispose();
     fresh.forEach((pool, k) => (this.pools[k] = pool));
+    this.generation++;
     this.rebuilding.clear();
     this.failures.clear();
   }
 
   /** Every pool's scene with its water seeded around bodies at `positions` (the pools' body order). */
   private scenesAround(positions: readonly Vec3[]): PoolScene[] {
-    const { level, waterQuality, waterBudget } = this.opts;
-    return poolScenes(level, waterQuality, positions, waterBudget);
+    const { level, waterBudget } = this.opts;
+    return poolScenes(level, this.resolution, positions, waterBudget);
   }
 
   /** One entry per water element: which solver runs it, its particles and fluid time. */
@@ -232,7 +286,8 @@ export class LevelWater {
     if (this.pools.length > 0)
       return this.pools.map((p, k) => {
         const failure = this.failures.get(k);
-        return failure === undefined ? p.info() : { ...p.info(), particles: 0, failure };
+        const info = this.autoChoice ? { ...p.info(), auto: this.autoInfo(this.autoChoice) } : p.info();
+        return failure === undefined ? info : { ...info, particles: 0, failure };
       });
     return elementsOfType(this.opts.level, 'water').map((w, i) => ({
       id: w.id ?? `water-${i}`,
@@ -244,8 +299,17 @@ export class LevelWater {
     }));
   }
 
+  private autoInfo(choice: AutoChoice): NonNullable<PoolInfo['auto']> {
+    return { spacingScale: choice.spacingScale, measuredMs: choice.measuredMs, reason: choice.reason };
+  }
+
   dispose(): void {
     this.disposed = true;
     for (const pool of this.pools) pool.dispose();
   }
+}
+
+/** `auto` starts at medium's spacing (scale 1); a preset is its own. */
+function initialResolution(quality: Quality | 'auto' | undefined): WaterResolution {
+  return quality === 'auto' ? { spacingScale: 1 } : (quality ?? 'medium');
 }

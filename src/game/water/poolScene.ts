@@ -69,9 +69,16 @@ export interface PoolScene {
   residents: number[];
 }
 
-/** Spacing at medium quality: the element's own, else the finest that keeps it within the budget. */
-export function poolSpacing(water: ElementOf<'water'>, quality: Quality = 'medium'): number {
-  return (water.spacing ?? budgetSpacing(water.size)) * QUALITY_SPACING_SCALE[quality];
+/**
+ * A pool's resolution: a quality preset, or a factor on medium's spacing (`auto` quality's choice,
+ * autoQuality.ts).
+ */
+export type WaterResolution = Quality | { spacingScale: number };
+
+/** Spacing at medium quality (the element's own, else the finest that keeps it within the budget), scaled. */
+export function poolSpacing(water: ElementOf<'water'>, quality: WaterResolution = 'medium'): number {
+  const scale = typeof quality === 'string' ? QUALITY_SPACING_SCALE[quality] : quality.spacingScale;
+  return (water.spacing ?? budgetSpacing(water.size)) * scale;
 }
 
 /** The finest spacing (≥ FINEST_DEFAULT_SPACING) whose lattice in a box of `size` fits the budget. */
@@ -220,7 +227,7 @@ function geyserInPool(g: ElementOf<'geyser'>, water: Box): boolean {
  */
 export function poolScenes(
   level: LevelData,
-  quality: Quality = 'medium',
+  quality: WaterResolution = 'medium',
   /** Where the bodies are when the pool starts (default: the spawn and the push boxes' homes). */
   bodiesAt?: readonly Vec3[],
   /** At most this many particles per pool (coarser spacing where needed): the CPU worker's budget. */

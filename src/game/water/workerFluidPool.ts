@@ -35,6 +35,9 @@ export class WorkerFluidPool implements FluidPool {
   positions: Float32Array | null = null;
   /** Worker milliseconds of the newest tick. */
   workerMs = 0;
+  get fluidMs(): number | null {
+    return this.workerMs > 0 ? this.workerMs : null;
+  }
   /** As the worker's pool had them in its newest answer. */
   relaxingResidents: readonly number[] = [];
   private tickCount = 0;
