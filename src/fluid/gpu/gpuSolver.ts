@@ -356,6 +356,7 @@ export class GpuSolver {
 
   private encodeForces(encoder: GPUCommandEncoder): void {
     encoder.clearBuffer(this.buffers.stats, 0, 8); // the maxima; escape and NaN counters accumulate
+    encoder.clearBuffer(this.buffers.stats, 24, 4); // the largest density
     if (this.averageRestart) {
       for (let k = 0; k < this.bodies.length; k++)
         encoder.clearBuffer(this.buffers.stats, STATS_BYTES + BODY_STATS_BYTES * k + 32, 32);

@@ -69,6 +69,8 @@ export interface StepStats {
   recycled: number;
   /** Particles emitters took from their sinks, since the start. */
   emitted: number;
+  /** The largest density in that step (kg/m³; Infinity where one was not finite). */
+  maxDensity: number;
   /** The fluid's force and torque on each body in that step, and their sums over the averaging window. */
   bodies: BodyStats[];
   /** performance.now() when the read-back landed (what a pool's submission-to-read-back time ends at). */
@@ -88,7 +90,7 @@ export interface BodyStats {
 /** Bytes per body after the statistics: (force, contacts), (torque, 0), (Σ F·dt, Σ dt), (Σ τ·dt, 0). */
 export const BODY_STATS_BYTES = 64;
 
-/** maxV², maxA², escaped, nonFinite, recycled, emitted, 2 words of padding: bodies start on a vec4. */
+/** maxV², maxA², escaped, nonFinite, recycled, emitted, max ρ, 1 word of padding: bodies start on a vec4. */
 export const STATS_BYTES = 32;
 
 /** Each body's BodyStats from the stats buffer's floats, after the 8 words of statistics. */
@@ -118,6 +120,7 @@ export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): Om
     nonFinite: u[3],
     recycled: u[4],
     emitted: u[5],
+    maxDensity: f[6],
     bodies: parseBodyResults(f, bodies),
   };
 }

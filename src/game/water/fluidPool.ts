@@ -1,3 +1,4 @@
+import { PoolWatchdog } from './poolWatchdog';
 import type { BodyForce, RigidBodyState } from '../../fluid/bodies';
 import { CpuSolver } from '../../fluid/cpuSolver';
 import { kineticEnergy } from '../../fluid/diagnostics';
@@ -364,6 +365,7 @@ export class CpuFluidPool implements FluidPool {
   private readonly forces: LaggedForces;
   private tickCount = 0;
   fluidMs: number | null = null;
+  private watchdog: PoolWatchdog | null = null;
   private lastSubSteps = 0;
   private readonly relaxation: PoolRelaxation;
   private readonly sleep = new PoolSleep();
@@ -509,6 +511,7 @@ export class CpuFluidPool implements FluidPool {
       });
     this.tickCount++;
     this.fluidMs = performance.now() - started;
+    this.watch();
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {
@@ -520,6 +523,16 @@ export class CpuFluidPool implements FluidPool {
   }
 
   dispose(): void {}
+
+  /** The watchdog (poolWatchdog.ts) on this tick's largest density and the escapes so far. */
+  private watch(): void {
+    const s = this.solver;
+    this.watchdog ??= new PoolWatchdog(s.params.restDensity, s.count);
+    let maxDensity = 0;
+    for (let i = 0; i < s.count; i++) if (!(s.densities[i] <= maxDensity)) maxDensity = s.densities[i];
+    const why = this.watchdog.update({ maxDensity, escaped: s.escaped });
+    if (why) throw new FluidPoolError(`the watchdog stopped it: ${why}`);
+  }
 
   info(): PoolInfo {
     return {

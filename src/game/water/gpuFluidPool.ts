@@ -8,6 +8,7 @@ import { buildScene } from '../../fluid/scene';
 import {
   COUPLING_LAG_TICKS,
   diffuseOverrides,
+  FluidPoolError,
   LaggedForces,
   handedOut,
   bodySlots,
@@ -23,6 +24,7 @@ import {
   type PoolOptions,
 } from './fluidPool';
 import { BALL_BODY, type PoolScene } from './poolScene';
+import { PoolWatchdog } from './poolWatchdog';
 import { strictlyInsideBox } from '../../core/box';
 import { TICK_SECONDS } from '../../core/constants';
 import type { Vec3 } from '../../core/vec';
@@ -57,6 +59,9 @@ export class GpuFluidPool implements FluidPool {
   /** When each tick still awaiting its read-back was submitted (performance.now()). */
   private readonly submittedAt = new Map<number, number>();
   fluidMs: number | null = null;
+  private readonly watchdog: PoolWatchdog;
+  /** The stats' step the watchdog last saw (one look per read-back). */
+  private watchedStep = -1;
   private readonly relaxation: PoolRelaxation;
   private readonly sleep = new PoolSleep();
   /** The newest kinetic energy per kg sampled in the current quiet spell (Infinity: none yet). */
@@ -86,6 +91,7 @@ export class GpuFluidPool implements FluidPool {
     this.spacingMetres = pool.scene.spacing;
     solver.statsEveryStep = false;
     this.slots = bodySlots(solver.bodies, pool.parked, solver.domain, solver.params.smoothingRadius);
+    this.watchdog = new PoolWatchdog(solver.params.restDensity, solver.count);
     this.forces = new LaggedForces(lagTicks);
     this.relaxation = new PoolRelaxation(pool.residents, this.slots.reach);
   }
@@ -162,6 +168,11 @@ export class GpuFluidPool implements FluidPool {
     this.collect();
     const stats = this.solver.latestStats;
     if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);
+    if (stats && stats.step !== this.watchedStep) {
+      this.watchedStep = stats.step;
+      const why = this.watchdog.update({ maxDensity: stats.maxDensity, escaped: stats.escaped });
+      if (why) throw new FluidPoolError(`the watchdog stopped it: ${why}`);
+    }
     // Behind: submit nothing this tick. The water slows down (less fluid time per tick) and the
     // game's tick never waits for the GPU.
     this.behind = this.solver.statsInFlight >= BEHIND_IN_FLIGHT;

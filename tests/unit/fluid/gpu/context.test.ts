@@ -104,7 +104,7 @@ describe('GPU context: limits', () => {
     expect(needs.density.maxComputeWorkgroupSizeX).toBe(64);
     expect(needs.scanBlocks.maxComputeInvocationsPerWorkgroup).toBe(256);
     expect(needs.scanBlocks.maxComputeWorkgroupStorageSize).toBe(256 * 4);
-    expect(needs.stepStats.maxComputeWorkgroupStorageSize).toBe(2 * 64 * 4);
+    expect(needs.stepStats.maxComputeWorkgroupStorageSize).toBe(3 * 64 * 4);
     expect(
       passNeeds('// @group(0) @binding(0) var<storage> x: array<u32>;').maxStorageBuffersPerShaderStage,
     ).toBe(0);

@@ -15,7 +15,7 @@ describe('GPU step statistics', () => {
   const solvers: GpuSolver[] = [];
   afterAll(() => solvers.forEach((s) => s.dispose()));
 
-  it('v_max and a_max reduced on the GPU match the CPU, and so does the adaptive dt', async () => {
+  it('v_max, a_max and ρ_max (the watchdog’s) reduced on the GPU match the CPU, and so does the adaptive dt', async () => {
     const setup = buildScene(damBreakScene(0.02));
     const cpu = new CpuSolver(setup);
     const gpu = await GpuSolver.create(await testGpu(), setup);
@@ -32,6 +32,9 @@ describe('GPU step statistics', () => {
     const aMax = maxNorm(cpu.accelerations);
     expect(Math.abs(stats.maxAcceleration - aMax) / aMax).toBeLessThan(1e-3);
     expect(Math.abs(gpu.stableTimeStep() - cpu.stableTimeStep()) / cpu.stableTimeStep()).toBeLessThan(1e-3);
+    const rhoMax = cpu.densities.reduce((m, v) => Math.max(m, v), 0);
+    expect(rhoMax).toBeGreaterThan(cpu.params.restDensity * 0.9);
+    expect(Math.abs(stats.maxDensity - rhoMax) / rhoMax).toBeLessThan(1e-4);
   });
 
   it('a blown-up step is counted, keeps the old state, and advance() throws FluidUnstableError', async () => {
