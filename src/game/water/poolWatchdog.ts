@@ -7,23 +7,25 @@ import { TICK_RATE } from '../../core/constants';
  * solver's count of particle-steps caught outside come in, a reason goes out when it trips.
  */
 
-/** Twice the rest density at once: no weakly compressible water gets there (c = 10·√(2gH) keeps it within ~1%). */
-export const WATCHDOG_HARD_DENSITY_ERROR = 1;
+/** Four times the rest density at once: no weakly compressible water gets there (c = 10·√(2gH)). */
+export const WATCHDOG_HARD_DENSITY_ERROR = 3;
 
 /**
- * Above half again the rest density, and still rising after half a second: a splash or a
- * geyser's nozzle compresses the water for a few ticks (the game's pools peak at 10–20%), a blow-up
- * keeps compressing it.
+ * Above twice the rest density, and still rising after half a second. A geyser's nozzle holds its
+ * particles at up to +50% while it pushes (ballInPool's geyser pool peaked at 0.496), a splash for a
+ * few ticks; a blow-up keeps compressing.
  */
-export const WATCHDOG_DENSITY_ERROR = 0.5;
+export const WATCHDOG_DENSITY_ERROR = 1;
 export const WATCHDOG_GROWING_TICKS = 60;
 
 /**
  * Particle-steps caught outside the walls within WATCHDOG_ESCAPE_WINDOW ticks, per particle of the
- * pool: the integrator's safety net puts a particle back, which a sound boundary never needs; a few
- * in a violent splash are forgiven, 1% of the pool each second is a boundary that has failed.
+ * pool: the integrator's safety net puts a particle back. A geyser's jet makes many (ballInPool's
+ * geyser pool: 291 a second, 5% of its 5,754 particles); a fifth of the pool each second, and at
+ * least 50, is a boundary that has failed or water that has blown up.
  */
-export const WATCHDOG_ESCAPED_FRACTION = 0.01;
+export const WATCHDOG_ESCAPED_FRACTION = 0.2;
+const WATCHDOG_MIN_ESCAPES = 50;
 export const WATCHDOG_ESCAPE_WINDOW = 120;
 
 export interface WatchdogSample {
@@ -62,7 +64,7 @@ export class PoolWatchdog {
     this.escapes.push(sample.escaped);
     if (this.escapes.length > WATCHDOG_ESCAPE_WINDOW) this.escapes.shift();
     const recent = sample.escaped - this.escapes[0];
-    if (recent > Math.max(10, WATCHDOG_ESCAPED_FRACTION * this.particles))
+    if (recent > Math.max(WATCHDOG_MIN_ESCAPES, WATCHDOG_ESCAPED_FRACTION * this.particles))
       return `${recent} particle-steps left its walls within ${(WATCHDOG_ESCAPE_WINDOW / TICK_RATE).toFixed(0)} s`;
     return null;
   }

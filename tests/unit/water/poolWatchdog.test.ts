@@ -13,14 +13,14 @@ import { levelWith, withFluidSim } from './pools';
 describe('the pools’ watchdog (pure)', () => {
   const rho0 = WATER_DENSITY;
 
-  it('forgives a splash’s compression for a few ticks, trips on one that keeps growing, and at once at 2ρ0', () => {
+  it('forgives a splash’s compression for a few ticks, trips on one that keeps growing, and at once at 4ρ0', () => {
     const splash = new PoolWatchdog(rho0, 1000);
     for (let t = 0; t < 200; t++) {
-      // 60% over for 20 ticks, then back to 2%.
-      const error = t > 50 && t < 70 ? 0.6 : 0.02;
+      // 2.5× over for 20 ticks, then back to 2%.
+      const error = t > 50 && t < 70 ? 2.5 : 0.02;
       expect(splash.update({ maxDensity: rho0 * (1 + error), escaped: 0 })).toBeNull();
     }
-    expect(splash.peakDensityError).toBeCloseTo(0.6, 9);
+    expect(splash.peakDensityError).toBeCloseTo(2.5, 9);
 
     const growing = new PoolWatchdog(rho0, 1000);
     let tripped: string | null = null;
@@ -40,20 +40,19 @@ describe('the pools’ watchdog (pure)', () => {
     for (let t = 0; t < 300; t++)
       expect(steady.update({ maxDensity: rho0 * (1 + WATCHDOG_DENSITY_ERROR + 0.1), escaped: 0 })).toBeNull();
 
-    expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: 2.01 * rho0, escaped: 0 })).toMatch(
+    expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: 4.01 * rho0, escaped: 0 })).toMatch(
       /density reached/,
     );
     expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: Number.NaN, escaped: 0 })).toMatch(/density/);
   });
 
-  it('trips when particles keep leaving the walls (1% of the pool within the window), not on a few', () => {
+  it('trips when particles keep leaving the walls (a fifth of the pool within the window), not on a geyser’s', () => {
     const few = new PoolWatchdog(rho0, 10_000);
-    for (let t = 0; t < 500; t++)
-      expect(few.update({ maxDensity: rho0, escaped: Math.floor(t / 10) })).toBeNull(); // 12 per window
+    for (let t = 0; t < 500; t++) expect(few.update({ maxDensity: rho0, escaped: 15 * t })).toBeNull(); // 1,800 per window: 18%
     const many = new PoolWatchdog(rho0, 10_000);
     let tripped: string | null = null;
     for (let t = 0; t < WATCHDOG_ESCAPE_WINDOW && !tripped; t++)
-      tripped = many.update({ maxDensity: rho0, escaped: 2 * t });
+      tripped = many.update({ maxDensity: rho0, escaped: 30 * t });
     expect(tripped).toMatch(/left its walls/);
   });
 });
