@@ -60,11 +60,16 @@ export function reactToEvents(ctx: GameContext, events: GameEvent[]): SessionTra
       case 'waterFailed':
         ctx.hud.flash(
           event.fallback === 'cpu'
-            ? `The water could not be rebuilt on its solver (${event.reason}): it runs on the CPU now`
-            : `The water could not be rebuilt (${event.reason}): this pool's water is gone`,
+            ? `The water could not be built on its solver (${event.reason}): it runs on the CPU now`
+            : event.fallback === 'analytic'
+              ? `The water could not start (${event.reason}): the pools run without fluid (the simple buoyancy)`
+              : `The water could not be rebuilt (${event.reason}): this pool's water is gone`,
           now,
           3,
         );
+        break;
+      case 'waterBudget':
+        ctx.hud.flash(event.message, now, 5);
         break;
       case 'gameOver':
         ctx.sounds.play('game-over');

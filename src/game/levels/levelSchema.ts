@@ -1,5 +1,14 @@
 import { z } from 'zod';
 import { BALL_MATERIAL_NAMES } from './ballMaterialNames';
+import {
+  MAX_ELEMENTS,
+  MAX_ID_LENGTH,
+  MAX_MAGNITUDE,
+  MAX_NAME_LENGTH,
+  MAX_SIZE,
+  MIN_SIZE,
+  WORLD_BOUND,
+} from './levelLimits';
 
 /**
  * The level file format (docs/levels.md). Units are metres, seconds and
@@ -8,12 +17,24 @@ import { BALL_MATERIAL_NAMES } from './ballMaterialNames';
  */
 export const LEVEL_SCHEMA_VERSION = 2;
 
-const finite = z.number().finite();
-const positive = z.number().finite().positive();
-export const vec3 = z.tuple([finite, finite, finite]);
-const size3 = z.tuple([positive, positive, positive]);
+// The limits every level is held to (levelLimits.ts): points inside the world, sizes from 1 cm to
+// the world's width, other numbers within ±1e6, bounded strings.
+const finite = z.number().finite().min(-MAX_MAGNITUDE).max(MAX_MAGNITUDE);
+const positive = z.number().finite().positive().max(MAX_MAGNITUDE);
+const coordinate = z
+  .number()
+  .finite()
+  .min(-WORLD_BOUND, `outside the world: at most ${WORLD_BOUND} m from the origin`)
+  .max(WORLD_BOUND, `outside the world: at most ${WORLD_BOUND} m from the origin`);
+/** A length in metres: a box's side, a width, a radius. */
+const length = z.number().finite().min(MIN_SIZE).max(MAX_SIZE);
+export const vec3 = z.tuple([coordinate, coordinate, coordinate]);
+const size3 = z.tuple([length, length, length]);
 const color = z.tuple([z.number().min(0).max(1), z.number().min(0).max(1), z.number().min(0).max(1)]);
-const id = z.string().regex(/^[a-z0-9][a-z0-9-]*$/, 'expected a lower-case id like "cp-1"');
+const id = z
+  .string()
+  .max(MAX_ID_LENGTH)
+  .regex(/^[a-z0-9][a-z0-9-]*$/, 'expected a lower-case id like "cp-1"');
 const material = z.enum(BALL_MATERIAL_NAMES as [string, ...string[]]) as z.ZodType<
   'wood' | 'rock' | 'paper' | 'rubber'
 >;
@@ -35,16 +56,16 @@ const ramp = z.strictObject({
   type: z.literal('ramp'),
   from: vec3,
   to: vec3,
-  width: positive,
-  thickness: positive.default(0.4),
+  width: length,
+  thickness: length.default(0.4),
   surface,
 });
 
 const cylinder = z.strictObject({
   type: z.literal('cylinder'),
   position: vec3,
-  radius: positive,
-  height: positive,
+  radius: length,
+  height: length,
   surface,
 });
 
@@ -53,7 +74,7 @@ const rail = z.strictObject({
   type: z.literal('rail'),
   from: vec3,
   to: vec3,
-  radius: positive.default(0.12),
+  radius: length.default(0.12),
   surface: surface.default('metal'),
 });
 
@@ -63,7 +84,7 @@ const bridge = z.strictObject({
   id,
   from: vec3,
   to: vec3,
-  width: positive,
+  width: length,
   planks: z.number().int().min(1).max(64),
   maxLoad: positive,
 });
@@ -116,14 +137,14 @@ const floatingBridge = z.strictObject({
   id,
   from: vec3,
   to: vec3,
-  width: positive,
+  width: length,
   planks: z.number().int().min(1).max(12),
   /**
    * The defaults float calmly on the SPH water: under the game's two-tick coupling lag a plank's
    * density × thickness should stay near 300 kg/m² or more. A 250 kg/m³, 0.4 m plank (100 kg/m²)
    * leapt out of the water; 600 × 0.6 sits at 0.2–0.3 m/s of jitter (issue 8's note).
    */
-  thickness: positive.default(0.6),
+  thickness: length.default(0.6),
   /** kg/m³ of each plank (water is 1000). */
   density: positive.default(600),
   /** Space between planks, m (the hinges bridge it). Keep it 0 or over 2 spacings: water caught in a narrower slot is crushed and kicks the planks. */
@@ -152,21 +173,21 @@ const switcher = z.strictObject({
   type: z.literal('switcher'),
   position: vec3,
   material,
-  radius: positive.default(0.8),
+  radius: length.default(0.8),
 });
 
 const checkpoint = z.strictObject({
   type: z.literal('checkpoint'),
   id,
   position: vec3,
-  radius: positive.default(1.2),
+  radius: length.default(1.2),
 });
 
 const extraLife = z.strictObject({
   type: z.literal('extraLife'),
   id,
   position: vec3,
-  radius: positive.default(0.5),
+  radius: length.default(0.5),
 });
 
 /**
@@ -183,9 +204,9 @@ const water = z.strictObject({
    * Particle spacing at medium quality, m; absent: the finest of 0.1 m and the spacing that keeps
    * the pool within DEFAULT_POOL_BUDGET particles (poolSpacing in game/water/poolScene.ts).
    */
-  spacing: positive.optional(),
+  spacing: length.optional(),
   /** Room above the surface for splashes, m: water that leaves it is recycled. */
-  headroom: positive.default(1.5),
+  headroom: length.default(1.5),
 });
 
 /**
@@ -195,8 +216,8 @@ const water = z.strictObject({
 const geyser = z.strictObject({
   type: z.literal('geyser'),
   position: vec3,
-  radius: positive,
-  height: positive,
+  radius: length,
+  height: length,
   acceleration: positive.default(14),
   /** Seconds of one on/off cycle; absent: always on. */
   period: positive.optional(),
@@ -236,7 +257,11 @@ export const levelSchema = z.strictObject({
     error: `expected ${LEVEL_SCHEMA_VERSION} (version 1 files are migrated)`,
   }),
   id,
-  name: z.string().min(1),
+  name: z
+    .string()
+    .min(1)
+    .max(MAX_NAME_LENGTH)
+    .regex(/^[^\p{Cc}]*$/u, 'must not contain control characters (line breaks, tabs, …)'),
   /** Hour of the day 0..24, for the sky and sun (the game spans one day). */
   timeOfDay: z.number().min(0).max(24),
   spawn: z.strictObject({
@@ -247,10 +272,10 @@ export const levelSchema = z.strictObject({
   }),
   goal: z.strictObject({ position: vec3, size: size3 }),
   /** Below this y the ball is lost. */
-  killHeight: finite,
+  killHeight: coordinate,
   /** Seconds; gold ≤ silver ≤ bronze. */
   medals: z.strictObject({ gold: positive, silver: positive, bronze: positive }),
-  elements: z.array(levelElementSchema),
+  elements: z.array(levelElementSchema).max(MAX_ELEMENTS),
 });
 
 export type LevelData = z.output<typeof levelSchema>;

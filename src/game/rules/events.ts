@@ -29,10 +29,19 @@ export type GameEvent =
   /** A pool's fluid went unstable, or its solver failed (`reason`), and was rebuilt at rest (the ball keeps its state). */
   | { type: 'waterReset'; tick: number; pool: string; reason?: string }
   /**
-   * A pool could not be rebuilt by its water mode (`reason`): it runs on the fallback now ('cpu'),
-   * or, where that failed too, the pool's water is gone for this attempt ('none').
+   * A pool could not be built or rebuilt by its water mode (`reason`): it runs on the fallback now
+   * ('cpu'), or, where that failed too, the pool's water is gone for this attempt ('none'); a pool
+   * that cannot start at all leaves the level's water to the analytic fallback ('analytic').
    */
-  | { type: 'waterFailed'; tick: number; pool: string; reason: string; fallback: 'cpu' | 'none' }
+  | {
+      type: 'waterFailed';
+      tick: number;
+      pool: string;
+      reason: string;
+      fallback: 'cpu' | 'none' | 'analytic';
+    }
+  /** The level's water is over the quality's particle budget: made coarser, or refused (analytic water); `message` says which. */
+  | { type: 'waterBudget'; tick: number; verdict: 'scaled' | 'refused'; message: string }
   /** A pool's GPU fell behind: its water slows down until it catches up (the game does not wait). */
   | { type: 'waterSlowed'; tick: number; pool: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };

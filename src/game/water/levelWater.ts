@@ -15,7 +15,10 @@ import {
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
+import { planWaterBudget } from './particleBudget';
 import { poolScenes, type PoolScene } from './poolScene';
+
+const reasonOf = (error: unknown): string => (error instanceof Error ? error.message : String(error));
 
 /**
  * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools); a function
@@ -40,13 +43,16 @@ export interface LevelWaterOptions {
   waterQuality?: Quality;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
   waterBudget?: number;
-  /** What rebuilds a pool when `water`'s factory rejects: the app passes its CPU worker; default a CPU pool here. */
+  /**
+   * What builds a pool when `water`'s factory rejects: the app passes its CPU worker. Rebuilds
+   * default to a CPU pool here; a pool that fails to start with none given makes the water analytic.
+   */
   fallbackWater?: PoolFactory;
   /** How the pools' lagged forces are made implicit (coupling.ts); default: all of it. */
   coupling?: CouplingOptions;
   /** The coupled bodies' shapes: the ball (body 0), then the floaters (floatingBodies order). */
   shapes: readonly CoupledShape[];
-  /** Where the water's events go (slow-downs, resets, failed rebuilds), as they happen. */
+  /** Where the water's events go (the budget's verdict, slow-downs, resets, failed builds), as they happen. */
   emit: (event: GameEvent) => void;
 }
 
@@ -78,26 +84,52 @@ export class LevelWater {
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   msPerTick = 0;
 
+  /**
+   * Builds the level's pools. Water over the quality's particle budget is scaled down or refused
+   * (planWaterBudget; a `waterBudget` event says which). A pool whose solver fails to start runs
+   * on `fallbackWater` where one is given; where that fails too, or the budget refused the water,
+   * the whole level's water is the analytic fallback. Each failure is a `waterFailed` event.
+   */
   static async create(opts: LevelWaterOptions): Promise<LevelWater> {
     const mode = opts.water ?? 'analytic';
     const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
-    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality, undefined, opts.waterBudget) : [];
+    const analytic = () => new LevelWater(opts, [], [], cpuPools, 1);
+    if (!makePool) return analytic();
+    const quality = opts.waterQuality ?? 'medium';
+    const plan = planWaterBudget(poolScenes(opts.level, quality, undefined, opts.waterBudget), quality);
+    if (plan.verdict !== 'fits')
+      opts.emit({ type: 'waterBudget', tick: 0, verdict: plan.verdict, message: plan.message ?? '' });
+    if (plan.verdict === 'refused') return analytic();
+    const scenes = poolScenes(opts.level, quality, undefined, opts.waterBudget, plan.spacingScale);
     const pools: FluidPool[] = [];
-    try {
-      for (const scene of scenes) pools.push(await makePool!(scene));
-    } catch (error) {
-      for (const pool of pools) pool.dispose();
-      throw error;
+    for (const scene of scenes) {
+      const fail = (error: unknown, fallback: 'cpu' | 'analytic') =>
+        opts.emit({ type: 'waterFailed', tick: 0, pool: scene.id, reason: reasonOf(error), fallback });
+      try {
+        pools.push(
+          await makePool(scene).catch((error: unknown) => {
+            if (!opts.fallbackWater) throw error;
+            fail(error, 'cpu');
+            return opts.fallbackWater(scene);
+          }),
+        );
+      } catch (error) {
+        for (const pool of pools) pool.dispose();
+        fail(error, 'analytic');
+        return analytic();
+      }
     }
-    return new LevelWater(opts, scenes, pools, makePool ?? cpuPools);
+    return new LevelWater(opts, scenes, pools, makePool, plan.spacingScale);
   }
 
   private constructor(
     private readonly opts: LevelWaterOptions,
-    /** Each pool's scene as the level built it. */
+    /** Each pool's scene as the level built it (none when the water is analytic). */
     readonly scenes: readonly PoolScene[],
     private readonly pools: FluidPool[],
     private makePool: PoolFactory,
+    /** The particle budget's scale on every pool's spacing (planWaterBudget). */
+    private readonly spacingScale: number,
   ) {
     this.fallbackPool = opts.fallbackWater ?? cpuPools;
     this.coupling = new WaterCoupling(
@@ -186,7 +218,7 @@ export class LevelWater {
     old.dispose();
     const scene = this.scenesAround(states.map((s) => s.position))[k];
     const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {
-      const reason = error instanceof Error ? error.message : String(error);
+      const reason = reasonOf(error);
       this.opts.emit({ type: 'waterFailed', tick, pool: old.id, reason, fallback });
       if (fallback === 'none') this.failures.set(k, reason);
     };
@@ -213,6 +245,8 @@ export class LevelWater {
    * re-seeded at rest around the bodies at `positions`. Resolves when all are running again.
    */
   async rebuildAll(makePool: PoolFactory, positions: readonly Vec3[]): Promise<void> {
+    // Analytic water (or none) has no pools to rebuild, even on a device that could run them now.
+    if (this.scenes.length === 0) return;
     this.makePool = makePool;
     const fresh = await Promise.all(this.scenesAround(positions).map((scene) => makePool(scene)));
     for (const pool of this.pools) pool.dispose();
@@ -224,7 +258,7 @@ export class LevelWater {
   /** Every pool's scene with its water seeded around bodies at `positions` (the pools' body order). */
   private scenesAround(positions: readonly Vec3[]): PoolScene[] {
     const { level, waterQuality, waterBudget } = this.opts;
-    return poolScenes(level, waterQuality, positions, waterBudget);
+    return poolScenes(level, waterQuality, positions, waterBudget, this.spacingScale);
   }
 
   /** One entry per water element: which solver runs it, its particles and fluid time. */

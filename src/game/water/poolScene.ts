@@ -117,6 +117,20 @@ function clip(b: Box, to: Box): Box {
   };
 }
 
+/** A segment the fluid's ramps cannot take (they lean along their line): as the scene format judges it. */
+function vertical(from: Vec3, to: Vec3): boolean {
+  return Math.abs(to[1] - from[1]) >= Math.hypot(to[0] - from[0], to[1] - from[1], to[2] - from[2]);
+}
+
+/** An upright box over (x, z) from `lo` to `hi`, as tall as the segment from `e.from` to `e.to`. */
+function aligned(lo: [number, number], hi: [number, number], e: { from: Vec3; to: Vec3 }) {
+  const box: Box = {
+    min: [lo[0], Math.min(e.from[1], e.to[1]), lo[1]],
+    max: [hi[0], Math.max(e.from[1], e.to[1]), hi[1]],
+  };
+  return { obstacle: box, bounds: box };
+}
+
 /**
  * A static level element as fluid obstacles with a bounding box, or null when it is not solid
  * geometry. Cylinders become the upright box of the same cross-section area (the engine samples
@@ -135,6 +149,13 @@ function obstacleOf(e: LevelElement): { obstacle: Obstacle; bounds: Box } | null
     }
     case 'ramp': {
       const bounds = boundsOf([e.from, e.to], Math.max(e.width, e.thickness));
+      // Upright, as the game builds it (poseAlong): thickness along −x from the line, width along z.
+      if (vertical(e.from, e.to))
+        return aligned(
+          [e.from[0] - e.thickness, e.from[2] - e.width / 2],
+          [e.from[0], e.from[2] + e.width / 2],
+          e,
+        );
       return {
         obstacle: { shape: 'ramp', from: [...e.from], to: [...e.to], width: e.width, thickness: e.thickness },
         bounds,
@@ -143,6 +164,12 @@ function obstacleOf(e: LevelElement): { obstacle: Obstacle; bounds: Box } | null
     case 'rail': {
       const up = (p: Vec3): Vec3 => [p[0], p[1] + e.radius, p[2]];
       const bounds = boundsOf([e.from, e.to], e.radius);
+      if (vertical(e.from, e.to))
+        return aligned(
+          [e.from[0] - e.radius, e.from[2] - e.radius],
+          [e.from[0] + e.radius, e.from[2] + e.radius],
+          e,
+        );
       return {
         obstacle: {
           shape: 'ramp',
@@ -171,7 +198,12 @@ function obstacleOf(e: LevelElement): { obstacle: Obstacle; bounds: Box } | null
  */
 function emitterOf(g: ElementOf<'geyser'>, water: Box, d: number, sink: Box) {
   return {
-    position: [g.position[0], Math.max(g.position[1], water.min[1] + 1.5 * d), g.position[2]] as Vec3,
+    // Never above the water's top, which a shallow pool's 1.5 spacings can pass (the scene needs it inside).
+    position: [
+      g.position[0],
+      Math.min(water.max[1], Math.max(g.position[1], water.min[1] + 1.5 * d)),
+      g.position[2],
+    ] as Vec3,
     direction: [0, 1, 0] as Vec3,
     radius: g.radius,
     speed: Math.sqrt(2 * GRAVITY * g.height),
@@ -225,6 +257,8 @@ export function poolScenes(
   bodiesAt?: readonly Vec3[],
   /** At most this many particles per pool (coarser spacing where needed): the CPU worker's budget. */
   maxParticles = Infinity,
+  /** Every pool's spacing times this: the particle budget's scale-down (particleBudget.ts). */
+  spacingScale = 1,
 ): PoolScene[] {
   const pools: PoolScene[] = [];
   // The same bodies in every pool (parked where they are away): the ball, then the floaters, then
@@ -240,7 +274,7 @@ export function poolScenes(
     if (element.type !== 'water') return;
     const index = waterIndex++;
     const volume = element.size[0] * element.size[1] * element.size[2];
-    const d = Math.max(poolSpacing(element, quality), Math.cbrt(volume / maxParticles));
+    const d = Math.max(poolSpacing(element, quality), Math.cbrt(volume / maxParticles)) * spacingScale;
     const water = waterBox(element);
     const domain: Box = {
       min: [...water.min],
