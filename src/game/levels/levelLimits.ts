@@ -13,15 +13,12 @@ export const MAX_LEVEL_CHARS = 1_000_000;
 /** Objects and arrays inside each other; a level needs 5 (elements[i].trigger.position). */
 export const MAX_NESTING = 16;
 
-/** Items in any array (the elements are the longest list). */
-export const MAX_ARRAY_LENGTH = 2_000;
-
 /**
- * Elements in a level. Building one takes about 0.3 ms on a NullEngine (4,000 boxes in 1.2 s on
- * the 2-core test machine), and 120,000 froze a page for over 30 s: 2,000 build in under a
- * second and are 57 times the largest shipped level.
+ * Items in any array, and so elements in a level (the longest list). An element takes about
+ * 0.3 ms to build on a NullEngine (4,000 boxes in 1.2 s on the 2-core test machine), and 120,000
+ * froze a page for over 30 s: 2,000 build in under a second, 57 times the largest shipped level.
  */
-export const MAX_ELEMENTS = MAX_ARRAY_LENGTH;
+export const MAX_ELEMENTS = 2_000;
 
 /** Characters in any string, keys included; the name and ids have tighter limits of their own. */
 export const MAX_STRING_LENGTH = 256;
@@ -69,7 +66,7 @@ function scalarChars(value: unknown): number {
  * Walks a parsed level (iteratively, so depth costs no stack) and returns the first limit it
  * breaks, or null. It stops as soon as the JSON it has seen passes MAX_LEVEL_CHARS, so its cost
  * is bounded by the limit whatever it is given: every node adds at least a character, a long
- * string or key adds its length without being read, and an array longer than MAX_ARRAY_LENGTH is
+ * string or key adds its length without being read, and an array longer than MAX_ELEMENTS is
  * refused before its items are visited. A value that refers to itself nests without end and
  * is refused by MAX_NESTING.
  */
@@ -98,10 +95,10 @@ export function findLimitIssue(root: unknown): LimitIssue | null {
         };
       chars += 2;
       if (Array.isArray(value)) {
-        if (value.length > MAX_ARRAY_LENGTH)
+        if (value.length > MAX_ELEMENTS)
           return {
             path: at(path),
-            reason: `${count(value.length)} items; at most ${count(MAX_ARRAY_LENGTH)}`,
+            reason: `${count(value.length)} items; at most ${count(MAX_ELEMENTS)}`,
           };
         chars += value.length;
         // Pushed last to first, so the first problem found is the first in the file.
