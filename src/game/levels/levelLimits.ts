@@ -101,8 +101,8 @@ export function findLimitIssue(root: unknown): LimitIssue | null {
             reason: `${count(value.length)} items; at most ${count(MAX_ELEMENTS)}`,
           };
         chars += value.length;
-        // Pushed last to first, so the first problem found is the first in the file.
-        for (let i = value.length - 1; i >= 0; i--)
+        // Pushed last to first, so the first problem found is the first in the file (none past the limit).
+        for (let i = value.length - 1; i >= 0 && chars <= MAX_LEVEL_CHARS; i--)
           stack.push({ value: value[i] as unknown, path: [...path, i] });
       } else {
         const children: { value: unknown; path: PropertyKey[] }[] = [];

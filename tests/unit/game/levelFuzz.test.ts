@@ -179,12 +179,32 @@ const mutatedShipped = fc
   });
 
 /** Geometry of a valid shape and absurd size, added to a shipped level. */
+/** Sane elements of each kind of geometry, a pool's among them, for one of their numbers to be made absurd. */
+const SANE_GEOMETRY: Record<string, Json>[] = [
+  { type: 'water', position: [0, -20, 0], size: [4, 1, 4], spacing: 0.2, headroom: 1.5 },
+  { type: 'water', position: [0, -20, 0], size: [4, 1, 4] },
+  { type: 'box', position: [0, -21, 0], size: [6, 1, 6], rotationY: 30 },
+  { type: 'ramp', from: [0, -20, -1], to: [0, -19, 1], width: 2, thickness: 0.4 },
+  { type: 'rail', from: [-1, -20, 0], to: [1, -20, 0], radius: 0.1 },
+  { type: 'cylinder', position: [1, -20, 1], radius: 0.3, height: 1 },
+  { type: 'geyser', position: [0, -20.4, 0], radius: 0.3, height: 2 },
+  { type: 'pushBox', id: 'crate-x', position: [1, -19.5, 0], size: [0.8, 0.8, 0.8], mass: 60 },
+  { type: 'movingPlatform', id: 'lift-x', from: [0, -20, 3], to: [0, -18, 3], size: [2, 0.4, 2], period: 5 },
+  { type: 'raft', id: 'raft-x', from: [0, -19.5, -1], to: [0, -19.5, 1], size: [1, 0.5, 1], period: 10 },
+];
+const SANE_NUMBERS = SANE_GEOMETRY.map((e) => pathsOf(e).filter((p) => typeof pick(e, p) === 'number'));
+
+function pick(json: Json, path: Path): Json {
+  return path.reduce<Json>((node, key) => (node as Record<string | number, Json>)[key], json);
+}
+
 const absurdElement = fc.oneof(
-  fc.record({
-    type: fc.constant('water'),
-    position: fc.tuple(extremeNumber, extremeNumber, extremeNumber),
-    size: fc.tuple(extremeNumber, extremeNumber, extremeNumber),
-    spacing: fc.oneof(extremeNumber, fc.constantFrom(1e-6, 1e-4, 0.01, 0.02, 0.05, 0.3, 1, 5)),
+  // One number of a sane element (a position, a size, a spacing) made huge, tiny, zero or not finite.
+  fc.tuple(fc.nat({ max: SANE_GEOMETRY.length - 1 }), fc.nat(), extremeNumber).map(([k, p, x]) => {
+    const element = clone(SANE_GEOMETRY[k]);
+    const { parent, key } = parentOf(element, SANE_NUMBERS[k][p % SANE_NUMBERS[k].length]);
+    parent[key] = x;
+    return element;
   }),
   fc.record({
     type: fc.constant('water'),
@@ -197,18 +217,12 @@ const absurdElement = fc.oneof(
     spacing: fc.option(fc.constantFrom(0.01, 0.02, 0.05, 0.1, 0.5, 1, 2), { nil: undefined }),
   }),
   fc.record({
-    type: fc.constantFrom('box', 'pushBox', 'gate', 'movingPlatform', 'raft'),
+    type: fc.constantFrom('box', 'pushBox', 'gate', 'movingPlatform', 'raft', 'water'),
     position: fc.tuple(extremeNumber, extremeNumber, extremeNumber),
     size: fc.tuple(extremeNumber, extremeNumber, extremeNumber),
   }),
-  fc.record({
-    type: fc.constantFrom('ramp', 'rail', 'bridge', 'floatingBridge'),
-    from: fc.tuple(extremeNumber, extremeNumber, extremeNumber),
-    to: fc.tuple(extremeNumber, extremeNumber, extremeNumber),
-    width: extremeNumber,
-  }),
   fc.constant({ type: 'box', position: [0, 0, 0], size: [0, 0, 0] }),
-  fc.constant({ type: 'box', position: [1e30, 0, 0], size: [1, 1, 1] }),
+  fc.constant({ type: 'water', position: [1e30, 0, 0], size: [4, 1, 4] }),
 );
 
 const withAbsurdGeometry = fc
