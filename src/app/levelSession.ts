@@ -169,8 +169,9 @@ export class LevelSession {
       try {
         simulation = await build(water.choice);
       } catch (error) {
-        // The GPU solver could not start on this device (limits, a pipeline that fails to build):
-        // the pools fall back to the CPU solver in a worker rather than the level failing.
+        // The GPU solver could not start on this device (its limits, checked before any pool):
+        // the pools run on the CPU solver in a worker rather than the level failing. (A single
+        // pool that fails to start goes to `fallbackWater` inside LevelWater instead.)
         if (water.choice !== 'gpu' || error instanceof LevelError) throw error;
         console.warn(`GPU water failed to start, running the pools in a worker: ${(error as Error).message}`);
         used = { ...water, choice: 'worker' };
