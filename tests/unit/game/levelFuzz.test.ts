@@ -17,8 +17,8 @@ import { QUALITIES } from '../../../src/core/quality';
  */
 const SEED = 21;
 /**
- * Far above the slowest case measured (45 ms at load 10 on the 2-core machine: JSON-parsing a
- * 1 MB text), far below a hang (the unlimited validator took 0.6 s for one 6 MB level).
+ * Far above the slowest case measured (45 ms at load 10 on the 2-core machine, 133 ms at load 30:
+ * JSON-parsing a 1 MB text), below a hang (the unlimited validator took 0.6 s for one 6 MB level).
  */
 const PER_CASE_MS = 500;
 
@@ -454,7 +454,8 @@ describe('fuzzing the level validator (fast-check, seed 21)', () => {
     expect(share('shipped levels with one field replaced, removed, added or duplicated')).toBeLessThan(0.5);
     expect(share('shipped levels with absurd geometry added')).toBeLessThan(0.5);
     expect(share('valid')).toBe(1);
-    // A hang detector, not a benchmark: 4.6 s on the 2-core machine at load 10, about 1 s idle.
-    expect(totalMs).toBeLessThan(30_000);
+    // A hang detector, not a benchmark: the cases took 4.6 s on the 2-core machine at load 10 and
+    // 22 s at load 30 (npm test beside other sessions); each is held to PER_CASE_MS as well.
+    expect(totalMs).toBeLessThan(60_000);
   });
 });
