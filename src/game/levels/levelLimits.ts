@@ -71,25 +71,25 @@ function scalarChars(value: unknown): number {
  * is refused by MAX_NESTING.
  */
 export function findLimitIssue(root: unknown): LimitIssue | null {
-  const at = (path: PropertyKey[]): string => z.core.toDotPath(path) || '(root)';
   let chars = 0;
-  const stack: { value: unknown; path: PropertyKey[] }[] = [{ value: root, path: [] }];
+  const stack: Visit[] = [{ value: root, parent: null, key: '', depth: 0 }];
   while (stack.length > 0) {
-    const { value, path } = stack.pop()!;
+    const visit = stack.pop()!;
+    const { value, depth } = visit;
     if (typeof value === 'number' && !Number.isFinite(value))
-      return { path: at(path), reason: `expected a finite number, got ${value}` };
+      return { path: pathOf(visit), reason: `expected a finite number, got ${value}` };
     if (typeof value === 'string' && value.length > MAX_STRING_LENGTH)
       return {
-        path: at(path),
+        path: pathOf(visit),
         reason: `a string of ${count(value.length)} characters; at most ${MAX_STRING_LENGTH}`,
       };
     if (value === null || typeof value !== 'object') {
       chars += scalarChars(value);
     } else {
-      if (path.length >= MAX_NESTING)
+      if (depth >= MAX_NESTING)
         return {
-          path: at(path),
-          reason: pathRepeats(root, path)
+          path: pathOf(visit),
+          reason: onItsOwnPath(visit)
             ? 'refers to an object that contains it (a cycle)'
             : `nested deeper than ${MAX_NESTING} objects and arrays`,
         };
@@ -97,27 +97,33 @@ export function findLimitIssue(root: unknown): LimitIssue | null {
       if (Array.isArray(value)) {
         if (value.length > MAX_ELEMENTS)
           return {
-            path: at(path),
+            path: pathOf(visit),
             reason: `${count(value.length)} items; at most ${count(MAX_ELEMENTS)}`,
           };
         chars += value.length;
         // Pushed last to first, so the first problem found is the first in the file (none past the limit).
         for (let i = value.length - 1; i >= 0 && chars <= MAX_LEVEL_CHARS; i--)
-          stack.push({ value: value[i] as unknown, path: [...path, i] });
+          stack.push({ value: value[i] as unknown, parent: visit, key: i, depth: depth + 1 });
       } else {
-        const children: { value: unknown; path: PropertyKey[] }[] = [];
+        const first = stack.length;
         for (const key in value) {
           if (!Object.prototype.hasOwnProperty.call(value, key)) continue;
           if (key.length > MAX_STRING_LENGTH)
             return {
-              path: at(path),
+              path: pathOf(visit),
               reason: `a key of ${count(key.length)} characters; at most ${MAX_STRING_LENGTH}`,
             };
           chars += key.length + 4;
           if (chars > MAX_LEVEL_CHARS) break;
-          children.push({ value: (value as Record<string, unknown>)[key], path: [...path, key] });
+          stack.push({
+            value: (value as Record<string, unknown>)[key],
+            parent: visit,
+            key,
+            depth: depth + 1,
+          });
         }
-        for (let i = children.length - 1; i >= 0; i--) stack.push(children[i]);
+        // Keys were pushed first to last: reversed, the first key is visited first.
+        reverseFrom(stack, first);
       }
     }
     if (chars > MAX_LEVEL_CHARS)
@@ -129,16 +135,32 @@ export function findLimitIssue(root: unknown): LimitIssue | null {
   return null;
 }
 
-/** Whether the same object comes twice on the way from `root` down `path` (at most MAX_NESTING steps). */
-function pathRepeats(root: unknown, path: readonly PropertyKey[]): boolean {
+/** One value the walk will look at, and how it got there (the path is spelt out only for a problem). */
+interface Visit {
+  value: unknown;
+  parent: Visit | null;
+  key: PropertyKey;
+  depth: number;
+}
+
+function pathOf(visit: Visit): string {
+  const keys: PropertyKey[] = [];
+  for (let v: Visit | null = visit; v?.parent; v = v.parent) keys.push(v.key);
+  return z.core.toDotPath(keys.reverse()) || '(root)';
+}
+
+/** Whether some object comes twice on the way down to `visit` (a value that contains itself). */
+function onItsOwnPath(visit: Visit): boolean {
   const seen = new Set<unknown>();
-  let node = root;
-  for (const key of path) {
-    if (seen.has(node)) return true;
-    seen.add(node);
-    node = (node as Record<PropertyKey, unknown>)[key];
+  for (let v: Visit | null = visit; v; v = v.parent) {
+    if (seen.has(v.value)) return true;
+    seen.add(v.value);
   }
-  return seen.has(node);
+  return false;
+}
+
+function reverseFrom<T>(items: T[], from: number): void {
+  for (let i = from, j = items.length - 1; i < j; i++, j--) [items[i], items[j]] = [items[j], items[i]];
 }
 
 /** The text's own size limit, checked before it is parsed. */
