@@ -7,6 +7,7 @@ import { createTitleBackdrop } from '../render/titleBackdrop';
 import { Hud } from '../ui/hud';
 import { DebugOverlay } from '../ui/debugOverlay';
 import { Overlay } from '../ui/overlay';
+import { showNotice } from '../ui/notice';
 import type { GameContext } from './gameContext';
 import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
@@ -85,7 +86,29 @@ export class GameApp {
       endSession: () => this.endSession(),
     };
     applySettings(this.ctx);
+    this.watchSaves();
     states.switchTo(new TitleState());
+  }
+
+  /**
+   * Another tab's saves are taken in as they happen (settings applied, the level list redrawn); a
+   * save that fails is told once, in a notice, and the game goes on from memory.
+   */
+  private watchSaves(): void {
+    const { progress, overlay, states } = this.ctx;
+    progress.listenToOtherTabs(window);
+    progress.onExternalChange((part) => {
+      if (part === 'settings') applySettings(this.ctx);
+      else if (states.current?.name === 'levelSelect') states.switchTo(new LevelSelectState());
+    });
+    progress.onSaveFailure((failure) =>
+      showNotice(
+        overlay.root,
+        'save-notice',
+        'Progress cannot be saved',
+        `${failure.reason}. The game goes on, and this tab keeps your times and settings until it closes.`,
+      ),
+    );
   }
 
   /** Loads a level by id (from levels/) and starts playing it. */

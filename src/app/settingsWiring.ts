@@ -2,6 +2,7 @@ import { cameraOptions } from '../game/save/settingsPresets';
 import { settingsScreen } from '../ui/settingsScreen';
 import { controlsLine } from '../game/save/keyBindings';
 import type { GameContext } from './gameContext';
+import type { GameSettings } from '../game/save';
 
 /**
  * Applies the saved settings to what runs now: the effects and music volumes, the key bindings and camera
@@ -27,12 +28,25 @@ export function applySettings(ctx: GameContext): void {
   }
 }
 
-/** Shows the settings screen: each change is saved and applied at once; `back` leaves it. */
+/**
+ * Shows the settings screen: each change is saved and applied at once; `back` leaves it. Only the
+ * fields the player changed are saved as changed (stamped), so a field another tab changed
+ * meanwhile keeps that tab's value.
+ */
 export function showSettings(ctx: GameContext, back: () => void): void {
+  // A copy: the store's own object takes in other tabs' changes while the screen is open.
+  let shown: GameSettings = {
+    ...ctx.progress.settings,
+    keyBindings: { ...ctx.progress.settings.keyBindings },
+  };
   ctx.overlay.show(
-    settingsScreen(ctx.progress.settings, {
+    settingsScreen(shown, {
       change: (next) => {
-        ctx.progress.updateSettings(next);
+        const changed = (Object.keys(next) as (keyof GameSettings)[]).filter(
+          (field) => JSON.stringify(next[field]) !== JSON.stringify(shown[field]),
+        );
+        shown = next;
+        ctx.progress.updateSettings(Object.fromEntries(changed.map((field) => [field, next[field]])));
         applySettings(ctx);
       },
       back,

@@ -1,17 +1,27 @@
 import { z } from 'zod';
-import { QUALITIES } from '../../core/quality';
 import { ghostTrackSchema, type GhostTrack } from '../replay/ghost';
-import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, RESERVED_KEYS, type KeyBindings } from './keyBindings';
+import {
+  defaultSettings,
+  readStampedSettings,
+  type GameSettings,
+  type SettingsStamps,
+} from './settingsSchema';
+import { migratePart, SAVE_VERSION } from './saveMigrations';
+import { mergeBestTimes, mergeGhosts, mergeProgress, mergeSettings, type StampedSettings } from './saveMerge';
 
 /**
  * Progress, best times and settings, persisted over a Storage-like interface
  * (localStorage in the browser, a Map in tests). Each part lives under its
- * own versioned key, so a corrupt part is reported and reset to its defaults
- * while the other parts load untouched; loading never throws. Settings go one
- * step further: an invalid or unknown field is reported and only that field
- * takes its default, and a field missing from an older save takes its default.
+ * own versioned key (saveMigrations.ts brings an older version up to date), so
+ * a corrupt part is reported and reset to its defaults while the other parts
+ * load untouched; loading never throws. Settings go one step further: an
+ * invalid or unknown field is reported and only that field takes its default,
+ * and a field missing from an older save takes its default. A write first reads
+ * the stored part again and merges it (saveMerge.ts), so another tab's progress
+ * survives; a write that fails is returned, never thrown.
  */
-export const SAVE_VERSION = 1;
+export { SAVE_VERSION };
+export { DEFAULT_SETTINGS, defaultSettings, type GameSettings, type SettingsStamps } from './settingsSchema';
 export const SAVE_KEYS = {
   progress: 'eoe.progress',
   bestTimes: 'eoe.bestTimes',
@@ -19,6 +29,8 @@ export const SAVE_KEYS = {
   ghosts: 'eoe.ghosts',
 } as const;
 export type SavePart = keyof typeof SAVE_KEYS;
+/** In this order: the ghosts, the largest part, last, so a full storage takes the small parts first. */
+const PARTS = Object.keys(SAVE_KEYS) as SavePart[];
 
 /** The subset of the Web Storage API this module uses. */
 export interface StorageLike {
@@ -27,57 +39,11 @@ export interface StorageLike {
   removeItem(key: string): void;
 }
 
-const quality = z.enum(QUALITIES);
-const volume = z.number().min(0).max(1);
-const keyCode = z
-  .string()
-  .regex(/^[A-Za-z0-9]{1,24}$/)
-  .refine((code) => !RESERVED_KEYS.has(code), 'reserved key');
-const keyBindingsSchema = z
-  .strictObject(
-    Object.fromEntries(KEY_ACTIONS.map((a) => [a, keyCode.default(DEFAULT_KEY_BINDINGS[a])])) as Record<
-      keyof KeyBindings,
-      z.ZodDefault<typeof keyCode>
-    >,
-  )
-  .refine((b) => new Set(Object.values(b)).size === KEY_ACTIONS.length, 'two actions share one key');
-
-/**
- * Every field has a default, so a save written before a field existed still loads
- * (DEFAULT_SETTINGS is this schema applied to `{}`). The quality preset's fields are
- * described in settingsPresets.ts.
- */
-const settingsSchema = z.strictObject({
-  /** Whether R (the restart input) respawns at the last checkpoint. */
-  restartFromCheckpoint: z.boolean().default(true),
-  musicVolume: volume.default(0.7),
-  sfxVolume: volume.default(0.8),
-  invertCameraY: z.boolean().default(false),
-  /** Pools' particle spacing (game/water/poolScene QUALITY_SPACING_SCALE); absent in older saves. */
-  waterQuality: quality.default('medium'),
-  /** Show the translucent ghost of the best run on each level. */
-  showGhost: z.boolean().default(true),
-  /** The last quality preset chosen; the fields below may differ from it when changed one by one. */
-  graphicsQuality: quality.default('medium'),
-  shadows: z.boolean().default(true),
-  postProcess: z.boolean().default(true),
-  trees: z.enum(['off', 'few', 'full']).default('full'),
-  /** A screen-space water surface, or the particles as dots. */
-  waterRender: z.enum(['surface', 'particles']).default('surface'),
-  /** Multiplies how fast the camera turns and rises. */
-  cameraSensitivity: z.number().min(0.25).max(4).default(1),
-  /** Swaps the view turn directions. */
-  invertCameraX: z.boolean().default(false),
-  /** Fewer moving effects: no camera sway, shorter fades. */
-  reducedMotion: z.boolean().default(false),
-  keyBindings: keyBindingsSchema.default({ ...DEFAULT_KEY_BINDINGS }),
-});
 const progressSchema = z.strictObject({ unlocked: z.array(z.string().min(1)) });
 const bestTimesSchema = z.record(z.string().min(1), z.number().finite().positive());
 /** The ghost of each level's best run, by level id. */
 const ghostsSchema = z.record(z.string().min(1), ghostTrackSchema);
 
-export type GameSettings = z.output<typeof settingsSchema>;
 export type Progress = z.output<typeof progressSchema>;
 /** Seconds by level id. */
 export type BestTimes = z.output<typeof bestTimesSchema>;
@@ -87,14 +53,8 @@ export interface SaveData {
   progress: Progress;
   bestTimes: BestTimes;
   settings: GameSettings;
+  settingsChangedAt: SettingsStamps;
   ghosts: Ghosts;
-}
-
-export const DEFAULT_SETTINGS: Readonly<GameSettings> = Object.freeze(settingsSchema.parse({}));
-
-/** A fresh copy of the defaults (the key bindings are an object of their own). */
-export function defaultSettings(): GameSettings {
-  return { ...DEFAULT_SETTINGS, keyBindings: { ...DEFAULT_SETTINGS.keyBindings } };
 }
 
 export function defaultSaveData(firstLevelId = 'level-1'): SaveData {
@@ -102,14 +62,50 @@ export function defaultSaveData(firstLevelId = 'level-1'): SaveData {
     progress: { unlocked: [firstLevelId] },
     bestTimes: {},
     settings: defaultSettings(),
+    settingsChangedAt: {},
     ghosts: {},
   };
+}
+
+/** What each part's key holds (its data at SAVE_VERSION). */
+interface PartValues {
+  progress: Progress;
+  bestTimes: BestTimes;
+  settings: StampedSettings;
+  ghosts: Ghosts;
+}
+
+function partOf<P extends SavePart>(data: SaveData, part: P): PartValues[P] {
+  const values: PartValues = {
+    progress: data.progress,
+    bestTimes: data.bestTimes,
+    settings: { values: data.settings, changedAt: data.settingsChangedAt },
+    ghosts: data.ghosts,
+  };
+  return values[part];
+}
+
+function setPart<P extends SavePart>(data: SaveData, part: P, value: PartValues[P]): void {
+  if (part === 'settings') {
+    const settings = value as StampedSettings;
+    data.settings = settings.values;
+    data.settingsChangedAt = settings.changedAt;
+  } else (data as unknown as Record<SavePart, unknown>)[part] = value;
+}
+
+function mergePart<P extends SavePart>(part: P, ours: PartValues[P], theirs: PartValues[P]): PartValues[P] {
+  const merge: { [Q in SavePart]: (a: PartValues[Q], b: PartValues[Q]) => PartValues[Q] } = {
+    progress: mergeProgress,
+    bestTimes: mergeBestTimes,
+    settings: mergeSettings,
+    ghosts: mergeGhosts,
+  };
+  return (merge[part] as (a: PartValues[P], b: PartValues[P]) => PartValues[P])(ours, theirs);
 }
 
 const schemas = {
   progress: progressSchema,
   bestTimes: bestTimesSchema,
-  settings: settingsSchema,
   ghosts: ghostsSchema,
 };
 
@@ -119,10 +115,19 @@ export interface SaveProblem {
   reason: string;
 }
 
+/** A write that did not reach the storage: the data stays in memory, the game goes on. */
+export interface WriteFailure {
+  part: SavePart;
+  key: string;
+  reason: string;
+}
+
 export interface LoadedSave {
   data: SaveData;
   /** One entry per part that was unreadable and has been reset to its defaults (or, for settings, whose invalid fields were). */
   problems: SaveProblem[];
+  /** Repairs that could not be written back. */
+  writeFailures: WriteFailure[];
 }
 
 function describe(error: z.ZodError): string {
@@ -132,10 +137,10 @@ function describe(error: z.ZodError): string {
 
 /** Loads every part; a missing part silently takes its default, a corrupt one is reported and reset. */
 export function loadSave(storage: StorageLike, firstLevelId = 'level-1'): LoadedSave {
-  const defaults = defaultSaveData(firstLevelId);
   const data = defaultSaveData(firstLevelId);
   const problems: SaveProblem[] = [];
-  for (const part of Object.keys(SAVE_KEYS) as SavePart[]) {
+  const writeFailures: WriteFailure[] = [];
+  for (const part of PARTS) {
     const key = SAVE_KEYS[part];
     let raw: string | null;
     try {
@@ -145,31 +150,35 @@ export function loadSave(storage: StorageLike, firstLevelId = 'level-1'): Loaded
       continue;
     }
     if (raw === null) continue;
-    const problem = readPart(part, raw, data);
-    if (problem !== null) {
-      problems.push({ part, key, reason: problem.reason });
-      // Settings repaired field by field are already in `data`; any other part is reset whole.
-      if (!problem.repaired) (data as unknown as Record<SavePart, unknown>)[part] = defaults[part];
-      writePart(storage, part, data[part]);
-    }
+    const read = readPart(part, raw);
+    if (read.value) setPart(data, part, read.value);
+    if (read.problem === null) continue;
+    problems.push({ part, key, reason: read.problem });
+    // Repaired or reset: written back so the next load is clean; a newer game's part is left alone.
+    if (read.newer) continue;
+    const failure = writePart(storage, part, partOf(data, part));
+    if (failure) writeFailures.push(failure);
   }
-  return { data, problems };
+  return { data, problems, writeFailures };
 }
 
-interface PartProblem {
-  reason: string;
-  /** The part was read into `data` with its invalid fields at their defaults. */
-  repaired: boolean;
+interface PartRead<P extends SavePart> {
+  /** The part's data (settings with their invalid fields at the defaults), or null when unreadable. */
+  value: PartValues[P] | null;
+  /** Why the stored text was not taken as it is, or null. */
+  problem: string | null;
+  /** Written by a newer version of the game: never overwritten. */
+  newer: boolean;
 }
 
-/** Returns null when the part was read into `data`, else why not. */
-function readPart(part: SavePart, raw: string, data: SaveData): PartProblem | null {
-  const reason = (text: string): PartProblem => ({ reason: text, repaired: false });
+/** Reads one part's stored text (any version), never throwing. */
+function readPart<P extends SavePart>(part: P, raw: string): PartRead<P> {
+  const unreadable = (problem: string, newer = false): PartRead<P> => ({ value: null, problem, newer });
   let envelope: unknown;
   try {
     envelope = JSON.parse(raw);
   } catch (error) {
-    return reason(`invalid JSON: ${(error as Error).message}`);
+    return unreadable(`invalid JSON: ${(error as Error).message}`);
   }
   if (
     typeof envelope !== 'object' ||
@@ -177,64 +186,88 @@ function readPart(part: SavePart, raw: string, data: SaveData): PartProblem | nu
     !('version' in envelope) ||
     !('data' in envelope)
   ) {
-    return reason('expected { version, data }');
+    return unreadable('expected { version, data }');
   }
-  if (envelope.version !== SAVE_VERSION) return reason(`unsupported version ${String(envelope.version)}`);
-  if (part === 'settings') return readSettings(envelope.data, data);
-  const parsed = schemas[part].safeParse(envelope.data);
-  if (!parsed.success) return reason(describe(parsed.error));
-  (data as unknown as Record<SavePart, unknown>)[part] = parsed.data;
-  return null;
+  const migrated = migratePart(part, envelope.version, envelope.data);
+  if (!migrated.ok) return unreadable(migrated.reason, migrated.newer);
+  if (part === 'settings') {
+    const settings = readStampedSettings(migrated.data);
+    return { value: settings.value as PartValues[P] | null, problem: settings.problem, newer: false };
+  }
+  const parsed = schemas[part as Exclude<SavePart, 'settings'>].safeParse(migrated.data);
+  if (!parsed.success) return unreadable(describe(parsed.error));
+  return { value: parsed.data as PartValues[P], problem: null, newer: false };
+}
+
+/** Why a storage refused a write, in words (a DOMException's name says which case it is). */
+export function describeStorageError(error: unknown): string {
+  const name = (error as { name?: unknown } | null)?.name;
+  const message = (error as { message?: unknown } | null)?.message;
+  if (name === 'QuotaExceededError')
+    return "the browser's storage for this site is full (QuotaExceededError)";
+  if (name === 'SecurityError') return 'the browser blocks storage for this site (SecurityError)';
+  return `${typeof name === 'string' ? name : 'Error'}: ${typeof message === 'string' ? message : String(error)}`;
+}
+
+function writePart(storage: StorageLike, part: SavePart, value: unknown): WriteFailure | null {
+  try {
+    storage.setItem(SAVE_KEYS[part], JSON.stringify({ version: SAVE_VERSION, data: value }));
+    return null;
+  } catch (error) {
+    // Storage full or disabled: the game still runs with what is in memory.
+    return { part, key: SAVE_KEYS[part], reason: describeStorageError(error) };
+  }
 }
 
 /**
- * Settings are read field by field: each invalid or unknown field is dropped, so it takes its
- * default, and the valid ones are kept. Returns null when every field was valid, else a reason
- * naming the dropped fields (the caller then writes the repaired settings back).
+ * Writes `parts` of `data`. Each is first read again from the storage and merged with ours (in
+ * `data` too): another tab may have written since this one loaded. A part a newer version of the
+ * game wrote is left as it is. Returns the parts that could not be written.
  */
-function readSettings(raw: unknown, data: SaveData): PartProblem | null {
-  if (typeof raw !== 'object' || raw === null || Array.isArray(raw))
-    return { reason: '(root): expected an object', repaired: false };
-  const fields: Record<string, unknown> = { ...raw };
-  const dropped: string[] = [];
-  // Each pass drops at least one field, so this ends within the number of fields.
-  for (let pass = 0; pass <= Object.keys(raw).length; pass++) {
-    const parsed = settingsSchema.safeParse(fields);
-    if (parsed.success) {
-      data.settings = parsed.data;
-      return dropped.length === 0
-        ? null
-        : { reason: `fields reset to their defaults: ${dropped.join('; ')}`, repaired: true };
+export function saveParts(
+  storage: StorageLike,
+  data: SaveData,
+  parts: readonly SavePart[] = PARTS,
+): WriteFailure[] {
+  const failures: WriteFailure[] = [];
+  for (const part of PARTS.filter((p) => parts.includes(p))) {
+    let raw: string | null = null;
+    try {
+      raw = storage.getItem(SAVE_KEYS[part]);
+    } catch {
+      // Unreadable now: nothing to merge; the write below says whether the storage works.
     }
-    for (const issue of parsed.error.issues) {
-      const keys =
-        issue.code === 'unrecognized_keys'
-          ? issue.keys
-          : issue.path.length > 0
-            ? [String(issue.path[0])]
-            : [];
-      for (const key of keys) {
-        if (!(key in fields)) continue;
-        delete fields[key];
-        dropped.push(
-          `${z.core.toDotPath(issue.path.concat(issue.code === 'unrecognized_keys' ? [key] : []))}: ${issue.message}`,
-        );
-      }
+    const stored = raw === null ? null : readPart(part, raw);
+    if (stored?.newer) {
+      failures.push({
+        part,
+        key: SAVE_KEYS[part],
+        reason: `kept as a newer version of the game saved it: ${stored.problem}`,
+      });
+      continue;
     }
+    if (stored?.value) setPart(data, part, mergePart(part, partOf(data, part), stored.value));
+    const failure = writePart(storage, part, partOf(data, part));
+    if (failure) failures.push(failure);
   }
-  return { reason: '(root): unreadable settings', repaired: false };
+  return failures;
 }
 
-function writePart(storage: StorageLike, part: SavePart, value: unknown): void {
-  try {
-    storage.setItem(SAVE_KEYS[part], JSON.stringify({ version: SAVE_VERSION, data: value }));
-  } catch {
-    // Storage full or disabled: the game still runs with what is in memory.
-  }
+export function saveAll(storage: StorageLike, data: SaveData): WriteFailure[] {
+  return saveParts(storage, data);
 }
 
-export function saveAll(storage: StorageLike, data: SaveData): void {
-  for (const part of Object.keys(SAVE_KEYS) as SavePart[]) writePart(storage, part, data[part]);
+/**
+ * Takes in what another tab wrote under `key` (the `storage` event's key and new value): merged
+ * into `data` as a write would. Returns the part that was merged, or null (not ours, removed, unreadable).
+ */
+export function mergeStoredPart(data: SaveData, key: string | null, raw: string | null): SavePart | null {
+  const part = PARTS.find((p) => SAVE_KEYS[p] === key);
+  if (!part || raw === null) return null;
+  const stored = readPart(part, raw);
+  if (!stored.value) return null;
+  setPart(data, part, mergePart(part, partOf(data, part), stored.value));
+  return part;
 }
 
 /**
@@ -256,7 +289,7 @@ export function recordCompletion(
   return isBest;
 }
 
-/** A Map-backed StorageLike, for Node and for browsers where localStorage is blocked. */
+/** A Map-backed StorageLike, for Node tests. */
 export class MemoryStorage implements StorageLike {
   private readonly map = new Map<string, string>();
   getItem(key: string): string | null {

@@ -43,7 +43,7 @@ describe('the ghost of the best run', () => {
     expect(ghostPosition(data.ghosts['level-1'], 120)![2]).toBeCloseTo(2, 3);
     const storage = new MemoryStorage();
     saveAll(storage, data);
-    expect(loadSave(storage)).toEqual({ data, problems: [] });
+    expect(loadSave(storage)).toEqual({ data, problems: [], writeFailures: [] });
     storage.setItem(
       SAVE_KEYS.ghosts,
       JSON.stringify({ version: 1, data: { 'level-1': { seconds: 2, every: 2, positions: [1, 2] } } }),

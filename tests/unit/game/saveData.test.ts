@@ -29,13 +29,13 @@ describe('save data', () => {
     recordCompletion(data, 'level-1', 15.5, 'level-2');
     data.settings.restartFromCheckpoint = false;
     saveAll(storage, data);
-    expect(loadSave(storage)).toEqual({ data, problems: [] });
+    expect(loadSave(storage)).toEqual({ data, problems: [], writeFailures: [] });
   });
 
   const corruptions: { name: string; entry: [string, string]; reason: RegExp }[] = [
     { name: 'not JSON', entry: [SAVE_KEYS.bestTimes, '{oops'], reason: /invalid JSON/ },
     { name: 'no envelope', entry: [SAVE_KEYS.bestTimes, '[1,2]'], reason: /version, data/ },
-    { name: 'another version', entry: stored('bestTimes', {}, 99), reason: /unsupported version 99/ },
+    { name: 'a version that never was', entry: stored('bestTimes', {}, 0), reason: /unsupported version 0/ },
     { name: 'a negative time', entry: stored('bestTimes', { 'level-1': -3 }), reason: /level-1/ },
   ];
   for (const c of corruptions) {
@@ -43,7 +43,10 @@ describe('save data', () => {
       const storage = new MemoryStorage();
       storage.setItem(...stored('progress', { unlocked: ['level-1', 'level-2', 'level-3'] }));
       storage.setItem(
-        ...stored('settings', { ...DEFAULT_SETTINGS, restartFromCheckpoint: false, musicVolume: 0.2 }),
+        ...stored('settings', {
+          values: { ...DEFAULT_SETTINGS, restartFromCheckpoint: false, musicVolume: 0.2 },
+          changedAt: { musicVolume: 1000 },
+        }),
       );
       storage.setItem(...c.entry);
       const { data, problems } = loadSave(storage);
@@ -53,6 +56,7 @@ describe('save data', () => {
       expect(data.bestTimes).toEqual({});
       expect(data.progress.unlocked).toEqual(['level-1', 'level-2', 'level-3']);
       expect(data.settings).toMatchObject({ restartFromCheckpoint: false, musicVolume: 0.2 });
+      expect(data.settingsChangedAt).toEqual({ musicVolume: 1000 });
       // The reset is written back, so the next load is clean.
       expect(loadSave(storage).problems).toEqual([]);
     });
@@ -61,7 +65,7 @@ describe('save data', () => {
   it('corrupt settings reset to defaults, keeping progress and best times', () => {
     const storage = new MemoryStorage();
     storage.setItem(...stored('bestTimes', { 'level-2': 31.25 }));
-    storage.setItem(...stored('settings', { restartFromCheckpoint: 'yes' }));
+    storage.setItem(...stored('settings', { values: [true], changedAt: {} }));
     const { data, problems } = loadSave(storage);
     expect(problems.map((p) => p.part)).toEqual(['settings']);
     expect(data.settings).toEqual(DEFAULT_SETTINGS);

@@ -67,7 +67,7 @@ describe('settings schema', () => {
       musicVolume: DEFAULT_SETTINGS.musicVolume,
     });
     // The repaired settings are written back: the next load is clean and identical.
-    expect(loadSave(storage)).toEqual({ data, problems: [] });
+    expect(loadSave(storage)).toEqual({ data, problems: [], writeFailures: [] });
   });
 
   it('an unknown field and a bad key binding are dropped alone', () => {
@@ -96,7 +96,7 @@ describe('settings schema', () => {
       keyBindings: { ...DEFAULT_KEY_BINDINGS, restart: 'KeyT' },
     };
     saveAll(storage, data);
-    expect(loadSave(storage)).toEqual({ data, problems: [] });
+    expect(loadSave(storage)).toEqual({ data, problems: [], writeFailures: [] });
   });
 
   it('defaults are a fresh copy each time', () => {
