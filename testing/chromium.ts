@@ -26,9 +26,29 @@ export async function launchChromium(): Promise<Browser> {
   });
 }
 
-/** Collects console errors and page errors so a test can assert there were none. */
-export function collectErrors(page: Page): string[] {
+/**
+ * Runs in the page before its own scripts (an init script): every Content Security Policy
+ * violation (a `securitypolicyviolation` event, at the document or any element) becomes a console
+ * error, so collectErrors records it and the test fails.
+ */
+function reportPolicyViolations(): void {
+  window.addEventListener(
+    'securitypolicyviolation',
+    (e) =>
+      console.error(
+        `CSP violation: ${e.effectiveDirective} blocked ${e.blockedURI || '(inline)'} at ${e.sourceFile || '?'}:${e.lineNumber}`,
+      ),
+    true,
+  );
+}
+
+/**
+ * Collects console errors, page errors, failed requests and Content Security Policy violations
+ * so a test can assert there were none. Call it before the page's first `goto`.
+ */
+export async function collectErrors(page: Page): Promise<string[]> {
   const errors: string[] = [];
+  await page.addInitScript(reportPolicyViolations);
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('response', (r) => {
     if (r.status() >= 400) errors.push(`http ${r.status()}: ${r.url()}`);

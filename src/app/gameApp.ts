@@ -13,11 +13,12 @@ import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
 import { chooseWater, wantsDiffuse } from './waterSetup';
 import { ProgressStore } from './progressStore';
+import { FrameClock } from './frameClock';
 import { applySettings } from './settingsWiring';
 import { lookOptions } from '../game/save/settingsPresets';
 import { StateSwitcher } from './states/gameState';
 import { ErrorState, LevelSelectState, LoadingState, TitleState } from './states/menuStates';
-import { PlayingState } from './states/playStates';
+import { PausedState, PlayingState } from './states/playStates';
 
 /** In test mode the page draws at most this often on its own (tests ask for frames when they need them). */
 const TEST_MODE_FRAME_MS = 1000;
@@ -29,7 +30,7 @@ const TEST_MODE_FRAME_MS = 1000;
  */
 export class GameApp {
   readonly ctx: GameContext;
-  private lastFrameMs = performance.now();
+  private readonly clock = new FrameClock(performance.now());
   private lastDrawMs = 0;
   private drawRequested = true;
   private loadToken = 0;
@@ -87,7 +88,18 @@ export class GameApp {
     };
     applySettings(this.ctx);
     this.watchSaves();
+    document.addEventListener('visibilitychange', () => this.onVisibilityChange());
     states.switchTo(new TitleState());
+  }
+
+  /**
+   * A tab sent to the background pauses a level being played (the player comes back to the pause
+   * menu, not to a ball that rolled on), and the time it spent hidden never reaches the loop.
+   */
+  private onVisibilityChange(): void {
+    if (document.visibilityState === 'hidden') {
+      if (this.ctx.states.current?.name === 'playing') this.ctx.states.switchTo(new PausedState());
+    } else this.clock.resume(performance.now());
   }
 
   /**
@@ -193,8 +205,7 @@ export class GameApp {
   /** One iteration of the engine's render loop. */
   frame(): void {
     const now = performance.now();
-    const dt = Math.min((now - this.lastFrameMs) / 1000, 0.25);
-    this.lastFrameMs = now;
+    const dt = this.clock.next(now);
     const state = this.ctx.states.current;
     if (!state) return;
     state.frame(this.ctx, dt);

@@ -29,6 +29,7 @@ import type { WaterRenderMode } from '../render/waterSurface/waterView';
 import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
+import type { GameSettings } from '../game/save';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -76,6 +77,8 @@ export interface EoeTestApi {
   ): Promise<EoeState & { ticksPlayed: number; drift: { maxError: number; firstTickOver: number | null } }>;
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
+  /** What this tab holds of the save now (its own changes and what it merged from other tabs). */
+  progress(): { unlocked: string[]; bestTimes: Record<string, number>; settings: GameSettings };
   sounds(): SoundName[];
   /** What reached the ball's sounds since the page opened: impacts, splashes, the loudest rolling. */
   ballSounds(): BallSoundStats;
@@ -266,6 +269,14 @@ export function installTestApi(app: GameApp): EoeTestApi {
       };
     },
     render,
+    progress: () => {
+      const data = ctx.progress.data;
+      return structuredClone({
+        unlocked: data.progress.unlocked,
+        bestTimes: data.bestTimes,
+        settings: data.settings,
+      });
+    },
     sounds: () => [...ctx.sounds.played],
     camera: cameraState,
     cameraSetup(options) {

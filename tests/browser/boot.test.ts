@@ -14,7 +14,7 @@ describe('page boot (headless Chromium, WebGPU via SwiftShader)', () => {
 
   it('starts WebGPU on SwiftShader and renders a non-blank frame', async () => {
     const page = await browser.newPage({ viewport: { width: 640, height: 400 } });
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(inject('baseUrl'));
     await page.waitForFunction(() => (window.eoeBoot?.framesRendered ?? 0) >= 3, undefined, {
       timeout: 120_000,

@@ -13,7 +13,7 @@ describe('the GPU fluid solver in the browser (navigator.gpu, SwiftShader)', () 
 
   it('matches the CPU reference (on the WASM kernels): densities within 1e-4, positions after 100 steps within 0.1 × spacing', async () => {
     const page = await browser.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(`${inject('baseUrl')}fluid-check.html`);
     await page.waitForFunction(() => window.fluidCheck !== undefined, undefined, { timeout: 180_000 });
     const report = await page.evaluate(() => window.fluidCheck!);

@@ -53,7 +53,7 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
       localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data: { trees: 'off' } })),
     );
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     const offOrigin: string[] = [];
     page.on('request', (r) => {
       const url = r.url();

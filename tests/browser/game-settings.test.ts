@@ -43,7 +43,7 @@ describe('settings and saved data', () => {
     await page.keyboard.press('Escape');
     await page.waitForFunction(() => window.eoe?.state().screen === 'playing');
     const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('eoe.settings') ?? 'null'));
-    expect(saved).toMatchObject({ version: 1, data: { restartFromCheckpoint: false } });
+    expect(saved).toMatchObject({ version: 2, data: { values: { restartFromCheckpoint: false } } });
 
     s = await stepWith(page, 120, { moveY: 1 });
     const before = s.ball!.position[2];
@@ -122,11 +122,11 @@ describe('settings and saved data', () => {
       keyBindings: { restart: 'KeyT', forward: 'KeyS', back: 'KeyW', turnLeft: 'KeyQ' },
     };
     const saved = () => page.evaluate(() => JSON.parse(localStorage.getItem('eoe.settings') ?? 'null'));
-    expect(await saved()).toMatchObject({ version: 1, data: expected });
+    expect(await saved()).toMatchObject({ version: 2, data: { values: expected } });
 
     await page.reload();
     await page.waitForFunction(() => document.body.dataset.state === 'title');
-    expect(await saved()).toMatchObject({ version: 1, data: expected });
+    expect(await saved()).toMatchObject({ version: 2, data: { values: expected } });
     await openSettingsFromTitle(page);
     const after = {
       'cycle-preset': 'Quality preset: low (changed below)',
@@ -174,7 +174,7 @@ describe('settings and saved data', () => {
       localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 12.5 } }));
     });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
@@ -187,7 +187,7 @@ describe('settings and saved data', () => {
     await page.waitForSelector('#level-select');
     expect(await page.locator('[data-id="level-level-1"]').textContent()).toContain('0:12.50');
     const progress = await page.evaluate(() => JSON.parse(localStorage.getItem('eoe.progress') ?? 'null'));
-    expect(progress).toMatchObject({ version: 1, data: { unlocked: ['level-1'] } });
+    expect(progress).toMatchObject({ version: 2, data: { unlocked: ['level-1'] } });
     // The reset is logged as a warning, not an error: nothing crashed.
     expect(errors).toEqual([]);
     await context.close();

@@ -106,7 +106,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
     // Hidden by the setting (from the next level start).
     await page.evaluate(() => {
       const s = JSON.parse(localStorage.getItem('eoe.settings')!);
-      s.data.showGhost = false;
+      s.data.values.showGhost = false;
       localStorage.setItem('eoe.settings', JSON.stringify(s));
     });
     await page.reload();
@@ -139,7 +139,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     await context.addInitScript(fakeGamepadScript);
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
@@ -187,7 +187,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
   it('without ?test the wall clock runs the game (the HUD timer advances)', async () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(inject('baseUrl'));
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,

@@ -39,7 +39,7 @@ export async function openTestPage(
       settings,
     );
   const page = await context.newPage();
-  const errors = collectErrors(page);
+  const errors = await collectErrors(page);
   await page.goto(`${inject('baseUrl')}?${query}`);
   await page.waitForFunction(
     () => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= 1,
@@ -56,7 +56,7 @@ export async function openWebGl2Page(browser: Browser): Promise<{ page: Page; er
   const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
   await context.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
   const page = await context.newPage();
-  const errors = collectErrors(page);
+  const errors = await collectErrors(page);
   await page.goto(`${inject('baseUrl')}?test`);
   await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
     timeout: 120_000,

@@ -32,7 +32,7 @@ describe('offline after the first load (web app manifest + service worker)', () 
   it('installs a manifest and a service worker; with the server stopped the title and a level load', async () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,

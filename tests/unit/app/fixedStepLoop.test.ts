@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { FixedStepLoop } from '../../../src/app/fixedStepLoop';
+import { FrameClock } from '../../../src/app/frameClock';
 
 describe('FixedStepLoop', () => {
   it('runs one tick per 1/tickRate of banked time and reports the leftover fraction', () => {
@@ -33,5 +34,65 @@ describe('FixedStepLoop', () => {
     expect(loop.alpha).toBeCloseTo(0.5);
     loop.reset();
     expect(loop.alpha).toBe(0);
+  });
+});
+
+describe('a tab hidden for a minute, then shown again', () => {
+  const FRAME_MS = 1000 / 60;
+  /** 60 Hz frames through the clock and the loop, then one frame a minute later; the ticks of each frame. */
+  function ticksPerFrame(resumeOnShow: boolean): { beforeGap: number[]; gap: number; after: number[] } {
+    const clock = new FrameClock(0);
+    const loop = new FixedStepLoop({ tickRate: 120, maxBacklogSeconds: 0.25 });
+    let now = 0;
+    const frame = () => {
+      let ticks = 0;
+      loop.advance(clock.next(now), () => ticks++);
+      // A tick is the only step the simulation takes: what is left is less than one of them.
+      expect(loop.alpha).toBeGreaterThanOrEqual(0);
+      expect(loop.alpha).toBeLessThan(1);
+      return ticks;
+    };
+    const frames = (n: number) =>
+      Array.from({ length: n }, () => {
+        now += FRAME_MS;
+        return frame();
+      });
+    const beforeGap = frames(30);
+    now += 60_000;
+    if (resumeOnShow) clock.resume(now - FRAME_MS);
+    const gap = frame();
+    return { beforeGap, gap, after: frames(30) };
+  }
+
+  it('without resume, the frame after the gap runs at most the capped backlog (0.25 s = 30 ticks), then 2 a frame again', () => {
+    const { beforeGap, gap, after } = ticksPerFrame(false);
+    expect(beforeGap.reduce((a, b) => a + b)).toBeCloseTo(60, -1);
+    expect(gap).toBeLessThanOrEqual(30);
+    expect(gap).toBeGreaterThan(0);
+    // No backlog carried on: the next frames are ordinary ones.
+    expect(Math.max(...after)).toBeLessThanOrEqual(3);
+  });
+
+  it('with resume on showing the tab (GameApp), the frame after the gap is an ordinary frame: 1 to 3 ticks', () => {
+    const { gap, after } = ticksPerFrame(true);
+    expect(gap).toBeGreaterThanOrEqual(1);
+    expect(gap).toBeLessThanOrEqual(3);
+    expect(Math.max(...after)).toBeLessThanOrEqual(3);
+  });
+
+  it('the loop alone, given the whole 60 s gap, runs 30 ticks and keeps less than a tick', () => {
+    const loop = new FixedStepLoop({ tickRate: 120, maxBacklogSeconds: 0.25 });
+    let ticks = 0;
+    loop.advance(60, () => ticks++);
+    expect(ticks).toBe(30);
+    expect(loop.alpha).toBeLessThan(1);
+  });
+
+  it('the frame clock caps a step at 0.25 s, never goes negative, and forgets the gap on resume', () => {
+    const clock = new FrameClock(1_000);
+    expect(clock.next(61_000)).toBe(0.25);
+    expect(clock.next(60_000)).toBe(0); // a clock that went back
+    clock.resume(120_000);
+    expect(clock.next(120_016)).toBeCloseTo(0.016, 9);
   });
 });
