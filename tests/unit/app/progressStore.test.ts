@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { ProgressStore } from '../../../src/app/progressStore';
 import { MemoryStorage, SAVE_KEYS, loadSave, type StorageLike } from '../../../src/game/save';
 
@@ -97,5 +97,25 @@ describe('ProgressStore on a storage that refuses writes', () => {
     store.onSaveFailure((failure) => reported.push(failure.key));
     store.complete('level-1', 20);
     expect(reported).toEqual([SAVE_KEYS.progress]);
+  });
+
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('a browser that blocks localStorage (SecurityError) plays from memory and says so at the first save', () => {
+    vi.stubGlobal('window', {
+      get localStorage(): Storage {
+        throw Object.assign(new Error('The operation is insecure.'), { name: 'SecurityError' });
+      },
+    });
+    const store = new ProgressStore('level-1');
+    expect(store.problems).toEqual([]);
+    const reported: string[] = [];
+    store.onSaveFailure((failure) => reported.push(failure.reason));
+    expect(reported).toEqual([]); // nothing written yet
+    store.updateSettings({ trees: 'few' });
+    store.complete('level-1', 12, 'level-2');
+    expect(reported).toEqual(['the browser blocks storage for this site (SecurityError)']);
+    expect(store.settings.trees).toBe('few');
+    expect(store.bestTime('level-1')).toBe(12);
   });
 });
