@@ -88,7 +88,8 @@ function partOf<P extends SavePart>(data: SaveData, part: P): PartValues[P] {
 function setPart<P extends SavePart>(data: SaveData, part: P, value: PartValues[P]): void {
   if (part === 'settings') {
     const settings = value as StampedSettings;
-    data.settings = settings.values;
+    // In place: the game holds on to the settings object (ProgressStore.settings).
+    Object.assign(data.settings, settings.values);
     data.settingsChangedAt = settings.changedAt;
   } else (data as unknown as Record<SavePart, unknown>)[part] = value;
 }
