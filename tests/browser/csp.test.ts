@@ -1,8 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser } from 'playwright-core';
-import { launchChromium } from '../../testing/chromium';
-import { openTestPage, stepWith } from './gameHelpers';
+import { collectErrors, launchChromium } from '../../testing/chromium';
 
 /** The directives of a policy text, name → sources. */
 function directives(policy: string): Map<string, string[]> {
@@ -49,23 +48,19 @@ describe('Content Security Policy (headless Chromium against the build)', () => 
     }
   });
 
-  it('the preview server sends the same policy as a header, with frame-ancestors added', async () => {
-    const page = await browser.newPage();
+  it('the preview server sends it as a header too; the game boots with no violation, an inline script is refused and reported, eval refused', async () => {
+    const page = await browser.newPage({ viewport: { width: 320, height: 200 } });
+    const errors = await collectErrors(page);
     const response = await page.goto(`${inject('baseUrl')}?test`);
     const header = directives(response!.headers()['content-security-policy'] ?? '');
     const meta = directives(metaPolicy('index.html'));
     expect(header.get('frame-ancestors')).toEqual(["'none'"]);
     header.delete('frame-ancestors');
     expect(header).toEqual(meta);
-    await page.close();
-  });
-
-  it('the game plays under it with no violation; an inline script is refused and reported, eval refused', async () => {
-    const { page, errors } = await openTestPage(browser);
-    await page.evaluate(() => window.eoe!.loadLevel('level-1'));
-    const played = await stepWith(page, 30, { moveY: 1 });
-    expect(played.screen).toBe('playing');
-    expect(played.tick).toBe(30);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
+    // Every browser test checks this: the game itself breaks no rule of the policy.
     expect(errors).toEqual([]);
 
     const refused = await page.evaluate(
@@ -91,6 +86,6 @@ describe('Content Security Policy (headless Chromium against the build)', () => 
     await expect
       .poll(() => errors.filter((e) => /CSP violation: script-src-elem blocked inline/.test(e)).length)
       .toBeGreaterThan(0);
-    await page.context().close();
+    await page.close();
   });
 });

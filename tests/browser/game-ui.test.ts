@@ -104,11 +104,13 @@ describe('menus and play through the UI (headless Chromium)', () => {
     expect(Math.hypot(...state.ghost!.map((v, a) => v - recorded[a]))).toBeLessThan(0.005);
     expect(Math.hypot(...state.ghost!.map((v, a) => v - state.ball!.position[a]))).toBeGreaterThan(1);
     // Hidden by the setting (from the next level start).
-    await page.evaluate(() => {
-      const s = JSON.parse(localStorage.getItem('eoe.settings')!);
-      s.data.values.showGhost = false;
-      localStorage.setItem('eoe.settings', JSON.stringify(s));
-    });
+    // (Set in storage: nothing wrote the settings part yet, as no setting was changed.)
+    await page.evaluate(() =>
+      localStorage.setItem(
+        'eoe.settings',
+        JSON.stringify({ version: 2, data: { values: { showGhost: false }, changedAt: {} } }),
+      ),
+    );
     await page.reload();
     await page.waitForFunction(() => document.body.dataset.state === 'title');
     await page.evaluate(() => window.eoe!.loadLevel('level-1'));

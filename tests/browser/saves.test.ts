@@ -39,7 +39,7 @@ let browser: Browser;
 
 /** A context whose pages start with the cheapest look (no sky probe, trees, shadows or post-process). */
 async function lightContext(): Promise<BrowserContext> {
-  const context = await browser.newContext({ viewport: { width: 480, height: 300 } });
+  const context = await browser.newContext({ viewport: { width: 320, height: 200 } });
   await context.addInitScript((settings) => {
     if (localStorage.getItem('eoe.settings') === null)
       localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data: settings }));
