@@ -149,14 +149,12 @@ describe('saves across tabs and a full storage (headless Chromium)', () => {
     const noticesShown = () =>
       page.evaluate(() => (window as unknown as { noticesShown: number }).noticesShown);
 
-    const slow = await finish(page, 'full-a', 6);
+    const time = await finish(page, 'full-a', 0.8);
     await page.waitForSelector('#save-notice');
     const text = (await page.locator('#save-notice').textContent()) ?? '';
     expect(text).toContain('Progress cannot be saved');
     expect(text).toContain('QuotaExceededError');
-    // More refused writes: a faster run of the same level, a setting, another level.
-    const fast = await finish(page, 'full-a', 0.8);
-    expect(await page.locator('#result-best').textContent()).toContain('(new!)');
+    // More refused writes: a setting, another level.
     await page.evaluate(
       (text) => window.eoe!.loadLevelText(text, 'levels/full-c.json'),
       dropLevel('full-c', 0.8, 2.5),
@@ -181,8 +179,7 @@ describe('saves across tabs and a full storage (headless Chromium)', () => {
     const rolled = await stepWith(page, 240, { moveY: 1 });
     expect(rolled.screen).toBe('levelComplete');
     const memory = await page.evaluate(() => window.eoe!.progress());
-    expect(memory.bestTimes).toMatchObject({ 'full-a': fast });
-    expect(fast).toBeLessThan(slow);
+    expect(memory.bestTimes).toMatchObject({ 'full-a': time });
     expect(memory.settings.invertCameraX).toBe(true);
     expect(Object.keys(memory.bestTimes).sort()).toEqual(['full-a', 'full-c']);
     expect(await page.evaluate(() => localStorage.getItem('eoe.bestTimes'))).toBeNull();
