@@ -104,11 +104,13 @@ describe('menus and play through the UI (headless Chromium)', () => {
     expect(Math.hypot(...state.ghost!.map((v, a) => v - recorded[a]))).toBeLessThan(0.005);
     expect(Math.hypot(...state.ghost!.map((v, a) => v - state.ball!.position[a]))).toBeGreaterThan(1);
     // Hidden by the setting (from the next level start).
-    await page.evaluate(() => {
-      const s = JSON.parse(localStorage.getItem('eoe.settings')!);
-      s.data.showGhost = false;
-      localStorage.setItem('eoe.settings', JSON.stringify(s));
-    });
+    // (Set in storage: nothing wrote the settings part yet, as no setting was changed.)
+    await page.evaluate(() =>
+      localStorage.setItem(
+        'eoe.settings',
+        JSON.stringify({ version: 2, data: { values: { showGhost: false }, changedAt: {} } }),
+      ),
+    );
     await page.reload();
     await page.waitForFunction(() => document.body.dataset.state === 'title');
     await page.evaluate(() => window.eoe!.loadLevel('level-1'));
@@ -139,7 +141,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     await context.addInitScript(fakeGamepadScript);
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
@@ -187,7 +189,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
   it('without ?test the wall clock runs the game (the HUD timer advances)', async () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(inject('baseUrl'));
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
