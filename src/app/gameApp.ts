@@ -162,7 +162,14 @@ export class GameApp {
         {
           choice: this.ctx.water,
           diffuse: wantsDiffuse(this.ctx.testMode, window.location.search),
-          quality: look.waterQuality,
+          // Fixed-step tests need the same pools on every run, and `auto` chooses by the clock:
+          // under ?test it is medium's spacing unless the page asks for ?autoQuality.
+          quality:
+            look.waterQuality === 'auto' &&
+            this.ctx.testMode &&
+            !new URLSearchParams(window.location.search).has('autoQuality')
+              ? 'medium'
+              : look.waterQuality,
           render: look.waterRender,
           graphicsQuality: look.graphicsQuality,
         },

@@ -30,7 +30,7 @@ import { GhostRecorder, type GhostTrack } from '../game/replay/ghost';
 import { GhostLook } from '../render/ghostLook';
 import { TICK_SECONDS, TICK_RATE, GRAVITY } from '../core/constants';
 import type { InputFrame } from '../core/input';
-import type { Quality } from '../core/quality';
+import type { Quality, WaterQuality } from '../core/quality';
 
 export interface GhostOptions {
   /** The level's best run, if one was kept. */
@@ -41,7 +41,7 @@ export interface GhostOptions {
 export interface WaterOptions {
   choice: WaterChoice;
   /** 'auto': timed at the level's start (autoQuality.ts). */
-  quality: Quality | 'auto';
+  quality: WaterQuality;
   /** How the GPU pools are drawn (default 'surface'); worker pools always draw instances. */
   render?: WaterRenderMode;
   /** The graphics preset, for the surface's cost (default 'medium'). */

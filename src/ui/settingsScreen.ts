@@ -10,7 +10,7 @@ import {
 import { h, menu, type MenuItem } from './dom';
 import { captureKey } from './keyCapture';
 import { Overlay } from './overlay';
-import { QUALITIES } from '../core/quality';
+import { QUALITIES, WATER_QUALITIES } from '../core/quality';
 
 /** One value row: its label for the current settings, and the settings one step on (dir ±1). */
 interface SettingRow {
@@ -62,7 +62,7 @@ const ROWS: SettingRow[] = [
   {
     id: 'cycle-water-quality',
     label: (s) => `Water particles: ${s.waterQuality}${NEXT_LEVEL}`,
-    step: (s, dir) => ({ ...s, waterQuality: cycle(QUALITIES, s.waterQuality, dir) }),
+    step: (s, dir) => ({ ...s, waterQuality: cycle(WATER_QUALITIES, s.waterQuality, dir) }),
   },
   {
     id: 'cycle-water-render',

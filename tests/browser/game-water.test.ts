@@ -124,6 +124,47 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
     await page.keyboard.press('F3');
   });
 
+  it('auto water quality (the default): the GPU pool is timed while it settles, its spacing chosen from that, the pool rebuilt at it', async () => {
+    const { page, errors } = await openTestPage(browser, 'test&autoQuality', LIGHT_LOOK);
+    const loaded = await page.evaluate(
+      (t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'),
+      poolLevel('wood'),
+    );
+    // Medium's spacing (the level's 0.125 m) until it chooses.
+    expect(loaded.water[0]).toMatchObject({ solver: 'gpu', particles: 16 * 12 * 16 });
+    expect(loaded.water[0].auto).toBeUndefined();
+    // 20 ticks' warm-up and the median of 60 (autoQuality.ts), then an asynchronous rebuild.
+    let state = await stepWith(page, 90);
+    const auto = state.water[0].auto;
+    console.log(`auto on SwiftShader: ${JSON.stringify(auto)}`);
+    expect(auto).toBeDefined();
+    expect(auto!.measuredMs).toBeGreaterThan(0);
+    // Within its bounds: at most 4x medium's particles (0.63x its spacing), at most 1.5x coarser.
+    expect(auto!.spacingScale).toBeGreaterThanOrEqual(0.63 - 1e-9);
+    expect(auto!.spacingScale).toBeLessThanOrEqual(1.5 + 1e-9);
+    expect(auto!.reason.length).toBeGreaterThan(10);
+    // Rebuilt at the chosen spacing when it is worth it (more than 8% away from medium's).
+    for (let k = 0; k < 20 && Math.abs(auto!.spacingScale - 1) > 0.08; k++) {
+      state = await stepWith(page, 10);
+      if (state.water[0].particles !== loaded.water[0].particles) break;
+    }
+    const ratio = state.water[0].particles / loaded.water[0].particles;
+    console.log(`after the choice: ${state.water[0].particles} particles (${ratio.toFixed(2)}x)`);
+    if (Math.abs(auto!.spacingScale - 1) > 0.08) {
+      // Particles go as spacing^-3; whole layers per side and the ball's place blur it by a layer a side.
+      expect(ratio).toBeGreaterThan(0.5 * auto!.spacingScale ** -3);
+      expect(ratio).toBeLessThan(2 * auto!.spacingScale ** -3);
+    }
+    // The ball floats on in the rebuilt pool.
+    state = await stepWith(page, 120);
+    expect(Math.abs(state.ball!.position[1] - SURFACE)).toBeLessThan(R);
+    await page.keyboard.press('F3');
+    await page.evaluate(() => window.eoe!.render());
+    expect(await page.textContent('#debug-overlay')).toMatch(/auto quality: \d\.\d\d× medium's spacing \(/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('a lost GPU device: Babylon restores it, every pool is rebuilt on the new device at rest, the ball keeps its state', async () => {
     await page.evaluate((t) => window.eoe!.loadLevelText(t, 'levels/pool-test.json'), poolLevel('wood'));
     const before = await stepWith(page, 90);

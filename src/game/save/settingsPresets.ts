@@ -14,7 +14,7 @@ export type PresetFields = Pick<
 
 export const QUALITY_PRESETS: Readonly<Record<Quality, Readonly<PresetFields>>> = {
   low: { waterQuality: 'low', waterRender: 'surface', shadows: false, trees: 'few', postProcess: false },
-  medium: { waterQuality: 'medium', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
+  medium: { waterQuality: 'auto', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
   high: { waterQuality: 'high', waterRender: 'surface', shadows: true, trees: 'full', postProcess: true },
 };
 

@@ -1,5 +1,5 @@
 import { z } from 'zod';
-import { QUALITIES } from '../../core/quality';
+import { QUALITIES, WATER_QUALITIES } from '../../core/quality';
 import { DEFAULT_KEY_BINDINGS, KEY_ACTIONS, RESERVED_KEYS, type KeyBindings } from './keyBindings';
 import type { StampedSettings } from './saveMerge';
 
@@ -30,8 +30,8 @@ const settingsSchema = z.strictObject({
   musicVolume: volume.default(0.7),
   sfxVolume: volume.default(0.8),
   invertCameraY: z.boolean().default(false),
-  /** Pools' particle spacing (game/water/poolScene QUALITY_SPACING_SCALE); absent in older saves. */
-  waterQuality: quality.default('medium'),
+  /** Pools' particle spacing (game/water/poolScene QUALITY_SPACING_SCALE, or `auto`); absent in older saves. */
+  waterQuality: z.enum(WATER_QUALITIES).default('auto'),
   /** Show the translucent ghost of the best run on each level. */
   showGhost: z.boolean().default(true),
   /** The last quality preset chosen; the fields below may differ from it when changed one by one. */

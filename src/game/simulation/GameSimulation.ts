@@ -36,7 +36,7 @@ import { boxAround, type Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
 import { TICK_SECONDS } from '../../core/constants';
 import type { InputFrame } from '../../core/input';
-import type { Quality } from '../../core/quality';
+import type { WaterQuality } from '../../core/quality';
 import type { BallMaterialName } from '../levels/ballMaterialNames';
 
 export interface GameSnapshot {
@@ -66,7 +66,7 @@ export interface GameSimulationOptions {
   /** Default 'analytic'. */
   water?: WaterMode;
   /** 'auto': timed at the start and rebuilt at the finest spacing that fits (autoQuality.ts). */
-  waterQuality?: Quality | 'auto';
+  waterQuality?: WaterQuality;
   /** How the pools' lagged forces are made implicit (game/water/coupling.ts); default: all of it. */
   coupling?: CouplingOptions;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */

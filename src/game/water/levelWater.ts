@@ -3,7 +3,7 @@ import { loadFluidKernels } from '../../fluid/wasm/wasmKernels';
 import { elementsOfType, type LevelData } from '../levels/levelSchema';
 import type { GameEvent } from '../rules/events';
 import { TICK_RATE } from '../../core/constants';
-import type { Quality } from '../../core/quality';
+import type { WaterQuality } from '../../core/quality';
 import type { Vec3 } from '../../core/vec';
 import type { CoupledShape } from './addedMass';
 import { WaterCoupling, type ArrivedForce, type CoupledForce, type CouplingOptions } from './coupling';
@@ -42,7 +42,7 @@ export interface LevelWaterOptions {
   /** Default 'analytic'. */
   water?: WaterMode;
   /** 'auto': medium's spacing, timed at the start and rebuilt at the finest that fits (autoQuality.ts). */
-  waterQuality?: Quality | 'auto';
+  waterQuality?: WaterQuality;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
   waterBudget?: number;
   /**
@@ -350,6 +350,6 @@ export class LevelWater {
 }
 
 /** `auto` starts at medium's spacing (scale 1); a preset is its own. */
-function initialResolution(quality: Quality | 'auto' | undefined): WaterResolution {
+function initialResolution(quality: WaterQuality | undefined): WaterResolution {
   return quality === 'auto' ? { spacingScale: 1 } : (quality ?? 'medium');
 }
