@@ -18,3 +18,6 @@ export const WATER_DENSITY = 1000;
  */
 export const TICK_RATE = 120;
 export const TICK_SECONDS = 1 / TICK_RATE;
+
+/** kg/m³: dry air at sea level and 15 °C (the fans' drag). */
+export const AIR_DENSITY = 1.225;

@@ -1,5 +1,6 @@
 import type { Box } from '../core/box';
 import type { Vec3 } from '../core/vec';
+import { dutyCycleOn } from '../core/dutyCycle';
 
 /** A nozzle that injects fluid (the game's geysers), as the solver receives it. */
 export interface EmitterSetup {
@@ -43,13 +44,6 @@ function cross(a: Vec3, b: Vec3): Vec3 {
 function normalize(a: Vec3): Vec3 {
   const n = Math.hypot(...a) || 1;
   return [a[0] / n, a[1] / n, a[2] / n];
-}
-
-/** Whether a nozzle with this on/off cycle is on at `time` (s): always without a period. */
-export function dutyCycleOn(time: number, period: number | null, duty: number): boolean {
-  if (period === null) return true;
-  const phase = time % period;
-  return (phase < 0 ? phase + period : phase) / period < duty;
 }
 
 /**

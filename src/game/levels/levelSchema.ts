@@ -204,6 +204,67 @@ const geyser = z.strictObject({
   duty: z.number().gt(0).max(1).optional(),
 });
 
+/** Axis directions a fan can blow along (world axes; 'up' is +y). */
+export const FAN_DIRECTIONS = ['up', 'down', '+x', '-x', '+z', '-z'] as const;
+
+/**
+ * A fan (Ballance's ventilator): a housing with its grille at `position` and a square column of
+ * moving air in front of it, `width` across and `length` long along `direction`. The air pushes the
+ * ball by drag, F = ½·ρ_air·C_d·A·u² (rules/airFlow.ts), so the push per kilogram is far larger on
+ * light paper than on wood, and negligible on rock.
+ */
+const fan = z.strictObject({
+  type: z.literal('fan'),
+  id: id.optional(),
+  position: vec3.describe("Centre of the fan's grille (its outlet), m; the housing lies behind it"),
+  direction: z.enum(FAN_DIRECTIONS).default('up').describe('World axis the air blows along'),
+  width: positive.max(20).default(2).describe('Side of the square housing and air column, m'),
+  length: positive.max(40).default(6).describe('How far the air column reaches from the grille, m'),
+  airSpeed: positive
+    .max(80)
+    .default(60)
+    .describe(
+      'Air speed at the grille, m/s; its dynamic pressure falls linearly to 0 at the end of the column. Paper (52 kg) lifts above ~48 m/s',
+    ),
+  period: positive.max(600).optional().describe('Seconds of one on/off cycle; absent: always on'),
+  duty: z
+    .number()
+    .gt(0)
+    .max(1)
+    .optional()
+    .describe('Share of each period that it blows (default 0.5 with a period)'),
+});
+
+/**
+ * A bounce pad (trampoline): a box whose top face is a sprung plate. A ball landing on it (or
+ * rolling onto it) is struck by the plate snapping up at `launchSpeed`: it leaves at
+ * e·v_in + (1 + e)·launchSpeed, e being the ball's own restitution (rules/bouncePad.ts), so
+ * rubber goes highest, then paper, wood and rock.
+ */
+const bouncePad = z.strictObject({
+  type: z.literal('bouncePad'),
+  id: id.optional(),
+  position: vec3.describe('Centre of the pad (a box; the ball bounces off its top face), m'),
+  size: z
+    .tuple([positive.max(40), positive.max(4), positive.max(40)])
+    .default([2, 0.4, 2])
+    .describe('Width (x), height (y) and depth (z) of the pad, m'),
+  launchSpeed: z
+    .number()
+    .min(0)
+    .max(15)
+    .default(4)
+    .describe(
+      "Speed of the pad's plate as it snaps up, m/s (0: a plain floor that bounces by the ball's restitution)",
+    ),
+  maxSpeed: positive
+    .max(30)
+    .default(14)
+    .describe(
+      'Cap on the speed a ball leaves the pad with, m/s (so repeated rubber bounces do not grow without end)',
+    ),
+});
+
 const decoration = z.strictObject({
   type: z.literal('decoration'),
   kind: z.enum(['tree', 'bush', 'rock', 'pillar']),
@@ -228,6 +289,8 @@ export const levelElementSchema = z.discriminatedUnion('type', [
   extraLife,
   water,
   geyser,
+  fan,
+  bouncePad,
   decoration,
 ]);
 

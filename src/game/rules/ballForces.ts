@@ -4,6 +4,7 @@ import type { Vec3 } from '../../core/vec';
 import { GRAVITY, WATER_DENSITY } from '../../core/constants';
 import { quatToMatrix, rotate, type Quat } from '../../core/quat';
 import type { BallMaterialName } from '../levels/ballMaterialNames';
+import { fanForce, type FanColumn } from './airFlow';
 
 /** Extra linear drag in water, 1/s, scaled by the submerged fraction: the ball floats, it doesn't skate. */
 export const WATER_DRAG = 2.0;
@@ -69,12 +70,15 @@ export interface BallForceInput {
   push: [number, number];
   waters: readonly Box[];
   geysers: readonly GeyserZone[];
+  /** The level's fans (airFlow.ts), and the seconds since the level started for their on/off cycles. */
+  fans?: readonly FanColumn[];
+  seconds?: number;
 }
 
 /**
  * Every force on the ball that Havok does not model (gravity, contacts and
  * linear damping are Havok's): the player's push, quadratic air drag,
- * buoyancy (Archimedes on the submerged cap) with water drag, and geysers.
+ * buoyancy (Archimedes on the submerged cap) with water drag, geysers, and the fans' air.
  */
 export function ballForces(input: BallForceInput): Vec3 {
   const material = BALL_MATERIALS[input.material];
@@ -98,6 +102,10 @@ export function ballForces(input: BallForceInput): Vec3 {
     if (dx * dx + dz * dz <= g.radius * g.radius && dy >= -material.radius && dy <= g.height) {
       force[1] += mass * g.acceleration;
     }
+  }
+  for (const fan of input.fans ?? []) {
+    const f = fanForce(fan, input.position, v, material.radius, input.seconds ?? 0);
+    for (let i = 0; i < 3; i++) force[i] += f[i];
   }
   return force;
 }

@@ -14,6 +14,9 @@ import {
 import type { GameEvent, GameStatus } from '../rules/events';
 import { GameRules } from '../rules/gameRules';
 import { BALL_MATERIALS, ballMass } from '../rules/materials';
+import { fanColumn, type FanColumn } from '../rules/airFlow';
+import { padLaunchSpeed, padStruck, padSurface, type PadSurface } from '../rules/bouncePad';
+import type { BouncePadEntity } from './entities/bouncePad';
 import { DEFAULT_SETTINGS, type GameSettings } from '../save/saveData';
 import { BallEntity } from './entities/ballEntity';
 import { buildLevel } from './entities/buildLevel';
@@ -34,7 +37,7 @@ import { LevelWater, type PoolFactory, type WaterMode } from '../water/levelWate
 import { GAME_WORLD } from '../rules/world';
 import { boxAround, type Box } from '../../core/box';
 import type { Vec3 } from '../../core/vec';
-import { TICK_SECONDS } from '../../core/constants';
+import { TICK_RATE, TICK_SECONDS } from '../../core/constants';
 import type { InputFrame } from '../../core/input';
 import type { Quality } from '../../core/quality';
 import type { BallMaterialName } from '../levels/ballMaterialNames';
@@ -99,6 +102,9 @@ export class GameSimulation {
   /** Water boxes that the analytic fallback serves (all of them when no fluid runs). */
   private readonly waters: Box[];
   private readonly geysers: GeyserZone[];
+  private readonly fans: FanColumn[];
+  private readonly pads: PadSurface[];
+  private readonly padEntities: BouncePadEntity[];
   /** The level's pools and their coupling to the ball and the floaters (game/water/levelWater.ts). */
   private readonly water: LevelWater;
   /** Havok's gravity lead per dynamic body (0: the ball, then the floaters). */
@@ -152,6 +158,9 @@ export class GameSimulation {
     const fluid = water.fluid;
     this.waters = fluid ? [] : elementsOfType(level, 'water').map((w) => boxAround(w.position, w.size));
     this.geysers = fluid ? dryGeysers(level) : elementsOfType(level, 'geyser');
+    this.fans = elementsOfType(level, 'fan').map(fanColumn);
+    this.pads = elementsOfType(level, 'bouncePad').map(padSurface);
+    this.padEntities = built.pads;
   }
 
   /** Havok's pose of each push box and floating plank (floatingBodies order): for tests and tools. */
@@ -230,8 +239,11 @@ export class GameSimulation {
           push,
           waters: this.waters,
           geysers: this.geysers,
+          fans: this.fans,
+          seconds: tick / TICK_RATE,
         }),
       );
+      this.strikePads(tick);
     }
     this.world.step();
     const v = this.ball.velocity();
@@ -249,6 +261,20 @@ export class GameSimulation {
     for (const entity of this.entities) entity.afterRules?.(rules);
     this.ball.mesh.visibility = rules.opacity;
     this.events.push(...events);
+  }
+
+  /**
+   * A bounce pad the ball strikes in this step launches it (rules/bouncePad.ts): its vertical speed
+   * is set before Havok steps, so the contact never happens and Havok adds no bounce of its own.
+   */
+  private strikePads(tick: number): void {
+    if (this.pads.length === 0) return;
+    const material = BALL_MATERIALS[this.ball.material];
+    const v = this.ball.velocity();
+    const hit = padStruck(this.pads, this.ball.position(), v, material.radius, TICK_SECONDS);
+    if (hit < 0) return;
+    this.ball.setVelocity([v[0], padLaunchSpeed(material.restitution, -v[1], this.pads[hit]), v[2]]);
+    this.padEntities[hit].fired(tick + 1);
   }
 
   /**

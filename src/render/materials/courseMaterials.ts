@@ -6,34 +6,73 @@ import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
 import { VertexBuffer } from '@babylonjs/core/Buffers/buffer';
 import { Color3 } from '@babylonjs/core/Maths/math.color';
 import { FresnelParameters } from '@babylonjs/core/Materials/fresnelParameters';
-import { SURFACE_COLORS } from './lookCache';
+import { SURFACE_COLORS, type LookSurface } from './lookCache';
 import { surfaceTexture, type Rgb, type SurfaceKind } from './textures';
+import { elementTexture, type ElementKind } from './elementTextures';
 import { cachedPixels, rgbaTexture } from './rawTextures';
 
-/** Metres one texture tile covers on the course. */
-const TILE_METRES: Record<SurfaceKind, number> = { stone: 3, wood: 2, grass: 4, metal: 2 };
-const BUMP: Record<SurfaceKind, number> = { stone: 6, wood: 3, grass: 2, metal: 4 };
+/** Metres one texture tile covers on the course; null: one tile fitted to each face of the mesh. */
+const TILE_METRES: Record<LookSurface, number | null> = {
+  stone: 3,
+  wood: 2,
+  grass: 4,
+  metal: 2,
+  grille: 0.6,
+  crate: null,
+  gate: null,
+  plate: null,
+  pad: null,
+};
+const BUMP: Record<LookSurface, number> = {
+  stone: 6,
+  wood: 3,
+  grass: 2,
+  metal: 4,
+  crate: 3,
+  gate: 4,
+  plate: 5,
+  grille: 4,
+  pad: 2,
+};
+/** The shiny ones: steel takes a tight highlight, rubber a broad soft one. */
+const SPECULAR: Partial<Record<LookSurface, { color: Rgb; power: number }>> = {
+  metal: { color: [0.55, 0.55, 0.6], power: 48 },
+  gate: { color: [0.4, 0.4, 0.44], power: 40 },
+  plate: { color: [0.45, 0.45, 0.48], power: 48 },
+  grille: { color: [0.35, 0.35, 0.38], power: 32 },
+  pad: { color: [0.15, 0.15, 0.15], power: 8 },
+  // StandardMaterial's own power (64): grass only loses most of its highlight.
+  grass: { color: [0.03, 0.04, 0.02], power: 64 },
+};
+const ELEMENT_KINDS: ReadonlySet<LookSurface> = new Set(['crate', 'gate', 'plate', 'grille', 'pad']);
 /**
  * How much of the sky each surface reflects, facing the view and at grazing angles (Fresnel,
  * power 4). StandardMaterial reflects like a mirror (no roughness), so the rough surfaces take
  * only a rim of it, the part their hemispheric ambient does not already give; metal takes a lot.
  */
-const SKY_REFLECTION: Record<SurfaceKind, { facing: number; grazing: number }> = {
+const SKY_REFLECTION: Record<LookSurface, { facing: number; grazing: number }> = {
   stone: { facing: 0, grazing: 0.12 },
   wood: { facing: 0, grazing: 0.1 },
   grass: { facing: 0, grazing: 0.04 },
   metal: { facing: 0.3, grazing: 0.6 },
+  crate: { facing: 0, grazing: 0.1 },
+  gate: { facing: 0.15, grazing: 0.45 },
+  plate: { facing: 0.15, grazing: 0.5 },
+  grille: { facing: 0.1, grazing: 0.4 },
+  pad: { facing: 0, grazing: 0.15 },
 };
 
 /** The simulation's colours (built-in StandardMaterials by colour) and the surface each one is. */
-const COLOUR_SURFACES: { color: Rgb; kind: SurfaceKind }[] = [
+const COLOUR_SURFACES: { color: Rgb; kind: LookSurface }[] = [
   ...(Object.keys(SURFACE_COLORS) as SurfaceKind[]).map((kind) => ({ color: SURFACE_COLORS[kind], kind })),
   { color: [0.5, 0.34, 0.18], kind: 'wood' }, // every other bridge plank
-  { color: [0.42, 0.3, 0.2], kind: 'wood' }, // push boxes: crates
 ];
 
-function surfaceOf(material: StandardMaterial): SurfaceKind | null {
+/** The material's surface: the one it was made with (LookCache's metadata), else the one its colour is. */
+function surfaceOf(material: StandardMaterial): LookSurface | null {
   if (material.alpha < 1) return null;
+  const tagged = (material.metadata as { surface?: LookSurface } | null)?.surface;
+  if (tagged) return tagged;
   const c = material.diffuseColor;
   for (const { color, kind } of COLOUR_SURFACES) {
     if (Math.abs(c.r - color[0]) + Math.abs(c.g - color[1]) + Math.abs(c.b - color[2]) < 1e-4) return kind;
@@ -73,6 +112,35 @@ export function worldUvs(
 }
 
 /**
+ * Box-projected UVs fitted to the mesh's bounding box: each face spans the texture once (0..1 on
+ * both axes), whatever its size, for looks drawn as one face (a crate's frame, a gate's hazard band
+ * at its foot, v rising with y on the sides).
+ */
+export function fittedUvs(
+  positions: ArrayLike<number>,
+  normals: ArrayLike<number>,
+  min: readonly number[],
+  size: readonly number[],
+): Float32Array {
+  const count = positions.length / 3;
+  const uvs = new Float32Array(count * 2);
+  const at = (i: number, a: number) => (positions[i * 3 + a] - min[a]) / (size[a] || 1);
+  for (let i = 0; i < count; i++) {
+    const ax = Math.abs(normals[i * 3]);
+    const ay = Math.abs(normals[i * 3 + 1]);
+    const az = Math.abs(normals[i * 3 + 2]);
+    let u: number;
+    let v: number;
+    if (ay >= ax && ay >= az) [u, v] = [at(i, 0), at(i, 2)];
+    else if (ax >= az) [u, v] = [at(i, 2), at(i, 1)];
+    else [u, v] = [at(i, 0), at(i, 1)];
+    uvs[i * 2] = u;
+    uvs[i * 2 + 1] = v;
+  }
+  return uvs;
+}
+
+/**
  * Procedural stone, wood planks, grass and metal on the course: the simulation's flat-coloured
  * StandardMaterials get a noise texture (colour) and a normal map, generated once on the CPU,
  * and their meshes get UVs by box projection so the tiles keep their size in metres.
@@ -81,7 +149,7 @@ export function worldUvs(
 export class CourseMaterials {
   private readonly textures: BaseTexture[] = [];
   /** Materials already textured, and the surface each one is (their colour is white by then). */
-  private readonly done = new Map<StandardMaterial, SurfaceKind>();
+  private readonly done = new Map<StandardMaterial, LookSurface>();
 
   constructor(
     private readonly scene: Scene,
@@ -104,8 +172,13 @@ export class CourseMaterials {
     const positions = mesh.getVerticesData(VertexBuffer.PositionKind);
     const normals = mesh.getVerticesData(VertexBuffer.NormalKind);
     if (!positions || !normals) return false;
-    const extent = mesh.getBoundingInfo().boundingBox.extendSize;
-    const uvs = worldUvs(positions, normals, TILE_METRES[kind], extent.x > extent.z);
+    const box = mesh.getBoundingInfo().boundingBox;
+    const extent = box.extendSize;
+    const tile = TILE_METRES[kind];
+    const uvs =
+      tile === null
+        ? fittedUvs(positions, normals, box.minimum.asArray(), extent.scale(2).asArray())
+        : worldUvs(positions, normals, tile, extent.x > extent.z);
     (mesh as unknown as { setVerticesData(kind: string, data: Float32Array): void }).setVerticesData(
       VertexBuffer.UVKind,
       uvs,
@@ -114,13 +187,16 @@ export class CourseMaterials {
     return true;
   }
 
-  private texture(material: StandardMaterial, kind: SurfaceKind): void {
+  private texture(material: StandardMaterial, kind: LookSurface): void {
     const c = material.diffuseColor;
     const base: Rgb = [c.r, c.g, c.b];
     const key = `${kind}|${base.join(',')}|${this.textureSize}`;
     const { pixels, normals } = cachedPixels(
       key,
-      () => surfaceTexture(kind, this.textureSize, base),
+      () =>
+        ELEMENT_KINDS.has(kind)
+          ? elementTexture(kind as ElementKind, this.textureSize, base)
+          : surfaceTexture(kind as SurfaceKind, this.textureSize, base),
       BUMP[kind],
     );
     const albedo = rgbaTexture(this.scene, pixels.albedo, pixels.size, `${kind}-albedo`);
@@ -129,10 +205,11 @@ export class CourseMaterials {
     material.diffuseTexture = albedo;
     material.bumpTexture = bump;
     material.diffuseColor = new Color3(1, 1, 1);
-    if (kind === 'metal') {
-      material.specularColor = new Color3(0.55, 0.55, 0.6);
-      material.specularPower = 48;
-    } else if (kind === 'grass') material.specularColor = new Color3(0.03, 0.04, 0.02);
+    const shine = SPECULAR[kind];
+    if (shine) {
+      material.specularColor = new Color3(...shine.color);
+      material.specularPower = shine.power;
+    }
     if (this.sky) {
       const { facing, grazing } = SKY_REFLECTION[kind];
       material.reflectionTexture = this.sky;

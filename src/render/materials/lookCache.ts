@@ -12,14 +12,25 @@ export const SURFACE_COLORS: Record<'stone' | 'wood' | 'grass' | 'metal', Rgb> =
   metal: [0.7, 0.72, 0.76],
 };
 
-/** Built-in StandardMaterials shared by colour and alpha (no custom shaders anywhere). */
+/**
+ * What a material is made of, beyond the level's four surfaces: the procedural look
+ * CourseMaterials gives it (render/materials/textures.ts and elementTextures.ts).
+ */
+export type LookSurface =
+  'stone' | 'wood' | 'grass' | 'metal' | 'crate' | 'gate' | 'plate' | 'grille' | 'pad';
+
+/**
+ * Built-in StandardMaterials shared by colour and alpha (no custom shaders anywhere). A material
+ * asked for with a `surface` carries it in its metadata, and CourseMaterials textures it as that
+ * surface with the colour as its tint; one without is matched by its colour (the level's surfaces).
+ */
 export class LookCache {
   private readonly cache = new Map<string, StandardMaterial>();
 
   constructor(private readonly scene: Scene) {}
 
-  get(color: Rgb, alpha = 1, specular = 0.1, emissive = 0): StandardMaterial {
-    const key = `${color.join(',')}|${alpha}|${specular}|${emissive}`;
+  get(color: Rgb, alpha = 1, specular = 0.1, emissive = 0, surface?: LookSurface): StandardMaterial {
+    const key = `${color.join(',')}|${alpha}|${specular}|${emissive}|${surface ?? ''}`;
     let material = this.cache.get(key);
     if (!material) {
       material = new StandardMaterial(`look-${this.cache.size}`, this.scene);
@@ -27,6 +38,7 @@ export class LookCache {
       material.specularColor = new Color3(specular, specular, specular);
       material.emissiveColor = new Color3(color[0] * emissive, color[1] * emissive, color[2] * emissive);
       material.alpha = alpha;
+      if (surface) material.metadata = { surface };
       this.cache.set(key, material);
     }
     return material;

@@ -23,7 +23,8 @@ function byte(x: number): number {
   return Math.max(0, Math.min(255, Math.round(x * 255)));
 }
 
-function build(
+/** A size × size texture from a function of (u, v) in [0, 1): colour, height and optional alpha. */
+export function build(
   size: number,
   texel: (u: number, v: number) => { rgb: Rgb; h: number; a?: number },
 ): TexturePixels {
@@ -43,11 +44,11 @@ function build(
   return { size, albedo, height };
 }
 
-function shade(base: Rgb, k: number): Rgb {
+export function shade(base: Rgb, k: number): Rgb {
   return [base[0] * k, base[1] * k, base[2] * k];
 }
 
-function frac(x: number): number {
+export function frac(x: number): number {
   return x - Math.floor(x);
 }
 

@@ -1,4 +1,5 @@
 import type { LevelData, LevelElement } from '../../game/levels';
+import { fanHousing } from '../../game/rules/airFlow';
 
 /** The ground plan of one course element: an axis-aligned rectangle in x–z and its top and bottom y. */
 export interface Footprint {
@@ -36,9 +37,21 @@ function segment(from: readonly number[], to: readonly number[], half: number, b
 
 function elementFootprint(el: LevelElement): Footprint | null {
   switch (el.type) {
+    case 'fan': {
+      const { center, size } = fanHousing(el);
+      return rect(
+        center[0],
+        center[2],
+        size[0] / 2,
+        size[2] / 2,
+        center[1] + size[1] / 2,
+        center[1] - size[1] / 2,
+      );
+    }
     case 'box':
     case 'gate':
     case 'pushBox':
+    case 'bouncePad':
     case 'water': {
       const [x, y, z] = el.position;
       const [hx, hz] = turned(el.size[0] / 2, el.size[2] / 2, el.type === 'box' ? el.rotationY : 0);

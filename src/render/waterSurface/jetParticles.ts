@@ -1,5 +1,6 @@
 import { GRAVITY } from '../../core/constants';
-import { dutyCycleOn, nozzleDisk } from '../../fluid/emitters';
+import { nozzleDisk } from '../../fluid/emitters';
+import { dutyCycleOn } from '../../core/dutyCycle';
 
 /**
  * The water of a geyser on dry land, where no fluid runs: the game pushes the ball with a column of

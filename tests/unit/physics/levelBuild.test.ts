@@ -9,6 +9,7 @@ import { parseLevel } from '../../../src/game/levels/parseLevel';
 import { levelElementSchema } from '../../../src/game/levels/levelSchema';
 import { GameSimulation } from '../../../src/game/simulation/GameSimulation';
 import { loadHavokNode } from '../../../src/physics/havokNode';
+import { levelJson } from '../game/testLevels';
 
 describe('building the shipped levels', () => {
   for (const id of ['level-1', 'level-2', 'level-3', 'level-4']) {
@@ -38,9 +39,35 @@ describe('building the shipped levels', () => {
     });
   }
 
+  it('fans and bounce pads: StandardMaterials, a collider each, the fan streaks unpickable; dispose leaves an empty scene', async () => {
+    const level = parseLevel(
+      levelJson([
+        { type: 'box', position: [0, -0.5, 0], size: [10, 1, 10] },
+        { type: 'fan', position: [3, 1, 0], direction: '-x', width: 2 },
+        { type: 'fan', position: [0, 0.5, 3], period: 2 },
+        { type: 'bouncePad', position: [-3, 0.2, 0] },
+      ]),
+      'fans.json',
+    );
+    const engine = new NullEngine();
+    const scene = new Scene(engine);
+    const sim = await GameSimulation.create({ scene, havok: await loadHavokNode(), level });
+    // The floor, two fan housings, the pad's frame and the ball.
+    expect((scene.getPhysicsEngine() as PhysicsEngine).getBodies().length).toBe(5);
+    for (const mesh of scene.meshes) expect(mesh.material, mesh.name).toBeInstanceOf(StandardMaterial);
+    const air = scene.meshes.filter((m) => m.name === 'fan-air');
+    expect(air.length).toBeGreaterThan(0);
+    expect(air.every((m) => !m.isPickable)).toBe(true);
+    sim.dispose();
+    expect(scene.meshes).toHaveLength(0);
+    expect(scene.materials).toHaveLength(0);
+    scene.dispose();
+    engine.dispose();
+  });
+
   it('the factory has an entry for every element type in the schema, and no other', () => {
     const schemaTypes = levelElementSchema.options.map((o) => o.shape.type.value);
-    expect(schemaTypes.length).toBe(16);
+    expect(schemaTypes.length).toBe(18);
     expect(Object.keys(ELEMENT_FACTORIES).sort()).toEqual([...schemaTypes].sort());
   });
 });

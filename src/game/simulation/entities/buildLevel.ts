@@ -21,6 +21,8 @@ import {
 import { buildFloatingBridge, type FloatingBridgeEntity } from './floatingBridge';
 import { buildRaft, type RaftEntity } from './raft';
 import { buildBox, buildCylinder, buildRail, buildRamp } from './staticGeometry';
+import { buildFan } from './fan';
+import { buildBouncePad, type BouncePadEntity } from './bouncePad';
 
 type Factory<T extends LevelElementType> = (element: ElementOf<T>, ctx: BuildContext) => LevelEntity;
 
@@ -41,6 +43,8 @@ export const ELEMENT_FACTORIES: { [T in LevelElementType]: Factory<T> } = {
   extraLife: buildExtraLife,
   water: buildWater,
   geyser: buildGeyser,
+  fan: buildFan,
+  bouncePad: buildBouncePad,
   decoration: buildDecoration,
 };
 
@@ -51,6 +55,8 @@ export interface BuiltLevel {
   floaters: FloatingBodyEntity[];
   /** Moving platforms and gates, in the order of movingSolids(level). */
   solids: MovingSolidEntity[];
+  /** Bounce pads, in level order (elementsOfType(level, 'bouncePad')). */
+  pads: BouncePadEntity[];
 }
 
 export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
@@ -58,6 +64,7 @@ export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
   const pushBoxes: PushBoxEntity[] = [];
   const floaters: FloatingBodyEntity[] = [];
   const solids: MovingSolidEntity[] = [];
+  const pads: BouncePadEntity[] = [];
   for (const element of level.elements) {
     const factory = ELEMENT_FACTORIES[element.type] as Factory<typeof element.type>;
     const entity = factory(element, ctx);
@@ -70,6 +77,7 @@ export function buildLevel(level: LevelData, ctx: BuildContext): BuiltLevel {
     if (element.type === 'raft') floaters.push(entity as RaftEntity);
     if (element.type === 'movingPlatform' || element.type === 'gate')
       solids.push(entity as MovingSolidEntity);
+    if (element.type === 'bouncePad') pads.push(entity as BouncePadEntity);
   }
-  return { entities, pushBoxes, floaters, solids };
+  return { entities, pushBoxes, floaters, solids, pads };
 }
