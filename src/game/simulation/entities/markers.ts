@@ -20,24 +20,34 @@ function owned(ctx: BuildContext, ...meshes: Mesh[]): () => void {
   return () => meshes.forEach((m) => m.dispose());
 }
 
+const CHECKPOINT_STEEL: Rgb = [0.62, 0.64, 0.68];
 const CHECKPOINT_IDLE: Rgb = [0.55, 0.55, 0.6];
 const CHECKPOINT_ACTIVE: Rgb = [0.3, 0.95, 0.45];
 
-/** A standing ring; lit green once activated. */
+/** A standing steel ring with a lamp ring inside it, lit green once activated. */
 export function buildCheckpoint(el: ElementOf<'checkpoint'>, ctx: BuildContext): LevelEntity {
   const ring = CreateTorus(el.id, { diameter: el.radius * 2, thickness: 0.12, tessellation: 32 }, ctx.scene);
   ring.position.set(...el.position);
   ring.rotation.x = Math.PI / 2;
-  ring.material = ctx.looks.get(CHECKPOINT_IDLE, 1, 0.3);
+  ring.material = ctx.looks.get(CHECKPOINT_STEEL, 1, 0.3, 0, 'metal');
+  // The lamp swaps its plain material; the steel keeps the texture CourseMaterials gave it at load.
+  const lamp = CreateTorus(
+    `${el.id}-lamp`,
+    { diameter: el.radius * 2 - 0.16, thickness: 0.05, tessellation: 32 },
+    ctx.scene,
+  );
+  lamp.position.set(...el.position);
+  lamp.rotation.x = Math.PI / 2;
+  lamp.material = ctx.looks.get(CHECKPOINT_IDLE, 1, 0.3);
   let lit = false;
   return {
     afterRules: (rules) => {
       const now = rules.activatedCheckpoints.has(el.id);
       if (now !== lit)
-        ring.material = ctx.looks.get(now ? CHECKPOINT_ACTIVE : CHECKPOINT_IDLE, 1, 0.3, now ? 0.6 : 0);
+        lamp.material = ctx.looks.get(now ? CHECKPOINT_ACTIVE : CHECKPOINT_IDLE, 1, 0.3, now ? 0.6 : 0);
       lit = now;
     },
-    dispose: owned(ctx, ring),
+    dispose: owned(ctx, ring, lamp),
   };
 }
 
@@ -56,7 +66,7 @@ export function buildSwitcher(el: ElementOf<'switcher'>, ctx: BuildContext): Lev
 export function buildExtraLife(el: ElementOf<'extraLife'>, ctx: BuildContext): LevelEntity {
   const orb = CreateSphere(el.id, { diameter: el.radius * 2, segments: 12 }, ctx.scene);
   orb.position.set(...el.position);
-  orb.material = ctx.looks.get([1, 0.82, 0.2], 1, 0.8, 0.5);
+  orb.material = ctx.looks.get([1, 0.82, 0.2], 1, 0.8, 0.5, 'metal');
   return {
     afterRules: (rules) => orb.setEnabled(!rules.collectedLives.has(el.id)),
     dispose: owned(ctx, orb),
@@ -106,13 +116,13 @@ export function buildDecoration(el: ElementOf<'decoration'>, ctx: BuildContext):
   if (el.kind === 'bush') {
     const bush = CreateSphere('bush', { diameter: 1.2 * s, segments: 8 }, ctx.scene);
     bush.position.set(x, y + 0.4 * s, z);
-    bush.material = ctx.looks.get(el.color ?? [0.28, 0.52, 0.26]);
+    bush.material = ctx.looks.get(el.color ?? [0.28, 0.52, 0.26], 1, 0.1, 0, 'grass');
     meshes.push(bush);
   } else if (el.kind === 'rock') {
     const rock = CreateSphere('rock', { diameter: 1 * s, segments: 4 }, ctx.scene);
     rock.position.set(x, y + 0.3 * s, z);
     rock.scaling.y = 0.6;
-    rock.material = ctx.looks.get(el.color ?? [0.5, 0.5, 0.48]);
+    rock.material = ctx.looks.get(el.color ?? [0.5, 0.5, 0.48], 1, 0.1, 0, 'stone');
     meshes.push(rock);
   } else {
     const pillar = CreateCylinder(
@@ -121,7 +131,7 @@ export function buildDecoration(el: ElementOf<'decoration'>, ctx: BuildContext):
       ctx.scene,
     );
     pillar.position.set(x, y + 2 * s, z);
-    pillar.material = ctx.looks.get(el.color ?? [0.8, 0.78, 0.72]);
+    pillar.material = ctx.looks.get(el.color ?? [0.8, 0.78, 0.72], 1, 0.1, 0, 'stone');
     meshes.push(pillar);
   }
   return { dispose: owned(ctx, ...meshes) };

@@ -14,6 +14,10 @@ import { TICK_RATE, GRAVITY } from '../../../core/constants';
 
 /** Gates sink into the floor over this long once opened. */
 const GATE_OPEN_SECONDS = 1;
+/** Painted steel for gates; the trigger plates' paint (CourseMaterials' gate and plate looks). */
+const GATE_TINT: [number, number, number] = [0.36, 0.4, 0.46];
+const PLATE_BALL: [number, number, number] = [0.95, 0.68, 0.15];
+const PLATE_BLOCK: [number, number, number] = [0.62, 0.44, 0.26];
 
 /** A moving platform or a gate: its pose and velocity, for the pools it moves through (movingSolids). */
 export interface MovingSolidEntity extends LevelEntity {
@@ -44,7 +48,7 @@ export function buildGate(el: ElementOf<'gate'>, ctx: BuildContext): MovingSolid
   const mesh = CreateBox(el.id, { width: el.size[0], height: el.size[1], depth: el.size[2] }, ctx.scene);
   mesh.parent = ctx.root;
   mesh.position.set(...el.position);
-  mesh.material = ctx.looks.get([0.5, 0.36, 0.5], 1, 0.3);
+  mesh.material = ctx.looks.get(GATE_TINT, 1, 0.3, 0, 'gate');
   const marker = CreateBox(
     `${el.id}-trigger`,
     { width: el.trigger.size[0], height: 0.05, depth: el.trigger.size[2] },
@@ -56,7 +60,8 @@ export function buildGate(el: ElementOf<'gate'>, ctx: BuildContext): MovingSolid
     el.trigger.position[1] - el.trigger.size[1] / 2 + 0.03,
     el.trigger.position[2],
   );
-  marker.material = ctx.looks.get([0.8, 0.3, 0.8], 1, 0.1, 0.3);
+  // A tread plate painted amber for the ball, wood-brown for a crate: what is meant to press it.
+  marker.material = ctx.looks.get(el.trigger.by === 'ball' ? PLATE_BALL : PLATE_BLOCK, 1, 0.1, 0.12, 'plate');
   const body = createBody(ctx.world, mesh, { motion: 'animated', shape: { kind: 'box', size: el.size } });
   const closed = new Vector3(...el.position);
   let open = false;
@@ -215,7 +220,7 @@ export function buildPushBox(el: ElementOf<'pushBox'>, ctx: BuildContext): PushB
   mesh.parent = ctx.root;
   mesh.position.set(...el.position);
   mesh.rotationQuaternion = Quaternion.Identity();
-  mesh.material = ctx.looks.get([0.42, 0.3, 0.2], 1, 0.1);
+  mesh.material = ctx.looks.get([0.42, 0.3, 0.2], 1, 0.1, 0, 'crate');
   const body = createBody(ctx.world, mesh, {
     motion: 'dynamic',
     shape: { kind: 'box', size: el.size },
