@@ -28,6 +28,7 @@ export interface EoeCamera {
 import type { WaterRenderMode } from '../render/waterSurface/waterView';
 import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
+import type { SkyShot, SkyView } from '../render/sky/skyShot';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
@@ -116,6 +117,12 @@ export interface EoeTestApi {
   waterEnergy(): Promise<(number | null)[]>;
   /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
   environment(): Promise<EnvironmentReport | null>;
+  /**
+   * The sky alone (no course) at `hour`, in a scene of its own: one PNG per view (azimuth from +x
+   * toward +z, elevation, degrees) of `width` × `height`, with the sun's and moon's elevations and
+   * the stars drawn.
+   */
+  skyShot(hour: number, views: SkyView[], width: number, height: number): Promise<SkyShot>;
 }
 
 declare global {
@@ -282,6 +289,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       return cameraState();
     },
     environment: async () => (ctx.session ? readEnvironment(ctx.session.scene) : null),
+    skyShot: async (hour, views, width, height) =>
+      (await import('../render/sky/skyShot')).renderSkyShot(ctx.engine, hour, views, width, height),
     placeBall: (position, velocity = [0, 0, 0]) => {
       const session = ctx.session;
       if (!session) throw new Error('eoe.placeBall: no level loaded');

@@ -40,7 +40,7 @@ function color3([r, g, b]: readonly [number, number, number]): Color3 {
 
 /**
  * A level's light and sky at its time of day (the game spans one day, level 1 in the morning to
- * the last at dusk): the sun, a physically based sky with clouds, fog in the horizon's colour, a
+ * the last at night): the sun (or the moon), a physically based sky with clouds, fog in the horizon's colour, a
  * hemispheric ambient light whose sky and ground colours are the sky's own at that hour (read from
  * the same model the sky draws), the environment light from the sky's image (SkyProbe: the
  * rendered sky as a cube map that the course reflects), sun shadows, procedural course materials,
@@ -78,13 +78,13 @@ export class Environment {
     this.ambient.specular = Color3.Black();
     this.ambient.intensity = day.ambientIntensity;
 
-    const [x, y, z] = day.sunDirection;
-    // A light shines from the sun toward the scene. It never grazes lower than ~20° (a sun that
-    // low would leave every top face black at dusk) and never comes from beneath.
+    const [x, y, z] = day.light.direction;
+    // A light shines from the sun (or at night the moon) toward the scene. It never grazes lower
+    // than ~20° (a sun that low would leave every top face black at dusk) and never comes from beneath.
     this.sun = new DirectionalLight('sun', new Vector3(-x, -Math.max(0.35, y), -z).normalize(), scene);
-    this.sun.diffuse = color3(day.sunColor);
-    this.sun.specular = color3(day.sunColor);
-    this.sun.intensity = day.sunIntensity;
+    this.sun.diffuse = color3(day.light.color);
+    this.sun.specular = color3(day.light.color);
+    this.sun.intensity = day.light.intensity;
     this.sun.position = new Vector3(x, Math.max(0.35, y), z).scale(60);
 
     this.sky = createSkyDome(scene, day, this.options.quality === 'low' ? 0 : 256);

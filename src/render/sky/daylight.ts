@@ -1,5 +1,6 @@
 import type { Vec3 } from '../../core/vec';
-import { extinction, skyRing, type Rgb, type SkyParams } from './preetham';
+import { extinction, skyRing, smoothstep, type Rgb, type SkyParams } from './preetham';
+import { moonDirectionAt, nightAmount, nightRing, starVisibility, type NightState } from './night';
 
 /**
  * One day, as the levels see it: a pure function from the hour (0..24) to the
@@ -31,7 +32,26 @@ export interface Daylight {
   ambientIntensity: number;
   /** Colour of the lit side of the clouds. */
   cloudColor: Rgb;
+  /** The full moon (night.ts): below the horizon by day. */
+  moonDirection: Vec3;
+  moonElevation: number;
+  /** 0 by day and at sunset, 1 once the sun is 14° down (nightAmount). */
+  night: number;
+  /** Share of the starlight shown, 0..1 (starVisibility). */
+  stars: number;
+  /**
+   * The scene's one directional light: the sun (sunDirection, sunColor, sunIntensity exactly) while
+   * it outshines the moon, else the moonlight.
+   */
+  light: { direction: Vec3; color: Rgb; intensity: number };
 }
+
+/** Moonlight's colour: pale blue (the eye's night vision, not the moon's own spectrum). */
+const MOONLIGHT: Rgb = [0.62, 0.72, 1];
+const MOONLIGHT_INTENSITY = 0.5;
+/** What the ground gives back at night: a little of the sky's blue. */
+const NIGHT_GROUND: Rgb = [0.12, 0.13, 0.2];
+const NIGHT_CLOUDS: Rgb = [0.09, 0.1, 0.15];
 
 export const SUNRISE = 6;
 export const SUNSET = 20;
@@ -81,11 +101,6 @@ function lerp(a: number, b: number, t: number): number {
 
 function mix(a: Rgb, b: Rgb, t: number): Rgb {
   return [lerp(a[0], b[0], t), lerp(a[1], b[1], t), lerp(a[2], b[2], t)];
-}
-
-function smoothstep(e0: number, e1: number, x: number): number {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
 }
 
 function wrapHour(hour: number): number {
@@ -147,16 +162,30 @@ export function daylightAt(hour: number): Daylight {
   const sunColor = fex.map((c) => Math.pow(c / peak, 0.55)) as Rgb;
   const up = smoothstep(-3, 15, elevation);
   const sunIntensity = 0.05 + 1.1 * up;
-  // A starless night still leaves a little blue in the sky.
-  const night: Rgb = [0.03, 0.04, 0.08];
-  const ring = (deg: number) =>
-    skyRing((deg * Math.PI) / 180, direction, sky, HORIZON_LIFT).map((c, i) => Math.max(c, night[i])) as Rgb;
+  // A starless night still leaves a little blue in the sky; after sunset the night layer's own
+  // colours (the afterglow, the moonlit blue: night.ts) take over from SkyMaterial's.
+  const floor: Rgb = [0.03, 0.04, 0.08];
+  const moon = moonDirectionAt(hour);
+  const nightState: NightState = {
+    sunDirection: direction,
+    sunElevation: elevation,
+    moonDirection: moon.direction,
+    moonElevation: moon.elevation,
+    sky,
+  };
+  const ring = (deg: number) => {
+    const day = skyRing((deg * Math.PI) / 180, direction, sky, HORIZON_LIFT);
+    if (elevation >= 0) return day.map((c, i) => Math.max(c, floor[i])) as Rgb;
+    const dark = nightRing(deg, nightState);
+    return day.map((c, i) => Math.max(c + dark[i], floor[i] * (1 - night))) as Rgb;
+  };
+  const night = nightAmount(elevation);
   const horizon = ring(3);
   const zenith = ring(60);
   const tint = hazeAt(hour);
   // The haze glows: never darker than half white by day (it hides the void below the course).
-  const light = Math.max(...horizon, 0.08 + 0.52 * smoothstep(-4, 4, elevation));
-  const haze = mix(horizon, [tint.tint[0] * light, tint.tint[1] * light, tint.tint[2] * light], tint.weight);
+  const glow = Math.max(...horizon, 0.08 + 0.52 * smoothstep(-4, 4, elevation));
+  const haze = mix(horizon, [tint.tint[0] * glow, tint.tint[1] * glow, tint.tint[2] * glow], tint.weight);
   // Ambient light keeps the sky's hue (normalised) at a strength that keeps the course readable
   // at dusk; the ground bounces the sunlight back, tinted by grass and stone.
   const hue = (c: Rgb): Rgb => {
@@ -164,8 +193,21 @@ export function daylightAt(hour: number): Daylight {
     return [c[0] / m, c[1] / m, c[2] / m];
   };
   const ambientSky = mix(hue(mix(zenith, haze, 0.4)), [1, 1, 1], 0.25);
-  const ambientGround = mix([0.35, 0.3, 0.3], mix(sunColor, [0.55, 0.5, 0.42], 0.5), up);
-  const cloudColor = mix([0.35, 0.38, 0.5], mix(sunColor, [1, 1, 1], smoothstep(5, 35, elevation)), up);
+  const ambientGround = mix(
+    mix([0.35, 0.3, 0.3], NIGHT_GROUND, night),
+    mix(sunColor, [0.55, 0.5, 0.42], 0.5),
+    up,
+  );
+  const cloudColor = mix(
+    mix([0.35, 0.38, 0.5], NIGHT_CLOUDS, night),
+    mix(sunColor, [1, 1, 1], smoothstep(5, 35, elevation)),
+    up,
+  );
+  const moonIntensity = MOONLIGHT_INTENSITY * night * smoothstep(-2, 10, moon.elevation);
+  const light =
+    moonIntensity > sunIntensity
+      ? { direction: moon.direction, color: MOONLIGHT, intensity: moonIntensity }
+      : { direction, color: sunColor, intensity: sunIntensity };
   return {
     hour: wrapHour(hour),
     sunDirection: direction,
@@ -178,7 +220,13 @@ export function daylightAt(hour: number): Daylight {
     zenith,
     ambientSky,
     ambientGround,
-    ambientIntensity: 0.5 + 0.25 * smoothstep(0, 40, elevation),
+    // Dimmer at night, but never so dark that the course is hard to read.
+    ambientIntensity: (0.5 + 0.25 * smoothstep(0, 40, elevation)) * (1 - 0.2 * night),
     cloudColor,
+    moonDirection: moon.direction,
+    moonElevation: moon.elevation,
+    night,
+    stars: starVisibility(elevation),
+    light,
   };
 }

@@ -42,7 +42,8 @@ function clamp01(x: number): number {
   return Math.min(1, Math.max(0, x));
 }
 
-function smoothstep(e0: number, e1: number, x: number): number {
+/** Hermite step from 0 at e0 to 1 at e1 (either order), as GLSL's and WGSL's. */
+export function smoothstep(e0: number, e1: number, x: number): number {
   const t = clamp01((x - e0) / (e1 - e0));
   return t * t * (3 - 2 * t);
 }

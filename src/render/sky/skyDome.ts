@@ -13,6 +13,7 @@ import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { SkyMaterial } from '@babylonjs/materials/sky/skyMaterial';
 import { HORIZON_LIFT, type Daylight } from './daylight';
 import { fbm } from '../materials/noise';
+import { createNightSky, type NightSky } from './nightSky';
 
 /** The sky box's half size: inside the camera's far plane (800 m) from anywhere in a level. */
 const SKY_SIZE = 1000;
@@ -64,13 +65,16 @@ export interface SkyDome {
   clouds: Mesh;
   haze: Mesh;
   material: SkyMaterial;
+  /** After sunset: the afterglow and night blue, the stars and the moon (nightSky.ts). */
+  night: NightSky;
   dispose(): void;
 }
 
 /**
  * Babylon's physically based SkyMaterial (Preetham; Babylon 9 ships it in WGSL, so WebGPU
- * compiles nothing from GLSL) on a box that follows the camera, and one layer of procedural
- * clouds lit in the sun's colour. Neither is fogged: the fog takes the horizon's colour instead.
+ * compiles nothing from GLSL) on a box that follows the camera, one layer of procedural
+ * clouds lit in the sun's colour, and after sunset the night layer (the afterglow, the night blue,
+ * stars, the moon). None is fogged: the fog takes the horizon's colour instead.
  */
 export function createSkyDome(
   scene: Scene,
@@ -112,6 +116,9 @@ export function createSkyDome(
     Constants.TEXTURETYPE_UNSIGNED_BYTE,
   );
   texture.hasAlpha = true;
+  // The texture is both the clouds' emission and (for its alpha) their diffuse map, so its level
+  // scales their brightness twice: at night they fade to dark shapes lit by the moon.
+  if (daylight.night > 0) texture.level = 1 - 0.65 * daylight.night;
   cloudMaterial.diffuseTexture = texture;
   cloudMaterial.useAlphaFromDiffuseTexture = true;
   cloudMaterial.disableLighting = true;
@@ -175,13 +182,16 @@ export function createSkyDome(
   haze.applyFog = false;
   haze.infiniteDistance = true;
   haze.alphaIndex = 2;
+  const night = createNightSky(scene, daylight);
 
   return {
     box,
     clouds,
     haze,
     material,
+    night,
     dispose() {
+      night.dispose();
       haze.dispose();
       hazeMaterial.dispose();
       hazeTexture.dispose();

@@ -27,6 +27,9 @@ export class SkyProbe {
     this.probe = new ReflectionProbe('skyProbe', size, scene, true);
     this.probe.position.copyFrom(PROBE_POSITION);
     this.probe.renderList!.push(sky.box, sky.clouds, sky.haze);
+    // The night's glow and moon, not its stars (a probe texel is wider than a star).
+    for (const mesh of [sky.night.dome, sky.night.halo, sky.night.moon])
+      if (mesh) this.probe.renderList!.push(mesh);
     this.probe.refreshRate = RenderTargetTexture.REFRESHRATE_RENDER_ONCE;
     scene.environmentTexture = this.probe.cubeTexture;
   }

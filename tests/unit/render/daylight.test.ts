@@ -2,6 +2,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { daylightAt, sunDirectionAt, SUNRISE, SUNSET } from '../../../src/render/sky/daylight';
 import { skyColor, type Rgb } from '../../../src/render/sky/preetham';
+import { DAY_SCHEDULE } from '../../../testing/daySchedule';
 
 const levelHours = readdirSync('levels')
   .filter((f) => f.endsWith('.json'))
@@ -47,21 +48,23 @@ describe('daylight: hour → sun, sky and light', () => {
     expect(Math.max(...dark)).toBeLessThan(0.05);
   });
 
-  it('level 1 is morning, the last level is dusk, and the hours run in order', () => {
+  it("the shipped levels take the day's schedule in order: level 1 in the morning, level 4 at dusk", () => {
     expect(levelHours.length).toBeGreaterThanOrEqual(4);
+    expect(levelHours).toEqual(DAY_SCHEDULE.slice(0, levelHours.length));
     expect(levelHours[0]).toBeGreaterThanOrEqual(SUNRISE);
     expect(levelHours[0]).toBeLessThan(10);
     expect(levelHours[3]).toBeGreaterThan(SUNSET - 1.5);
     expect(levelHours[3]).toBeLessThan(SUNSET);
-    for (let i = 1; i < levelHours.length; i++) expect(levelHours[i]).toBeGreaterThan(levelHours[i - 1]);
   });
 
-  it("every level's haze (the fog colour) differs from every other's by at least 0.08 (RGB distance, 0..1)", () => {
-    const hazes = levelHours.map((h) => daylightAt(h).haze);
+  it("every daytime level's haze (the fog colour) differs from every other's by at least 0.08 (RGB distance, 0..1)", () => {
+    // After sunset the fog is dark by design; the night skies are told apart in the browser (night-sky.test.ts).
+    const hazes = DAY_SCHEDULE.filter((h) => sunDirectionAt(h).elevation > 0).map((h) => daylightAt(h).haze);
+    expect(hazes.length).toBeGreaterThanOrEqual(4);
     let least = Infinity;
     for (let i = 0; i < hazes.length; i++)
       for (let j = i + 1; j < hazes.length; j++) least = Math.min(least, distance(hazes[i], hazes[j]));
-    console.log(`least haze distance between levels: ${least.toFixed(3)}`);
+    console.log(`least haze distance between daytime levels: ${least.toFixed(3)}`);
     expect(least).toBeGreaterThan(0.08);
   });
 
