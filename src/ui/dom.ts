@@ -20,6 +20,8 @@ export interface MenuItem {
   /** Stable hook for tests and styling. */
   id?: string;
   hint?: string;
+  /** Drawn before the label (a level's sky card). */
+  icon?: Node;
 }
 
 /**
@@ -32,6 +34,7 @@ export function menu(items: MenuItem[], onSelectSound?: () => void): HTMLElement
   const buttons = items.map((item) => {
     const button = h('button', { class: 'menu-item', text: item.label, attrs: { role: 'menuitem' } });
     if (item.id) button.dataset.id = item.id;
+    if (item.icon) button.prepend(item.icon);
     if (item.hint) button.append(h('span', { class: 'hint', text: item.hint }));
     button.disabled = item.disabled ?? false;
     button.addEventListener('click', () => {

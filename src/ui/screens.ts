@@ -26,6 +26,14 @@ export function titleScreen(
   );
 }
 
+/** A level's sky at its hour, as the level select draws it (app/ turns render/sky/skyCard into CSS colours). */
+export interface LevelCard {
+  /** Zenith, horizon and haze, top to bottom. */
+  bands: [string, string, string];
+  body: { kind: 'sun' | 'moon'; x: number; y: number; color: string } | null;
+  stars: { x: number; y: number }[];
+}
+
 export interface LevelListEntry {
   id: string;
   name: string;
@@ -33,6 +41,56 @@ export interface LevelListEntry {
   bestSeconds?: number;
   medal?: string;
   broken?: boolean;
+  /** The times for gold, silver and bronze (absent for a broken file). */
+  medals?: { gold: number; silver: number; bronze: number };
+  card?: LevelCard;
+}
+
+const percent = (v: number) => `${(v * 100).toFixed(1)}%`;
+
+/** The level's sky as a small card: its colour bands, the sun or moon, a few stars at night. */
+function skyCardElement(card: LevelCard): HTMLElement {
+  const [top, middle, bottom] = card.bands;
+  const element = h('span', {
+    class: 'sky-card',
+    attrs: {
+      'aria-hidden': 'true',
+      style: `background: linear-gradient(to bottom, ${top} 0%, ${middle} 62%, ${bottom} 100%)`,
+    },
+  });
+  for (const star of card.stars)
+    element.append(
+      h('span', {
+        class: 'sky-card-star',
+        attrs: { style: `left: ${percent(star.x)}; top: ${percent(star.y)}` },
+      }),
+    );
+  if (card.body)
+    element.append(
+      h('span', {
+        class: `sky-card-${card.body.kind}`,
+        attrs: {
+          style: `left: ${percent(card.body.x)}; top: ${percent(card.body.y)}; background: ${card.body.color}`,
+        },
+      }),
+    );
+  return element;
+}
+
+/** "best 0:31.20 · gold", or the times to beat while it is unfinished. */
+function levelHint(level: LevelListEntry): string {
+  if (level.broken) return 'broken level file';
+  if (!level.unlocked) return 'finish the previous level';
+  const targets = level.medals
+    ? `gold ${formatTime(level.medals.gold)} · silver ${formatTime(level.medals.silver)} · bronze ${formatTime(level.medals.bronze)}`
+    : '';
+  if (level.bestSeconds === undefined) return targets ? `not finished yet · ${targets}` : 'not finished yet';
+  const best = `best ${formatTime(level.bestSeconds)} · ${level.medal ?? 'no medal'}`;
+  // The next medal up and the time it takes.
+  const next =
+    level.medals &&
+    (['gold', 'silver', 'bronze'] as const).filter((m) => level.bestSeconds! > level.medals![m]).pop();
+  return next && level.medals ? `${best} · ${next} at ${formatTime(level.medals[next])}` : best;
 }
 
 export function levelSelectScreen(
@@ -40,19 +98,23 @@ export function levelSelectScreen(
   actions: { start: (id: string) => void; back: () => void },
   click?: () => void,
 ): HTMLElement {
-  const items: MenuItem[] = levels.map((level, index) => ({
-    id: `level-${level.id}`,
-    label: `${index + 1}. ${level.name}${level.unlocked ? '' : ' 🔒'}`,
-    hint: level.broken
-      ? 'broken level file'
-      : level.bestSeconds !== undefined
-        ? `best ${formatTime(level.bestSeconds)}${level.medal ? ` · ${level.medal}` : ''}`
-        : level.unlocked
-          ? 'not finished yet'
-          : 'finish the previous level',
-    disabled: !level.unlocked,
-    action: () => actions.start(level.id),
-  }));
+  const items: MenuItem[] = levels.map((level, index) => {
+    const icon = h('span', { class: 'level-icon' }, [
+      level.card ? skyCardElement(level.card) : null,
+      h('span', {
+        class: `medal-badge medal-${level.medal ?? 'none'}`,
+        attrs: { title: level.medal ?? 'no medal' },
+      }),
+    ]);
+    return {
+      id: `level-${level.id}`,
+      label: `${index + 1}. ${level.name}${level.unlocked ? '' : ' 🔒'}`,
+      hint: levelHint(level),
+      disabled: !level.unlocked,
+      action: () => actions.start(level.id),
+      icon,
+    };
+  });
   items.push({ id: 'back', label: 'Back', action: actions.back });
   return Overlay.panel('level-select', 'Choose a level', [menu(items, click)]);
 }

@@ -44,7 +44,8 @@ const toggle =
       | 'invertCameraX'
       | 'invertCameraY'
       | 'reducedMotion'
-      | 'showGhost',
+      | 'showGhost'
+      | 'unlockAllLevels',
   ) =>
   (s: GameSettings): GameSettings => ({ ...s, [key]: !s[key] });
 
@@ -53,6 +54,11 @@ const ROWS: SettingRow[] = [
     id: 'toggle-restart',
     label: (s) => `R restarts from the last checkpoint: ${onOff(s.restartFromCheckpoint)}`,
     step: toggle('restartFromCheckpoint'),
+  },
+  {
+    id: 'toggle-unlock-all',
+    label: (s) => `Unlock all levels: ${onOff(s.unlockAllLevels)}`,
+    step: toggle('unlockAllLevels'),
   },
   {
     id: 'cycle-preset',

@@ -63,11 +63,12 @@ describe('settings and saved data', () => {
       for (const key of keys) await page.keyboard.press(key);
     };
     await openSettingsFromTitle(page);
-    // Every row: 14 values, 9 key bindings, reset keys, back.
+    // Every row: 15 values, 9 key bindings, reset keys, back.
     const ids = await page
       .locator('#settings [data-id]')
       .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.id));
     for (const id of [
+      'toggle-unlock-all',
       'cycle-preset',
       'cycle-water-quality',
       'cycle-water-render',
@@ -84,7 +85,7 @@ describe('settings and saved data', () => {
       'bind-pause',
     ])
       expect(ids).toContain(id);
-    expect(ids).toHaveLength(25);
+    expect(ids).toHaveLength(26);
 
     await press('cycle-preset', 'Enter', 'Enter'); // medium → high → low
     expect(await label('cycle-preset')).toBe('Quality preset: low');

@@ -84,6 +84,41 @@ describe('menus and play through the UI (headless Chromium)', () => {
     await page.context().close();
   });
 
+  it('level select: "unlock all levels" opens every level; each shows its sky at its hour, its best time and medal', async () => {
+    const { page, errors } = await openTestPage(browser, 'test', { unlockAllLevels: true });
+    await page.evaluate(() =>
+      localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 1 } })),
+    );
+    await page.reload();
+    await page.waitForFunction(() => document.body.dataset.state === 'title');
+    await page.click('#title-screen [data-id="levels"]');
+    await page.waitForSelector('#level-select');
+    const rows = await page.locator('#level-select [data-id^="level-"]').evaluateAll((buttons) =>
+      buttons.map((b) => ({
+        disabled: (b as HTMLButtonElement).disabled,
+        text: b.textContent ?? '',
+        sky: (b.querySelector('.sky-card') as HTMLElement | null)?.style.background ?? '',
+        medal: b.querySelector('.medal-badge')?.className ?? '',
+        body: b.querySelector('.sky-card-sun, .sky-card-moon')?.className ?? '',
+      })),
+    );
+    console.log(rows.map((r) => `${r.text} | ${r.sky} | ${r.body}`).join('\n'));
+    expect(rows.length).toBeGreaterThanOrEqual(4);
+    // Open though only level 1 is finished (no progress was saved).
+    for (const row of rows) expect(row.disabled, row.text).toBe(false);
+    // Level 1's best (1 s) is under every level's gold time.
+    expect(rows[0].text).toContain('best 0:01.00 · gold');
+    expect(rows[0].medal).toContain('medal-gold');
+    expect(rows[1].text).toMatch(/not finished yet · gold \d+:\d\d\.\d\d/);
+    expect(rows[1].medal).toContain('medal-none');
+    // Each card is its level's sky, drawn from the sky model: no two alike, the sun up by day.
+    expect(new Set(rows.map((r) => r.sky)).size).toBe(rows.length);
+    for (const row of rows) expect(row.sky).toMatch(/linear-gradient/);
+    expect(rows[0].body).toBe('sky-card-sun');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('the best run is kept as a ghost: the next attempt shows it where the run was at the same level time', async () => {
     const { page, errors } = await openTestPage(browser);
     const replay = readReplay('level-1') as Replay;

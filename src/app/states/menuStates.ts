@@ -1,7 +1,15 @@
 import { medalFor } from '../../game/rules';
 import { h } from '../../ui/dom';
 import { Overlay } from '../../ui/overlay';
-import { errorScreen, levelSelectScreen, titleScreen, type LevelListEntry } from '../../ui/screens';
+import {
+  errorScreen,
+  levelSelectScreen,
+  titleScreen,
+  type LevelCard,
+  type LevelListEntry,
+} from '../../ui/screens';
+import { skyCard } from '../../render/sky/skyCard';
+import type { Rgb } from '../../render/sky/preetham';
 import type { GameContext } from '../gameContext';
 import { showSettings } from '../settingsWiring';
 import type { GameState, StateName } from './gameState';
@@ -72,8 +80,28 @@ export class TitleState extends MenuState {
   }
 }
 
+/** Whether the level select opens a level: the first always, the others once the one before is finished, or all with the setting. */
+function isOpen(ctx: GameContext, id: string, index: number): boolean {
+  return index === 0 || ctx.progress.settings.unlockAllLevels || ctx.progress.isUnlocked(id);
+}
+
+function css([r, g, b]: Rgb): string {
+  const byte = (v: number) => Math.round(255 * Math.min(1, Math.max(0, v)));
+  return `rgb(${byte(r)}, ${byte(g)}, ${byte(b)})`;
+}
+
+/** The level's sky at its hour as the level select's card. */
+function levelCard(hour: number): LevelCard {
+  const card = skyCard(hour);
+  return {
+    bands: [css(card.bands[0]), css(card.bands[1]), css(card.bands[2])],
+    body: card.body && { ...card.body, color: css(card.body.color) },
+    stars: card.stars,
+  };
+}
+
 function furthestUnlocked(ctx: GameContext): string {
-  const playable = ctx.levels.entries.filter((e) => ctx.progress.isUnlocked(e.id));
+  const playable = ctx.levels.entries.filter((e, i) => isOpen(ctx, e.id, i));
   const unfinished = playable.find((e) => ctx.progress.bestTime(e.id) === undefined);
   return (unfinished ?? playable[playable.length - 1] ?? ctx.levels.entries[0]).id;
 }
@@ -91,11 +119,13 @@ export class LevelSelectState extends MenuState {
       return {
         id: entry.id,
         name: entry.name,
-        // The first level is always open; a broken file is listed so its error can be read.
-        unlocked: index === 0 || ctx.progress.isUnlocked(entry.id) || entry.error !== undefined,
+        // A broken file is listed open so its error can be read.
+        unlocked: isOpen(ctx, entry.id, index) || entry.error !== undefined,
         bestSeconds: best,
         medal,
         broken: entry.error !== undefined,
+        medals,
+        card: entry.level ? levelCard(entry.level.timeOfDay) : undefined,
       };
     });
     ctx.overlay.show(

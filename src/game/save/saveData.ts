@@ -50,6 +50,8 @@ const keyBindingsSchema = z
 const settingsSchema = z.strictObject({
   /** Whether R (the restart input) respawns at the last checkpoint. */
   restartFromCheckpoint: z.boolean().default(true),
+  /** Every level open in the level select, finished or not (progress is still kept as it is). */
+  unlockAllLevels: z.boolean().default(false),
   musicVolume: volume.default(0.7),
   sfxVolume: volume.default(0.8),
   invertCameraY: z.boolean().default(false),

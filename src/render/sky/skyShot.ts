@@ -40,7 +40,8 @@ export async function renderSkyShot(
   try {
     const day = daylightAt(hour);
     scene.clearColor = new Color4(...day.haze, 1);
-    const sky = createSkyDome(scene, day, 256);
+    // The clouds at the medium quality's look but a smaller texture (its noise is made on the CPU).
+    const sky = createSkyDome(scene, day, 128);
     const camera = new FreeCamera('skyShot', Vector3.Zero(), scene);
     camera.fov = 0.9;
     camera.minZ = 0.1;

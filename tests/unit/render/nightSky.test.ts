@@ -11,6 +11,7 @@ import {
 } from '../../../src/render/sky/night';
 import { skyColor, type Rgb } from '../../../src/render/sky/preetham';
 import { DAY_SCHEDULE } from '../../../testing/daySchedule';
+import { skyCard } from '../../../src/render/sky/skyCard';
 
 const luma = (c: Rgb) => 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
 
@@ -142,5 +143,30 @@ describe('the night sky (night.ts): nothing by day, the dusk fading, moon and st
     const inside = [];
     for (let x = 8; x < 24; x++) inside.push(px[(16 * size + x) * 4]);
     expect(Math.max(...inside) - Math.min(...inside)).toBeGreaterThan(20);
+  });
+
+  it("the level select's sky cards: the sun by day, the moon and stars at night, and no two of the twelve alike", () => {
+    const cards = DAY_SCHEDULE.map(skyCard);
+    expect(cards[0].body?.kind).toBe('sun');
+    expect(cards[0].stars).toHaveLength(0);
+    expect(cards[11].body?.kind).toBe('moon');
+    expect(cards[11].stars.length).toBeGreaterThan(10);
+    // The morning's sun stands in the east (left), low; the card's night sky is dark.
+    expect(cards[0].body!.x).toBeLessThan(0.5);
+    expect(luma(cards[11].bands[0])).toBeLessThan(0.2 * luma(cards[0].bands[0]));
+    // Two cards differ by their largest band-colour change, how far the sun or moon moved (in card
+    // widths), or the share of the 14 stars: at least 0.04, about 10 of 255 in one channel.
+    type Card = ReturnType<typeof skyCard>;
+    const difference = (a: Card, b: Card) => {
+      let d = 0;
+      for (let k = 0; k < 3; k++)
+        for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(a.bands[k][c] - b.bands[k][c]));
+      const moved =
+        a.body && b.body ? Math.hypot(a.body.x - b.body.x, a.body.y - b.body.y) : a.body || b.body ? 1 : 0;
+      return Math.max(d, moved, Math.abs(a.stars.length - b.stars.length) / 14);
+    };
+    for (let i = 0; i < cards.length; i++)
+      for (let j = i + 1; j < cards.length; j++)
+        expect(difference(cards[i], cards[j]), `levels ${i + 1} and ${j + 1}`).toBeGreaterThan(0.04);
   });
 });
