@@ -118,11 +118,11 @@ export interface EoeTestApi {
   /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
   environment(): Promise<EnvironmentReport | null>;
   /**
-   * The sky alone (no course) at `hour`, in a scene of its own: one PNG per view (azimuth from +x
-   * toward +z, elevation, degrees) of `width` × `height`, with the sun's and moon's elevations and
-   * the stars drawn.
+   * The sky alone (no course) at each hour, in scenes of their own: per hour one RGBA image (base64)
+   * per view (azimuth from +x toward +z, elevation, degrees) of `width` × `height`, with the sun's
+   * and moon's elevations and the stars drawn.
    */
-  skyShot(hour: number, views: SkyView[], width: number, height: number): Promise<SkyShot>;
+  skyShots(hours: number[], views: SkyView[], width: number, height: number): Promise<SkyShot[]>;
 }
 
 declare global {
@@ -289,8 +289,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       return cameraState();
     },
     environment: async () => (ctx.session ? readEnvironment(ctx.session.scene) : null),
-    skyShot: async (hour, views, width, height) =>
-      (await import('../render/sky/skyShot')).renderSkyShot(ctx.engine, hour, views, width, height),
+    skyShots: async (hours, views, width, height) =>
+      (await import('../render/sky/skyShot')).renderSkyShots(ctx.engine, hours, views, width, height),
     placeBall: (position, velocity = [0, 0, 0]) => {
       const session = ctx.session;
       if (!session) throw new Error('eoe.placeBall: no level loaded');

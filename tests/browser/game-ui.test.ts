@@ -85,12 +85,18 @@ describe('menus and play through the UI (headless Chromium)', () => {
   });
 
   it('level select: "unlock all levels" opens every level; each shows its sky at its hour, its best time and medal', async () => {
-    const { page, errors } = await openTestPage(browser, 'test', { unlockAllLevels: true });
-    await page.evaluate(() =>
-      localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 1 } })),
-    );
-    await page.reload();
-    await page.waitForFunction(() => document.body.dataset.state === 'title');
+    // A save with the setting on and level 1 finished in 1 s, but no level unlocked beyond it.
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    await context.addInitScript(() => {
+      localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data: { unlockAllLevels: true } }));
+      localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 1 } }));
+    });
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    await page.goto(`${inject('baseUrl')}?test`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
     await page.click('#title-screen [data-id="levels"]');
     await page.waitForSelector('#level-select');
     const rows = await page.locator('#level-select [data-id^="level-"]').evaluateAll((buttons) =>

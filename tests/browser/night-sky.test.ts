@@ -3,7 +3,6 @@ import type { Browser } from 'playwright-core';
 import { launchChromium } from '../../testing/chromium';
 import { DAY_SCHEDULE } from '../../testing/daySchedule';
 import { openTestPage } from './gameHelpers';
-import { decodePng } from './image';
 
 /** Two views of the sky alone: low over the west (where the sun sets) and up toward the east-south-east (the moon). */
 const VIEWS = [
@@ -13,7 +12,12 @@ const VIEWS = [
 const WIDTH = 96;
 const HEIGHT = 64;
 
-type Image = ReturnType<typeof decodePng>;
+interface Image {
+  width: number;
+  height: number;
+  /** RGBA bytes. */
+  pixels: Uint8Array;
+}
 
 const luma = (p: Uint8Array, i: number) => 0.2126 * p[i] + 0.7152 * p[i + 1] + 0.0722 * p[i + 2];
 
@@ -86,19 +90,24 @@ describe('the sky from dawn to night (headless Chromium, WebGPU): the sky alone 
     const booted = performance.now();
     const { page, errors } = await openTestPage(browser);
     const started = performance.now();
-    const shoot = async (hour: number) => {
-      const shot = await page.evaluate(
-        ({ hour, views, width, height }) => window.eoe!.skyShot(hour, views, width, height),
-        { hour, views: VIEWS, width: WIDTH, height: HEIGHT },
-      );
-      const images = shot.images.map((url) => decodePng(Buffer.from(url.split(',')[1], 'base64')));
-      return { hour, ...shot, images, stars: images.map(isolatedBright), drawn: shot.stars };
-    };
-    const shots = [];
-    for (const hour of DAY_SCHEDULE) shots.push(await shoot(hour));
-    const again = await shoot(DAY_SCHEDULE[0]);
+    // The twelve hours and level 1's again (the same sky twice must not differ), in one call.
+    const hours = [...DAY_SCHEDULE, DAY_SCHEDULE[0]];
+    const raw = await page.evaluate(
+      ({ hours, views, width, height }) => window.eoe!.skyShots(hours, views, width, height),
+      { hours, views: VIEWS, width: WIDTH, height: HEIGHT },
+    );
+    const all = raw.map((shot) => {
+      const images = shot.images.map((data) => ({
+        width: WIDTH,
+        height: HEIGHT,
+        pixels: new Uint8Array(Buffer.from(data, 'base64')),
+      }));
+      return { ...shot, images, stars: images.map(isolatedBright), drawn: shot.stars };
+    });
+    const shots = all.slice(0, DAY_SCHEDULE.length);
+    const again = all[DAY_SCHEDULE.length];
     console.log(
-      `page ${((started - booted) / 1000).toFixed(1)} s, 13 sky shots ${((performance.now() - started) / 1000).toFixed(1)} s`,
+      `page ${((started - booted) / 1000).toFixed(1)} s, ${hours.length} skies × ${VIEWS.length} views ${((performance.now() - started) / 1000).toFixed(1)} s`,
     );
     console.log(
       shots

@@ -88,6 +88,8 @@ export interface NightSky {
   halo: Mesh | null;
   /** How many stars the layer draws. */
   starCount: number;
+  /** Sizes the stars for a view of `fov` (vertical, radians) over `height` pixels (done before each camera renders). */
+  fitStars(fov: number, height: number): void;
   dispose(): void;
 }
 
@@ -117,6 +119,7 @@ export function createNightSky(scene: Scene, daylight: Daylight): NightSky {
     moon: null,
     halo: null,
     starCount: 0,
+    fitStars: () => undefined,
     dispose() {
       if (observer) scene.onBeforeCameraRenderObservable.remove(observer);
       meshes.forEach((m) => m.dispose());
@@ -188,17 +191,19 @@ export function createNightSky(scene: Scene, daylight: Daylight): NightSky {
     starMaterial.alphaMode = Constants.ALPHA_ADD;
     starMaterial.alpha = 0.999;
     skyLayer(stars, starMaterial, -3);
-    // Re-sized for each camera whose pixel footprint changed (the player's view, a probe, a test shot).
+    // Re-sized for each camera whose pixel footprint changed (the player's view, a probe).
     let lastFootprint = 0;
-    observer = scene.onBeforeCameraRenderObservable.add((camera) => {
-      const height = scene.getEngine().getRenderHeight();
-      const footprint = (camera.fov / Math.max(1, height)) * STAR_RADIUS;
+    nightSky.fitStars = (fov, height) => {
+      const footprint = (fov / Math.max(1, height)) * STAR_RADIUS;
       if (Math.abs(footprint - lastFootprint) < 1e-6 * STAR_RADIUS) return;
       lastFootprint = footprint;
       place((STAR_PIXELS * footprint) / 2);
       stars.updateVerticesData(VertexBuffer.PositionKind, starPositions);
       stars.refreshBoundingInfo();
-    });
+    };
+    observer = scene.onBeforeCameraRenderObservable.add((camera) =>
+      nightSky.fitStars(camera.fov, scene.getEngine().getRenderHeight()),
+    );
     meshes.push(stars);
     materials.push(starMaterial);
     nightSky.stars = stars;

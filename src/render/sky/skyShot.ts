@@ -1,9 +1,9 @@
 import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { Scene } from '@babylonjs/core/scene';
 import { FreeCamera } from '@babylonjs/core/Cameras/freeCamera';
+import { RenderTargetTexture } from '@babylonjs/core/Materials/Textures/renderTargetTexture';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { Color4 } from '@babylonjs/core/Maths/math.color';
-import { CreateScreenshotUsingRenderTargetAsync } from '@babylonjs/core/Misc/screenshotTools';
 import { daylightAt } from './daylight';
 import { createSkyDome } from './skyDome';
 
@@ -14,7 +14,8 @@ export interface SkyView {
 }
 
 export interface SkyShot {
-  /** PNG data URLs, one per view. */
+  hour: number;
+  /** One image per view: RGBA bytes, base64, `width` × `height`. */
   images: string[];
   sunElevation: number;
   moonElevation: number;
@@ -23,45 +24,95 @@ export interface SkyShot {
   night: number;
 }
 
+/** The game camera's vertical field of view (followCamera), radians. */
+const FOV = 0.9;
+
+function base64(bytes: Uint8Array): string {
+  let text = '';
+  for (let i = 0; i < bytes.length; i += 0x8000)
+    text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(text);
+}
+
+async function whenReady(check: () => boolean, timeoutMs = 60_000): Promise<void> {
+  const start = performance.now();
+  while (!check()) {
+    if (performance.now() - start > timeoutMs) throw new Error('skyShot: the sky did not become ready');
+    await new Promise((resolve) => setTimeout(resolve, 16));
+  }
+}
+
 /**
- * The sky alone at an hour, without a course: a scene of its own holding the level's sky dome
- * (SkyMaterial, clouds, haze, the night layer) with the haze as the clear colour, rendered once per
- * view into a render target of `width` × `height` at the game camera's field of view, read back as
- * PNGs. For tests (the night sky's own check) and tools; the engine's own scenes are left alone.
+ * The sky alone at some hours, without a course: one scene per hour holding that hour's sky dome
+ * (SkyMaterial, clouds, haze, the night layer) with the haze as the background, rendered once per
+ * view into a `width` × `height` target at the game camera's field of view and read back. All the
+ * targets render at once, outside the page's frames (which keep drawing what they draw), so a
+ * dozen hours cost one wait for the shaders. For tests (the night sky's own check) and tools.
  */
-export async function renderSkyShot(
+export async function renderSkyShots(
   engine: AbstractEngine,
-  hour: number,
+  hours: readonly number[],
   views: readonly SkyView[],
   width: number,
   height: number,
-): Promise<SkyShot> {
-  const scene = new Scene(engine);
+): Promise<SkyShot[]> {
+  const scenes: Scene[] = [];
   try {
-    const day = daylightAt(hour);
-    scene.clearColor = new Color4(...day.haze, 1);
-    // The clouds at the medium quality's look but a smaller texture (its noise is made on the CPU).
-    const sky = createSkyDome(scene, day, 128);
-    const camera = new FreeCamera('skyShot', Vector3.Zero(), scene);
-    camera.fov = 0.9;
-    camera.minZ = 0.1;
-    camera.maxZ = 800;
-    scene.activeCamera = camera;
-    const images: string[] = [];
-    for (const view of views) {
-      const az = (view.azimuth * Math.PI) / 180;
-      const el = (view.elevation * Math.PI) / 180;
-      camera.setTarget(new Vector3(Math.cos(el) * Math.cos(az), Math.sin(el), Math.cos(el) * Math.sin(az)));
-      images.push(await CreateScreenshotUsingRenderTargetAsync(engine, camera, { width, height }));
+    const setups = hours.map((hour) => {
+      const scene = new Scene(engine);
+      scenes.push(scene);
+      const day = daylightAt(hour);
+      // The clouds at a small texture: their noise is made on the CPU.
+      const sky = createSkyDome(scene, day, 128);
+      const meshes = [
+        sky.box,
+        sky.clouds,
+        sky.haze,
+        sky.night.dome,
+        sky.night.stars,
+        sky.night.halo,
+        sky.night.moon,
+      ];
+      const targets = views.map((view) => {
+        const camera = new FreeCamera('skyShot', Vector3.Zero(), scene);
+        camera.fov = FOV;
+        camera.minZ = 0.1;
+        camera.maxZ = 800;
+        const az = (view.azimuth * Math.PI) / 180;
+        const el = (view.elevation * Math.PI) / 180;
+        camera.setTarget(new Vector3(Math.cos(el) * Math.cos(az), Math.sin(el), Math.cos(el) * Math.sin(az)));
+        scene.activeCamera ??= camera;
+        const target = new RenderTargetTexture('skyShot', { width, height }, scene, false);
+        target.activeCamera = camera;
+        target.renderList = meshes.filter((m) => m !== null);
+        target.clearColor = new Color4(...day.haze, 1);
+        return { camera, target };
+      });
+      sky.night.fitStars(FOV, height);
+      return { hour, day, sky, targets };
+    });
+    await whenReady(() =>
+      setups.every((s) => s.targets.every((t) => t.target.isReadyForRendering() && t.camera.isReady(true))),
+    );
+    for (const { targets } of setups) for (const { target } of targets) target.render();
+    const shots: SkyShot[] = [];
+    for (const { hour, day, sky, targets } of setups) {
+      const images: string[] = [];
+      for (const { target } of targets) {
+        const pixels = (await target.readPixels(0, 0, null, true)) as Uint8Array;
+        images.push(base64(new Uint8Array(pixels.buffer, pixels.byteOffset, pixels.byteLength)));
+      }
+      shots.push({
+        hour,
+        images,
+        sunElevation: day.sunElevation,
+        moonElevation: day.moonElevation,
+        stars: sky.night.starCount,
+        night: day.night,
+      });
     }
-    return {
-      images,
-      sunElevation: day.sunElevation,
-      moonElevation: day.moonElevation,
-      stars: sky.night.starCount,
-      night: day.night,
-    };
+    return shots;
   } finally {
-    scene.dispose();
+    for (const scene of scenes) scene.dispose();
   }
 }
