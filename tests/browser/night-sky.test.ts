@@ -117,16 +117,6 @@ describe('the sky from dawn to night (headless Chromium, WebGPU): the sky alone 
         )
         .join('\n'),
     );
-    expect(difference(shots[0].images, again.images), 'the same hour twice').toBeLessThan(0.5);
-    let least = { d: Infinity, pair: '' };
-    for (let i = 0; i < shots.length; i++)
-      for (let j = i + 1; j < shots.length; j++) {
-        const d = difference(shots[i].images, shots[j].images);
-        if (d < least.d) least = { d, pair: `levels ${i + 1} and ${j + 1}` };
-        expect(d, `levels ${i + 1} and ${j + 1}`).toBeGreaterThan(DISTINCT);
-      }
-    console.log(`least difference: ${least.d.toFixed(2)} (${least.pair})`);
-
     const first = shots[0];
     const last = shots[shots.length - 1];
     expect(meanLuma(last.images)).toBeLessThan(0.3 * meanLuma(first.images));
@@ -137,6 +127,14 @@ describe('the sky from dawn to night (headless Chromium, WebGPU): the sky alone 
     // By day (the sun up) the same test finds no star: clouds, the sun's glow and the dithering are not stars.
     for (const shot of shots.filter((s) => s.sunElevation > 0))
       expect(shot.stars, `${shot.hour} h`).toEqual([0, 0]);
+    expect(difference(shots[0].images, again.images), 'the same hour twice').toBeLessThan(0.5);
+    const pairs: { d: number; pair: string }[] = [];
+    for (let i = 0; i < shots.length; i++)
+      for (let j = i + 1; j < shots.length; j++)
+        pairs.push({ d: difference(shots[i].images, shots[j].images), pair: `levels ${i + 1} and ${j + 1}` });
+    const least = pairs.reduce((a, b) => (b.d < a.d ? b : a));
+    console.log(`least difference: ${least.d.toFixed(2)} (${least.pair})`);
+    for (const { d, pair } of pairs) expect(d, pair).toBeGreaterThan(DISTINCT);
     expect(errors).toEqual([]);
     await page.context().close();
   });
