@@ -101,7 +101,8 @@ export function buildFan(el: ElementOf<'fan'>, ctx: BuildContext): LevelEntity {
   const show = (tick: number) => {
     const seconds = tick / TICK_RATE;
     const on = fanOn(column, seconds);
-    if (on) spin = (spin + (column.airSpeed / el.width) * 0.02) % (2 * Math.PI);
+    // A few turns a second (faster would strobe against the frame rate).
+    if (on) spin = (spin + Math.min(0.2, (column.airSpeed / el.width) * 0.004)) % (2 * Math.PI);
     rotor.rotation.y = spin;
     const travel = seconds * column.airSpeed * STREAK_SPEED_SHARE;
     for (const streak of streaks) {
