@@ -10,10 +10,23 @@ import { padLaunchSpeed, padStruck, padSurface } from '../../../src/game/rules/b
 import { AIR_DENSITY, TICK_SECONDS } from '../../../src/core/constants';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import { levelJson } from './testLevels';
+import { levelElementSchema } from '../../../src/game/levels/levelSchema';
 
 const level = (elements: unknown[]) => parseLevel(levelJson(elements), 'fans.json');
 const fanLevel = (fan: Record<string, unknown>) =>
   level([{ type: 'fan', position: [0, 0, 0], ...fan }]).elements[0] as Parameters<typeof fanColumn>[0];
+
+describe('the schema of fans and bounce pads', () => {
+  it('describes every field (what the level editor shows beside it)', () => {
+    for (const type of ['fan', 'bouncePad']) {
+      const option = levelElementSchema.options.find((o) => o.shape.type.value === type)!;
+      const fields = Object.entries(option.shape).filter(([key]) => key !== 'type' && key !== 'id');
+      expect(fields.length).toBeGreaterThan(3);
+      for (const [key, field] of fields)
+        expect((field as { description?: string }).description, `${type}.${key}`).toMatch(/\w{3}/);
+    }
+  });
+});
 
 describe('fan rules (airFlow.ts)', () => {
   it('fills its defaults and refuses bad values', () => {
