@@ -1,5 +1,6 @@
 import type { LevelData, LevelElement } from '../game/levels';
 import type { Vec3 } from '../core/vec';
+import { fanHousing } from '../game/rules/airFlow';
 
 /** What the ball rolls on, as the level names its looks (bridges are wooden planks). */
 export type GroundSurface = 'stone' | 'wood' | 'grass' | 'metal';
@@ -33,6 +34,13 @@ function contact(e: LevelElement, p: Vec3, r: number): { surface: GroundSurface;
       const lz = dx * Math.sin(a) + dz * Math.cos(a);
       if (Math.abs(lx) > e.size[0] / 2 || Math.abs(lz) > e.size[2] / 2) return null;
       return near(e.surface, bottom - (e.position[1] + e.size[1] / 2));
+    }
+    case 'bouncePad':
+    case 'fan': {
+      // The pad's rubber plate and a fan's grille ring like the metal they are set in.
+      const { center, size } = e.type === 'fan' ? fanHousing(e) : { center: e.position, size: e.size };
+      if (Math.abs(p[0] - center[0]) > size[0] / 2 || Math.abs(p[2] - center[2]) > size[2] / 2) return null;
+      return near('metal', bottom - (center[1] + size[1] / 2));
     }
     case 'cylinder': {
       if (Math.hypot(p[0] - e.position[0], p[2] - e.position[2]) > e.radius) return null;

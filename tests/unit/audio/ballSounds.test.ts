@@ -90,6 +90,16 @@ describe('rolling, impact and splash mappings', () => {
     expect(surfaceUnder(level, [10, 0.5, 4], 0.5)).toBe('wood');
   });
 
+  it('a bounce pad and an upward fan sound as the metal they are set in', () => {
+    const level = levelWith([
+      { type: 'bouncePad', position: [0, -0.2, 0] },
+      { type: 'fan', position: [5, 0, 0] },
+    ]);
+    expect(surfaceUnder(level, [0.5, 0.5, 0.5], 0.5)).toBe('metal');
+    expect(surfaceUnder(level, [5, 0.5, 0.5], 0.5)).toBe('metal');
+    expect(surfaceUnder(level, [2.5, 0.5, 0], 0.5)).toBeNull();
+  });
+
   it('the water surface washes lower than the ground', () => {
     for (const m of MATERIALS)
       expect(rollingParams(3, m, 'water').frequency).toBeLessThan(rollingParams(3, m, 'stone').frequency);
