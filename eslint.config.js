@@ -26,6 +26,7 @@ const SRC = [
   'render',
   'audio',
   'ui',
+  'editor',
   'app',
   'fluidCheck',
 ];
@@ -46,6 +47,8 @@ const LAYERS = {
   render: ['fluid', ...GAME_PURE, 'water'],
   audio: [...GAME_PURE],
   ui: [...GAME_PURE, 'input'],
+  // The level editor: the schema (levels), its own view (Babylon, render's helpers), menus (ui), keys.
+  editor: [...GAME_PURE, 'render', 'ui', 'input'],
   fluidCheck: ['fluid'],
   app: SRC.filter((e) => e !== 'app'),
   main: [...SRC],
@@ -58,10 +61,12 @@ const LAYERS = {
 };
 
 const ELEMENTS = [
-  ...['core', 'fluid', 'physics', 'input', 'render', 'audio', 'ui', 'app', 'fluidCheck'].map((type) => ({
-    type,
-    pattern: `src/${type}`,
-  })),
+  ...['core', 'fluid', 'physics', 'input', 'render', 'audio', 'ui', 'editor', 'app', 'fluidCheck'].map(
+    (type) => ({
+      type,
+      pattern: `src/${type}`,
+    }),
+  ),
   { type: 'levels', pattern: 'src/game/levels' },
   { type: 'rules', pattern: 'src/game/rules' },
   { type: 'replay', pattern: 'src/game/replay' },
@@ -130,6 +135,8 @@ export default tseslint.config(
       'src/game/save/**/*.ts',
       'src/game/replay/**/*.ts',
       'src/game/water/**/*.ts',
+      // The editor's model (schema → panel, edits, undo, files, links): no view.
+      'src/editor/model/**/*.ts',
     ],
     rules: { 'no-restricted-imports': ['error', noBabylon] },
   },

@@ -7,7 +7,6 @@ import { createTitleBackdrop } from '../render/titleBackdrop';
 import { Hud } from '../ui/hud';
 import { DebugOverlay } from '../ui/debugOverlay';
 import { Overlay } from '../ui/overlay';
-import type { GameContext } from './gameContext';
 import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
 import { chooseWater, wantsDiffuse } from './waterSetup';
@@ -17,6 +16,18 @@ import { lookOptions } from '../game/save/settingsPresets';
 import { StateSwitcher } from './states/gameState';
 import { ErrorState, LevelSelectState, LoadingState, TitleState } from './states/menuStates';
 import { PlayingState } from './states/playStates';
+import { EditorState } from './states/editorState';
+import { LevelEditor } from '../editor/levelEditor';
+import { CustomLevelStore } from '../editor/model/levelStore';
+import { importLevelText } from '../editor/model/levelFile';
+import { decodeShareFragment, isShareFragment } from '../editor/model/shareLink';
+import type { LevelData } from '../game/levels';
+import type { GameContext, PlayOrigin } from './gameContext';
+
+/** A level of the player's own as the loader takes it. */
+function customEntry(level: LevelData): LevelEntry {
+  return { id: level.id, fileName: `my-levels/${level.id}.json`, name: level.name, level };
+}
 
 /** In test mode the page draws at most this often on its own (tests ask for frames when they need them). */
 const TEST_MODE_FRAME_MS = 1000;
@@ -36,6 +47,8 @@ export class GameApp {
   framesRendered = 0;
 
   private readonly debug: DebugOverlay;
+  /** Made on the first visit, then kept: the editor's level and history outlast its screen. */
+  private levelEditor: LevelEditor | undefined;
 
   constructor(
     engine: AbstractEngine,
@@ -80,12 +93,51 @@ export class GameApp {
         reducedMotion: progress.settings.reducedMotion,
       }),
       session: undefined,
+      play: this.shippedOrigin(levels.entries[0]?.id ?? 'level-1'),
+      customLevels: new CustomLevelStore(),
       startLevel: (id) => this.startLevel(id),
+      startCustomLevel: (level, origin) => this.startEntry(customEntry(level), origin),
+      openEditor: () => states.switchTo(new EditorState(this.editor)),
+      requestDraw: () => this.requestDraw(),
       showMenu: (name) => states.switchTo(name === 'title' ? new TitleState() : new LevelSelectState()),
       endSession: () => this.endSession(),
     };
     applySettings(this.ctx);
     states.switchTo(new TitleState());
+    // A shared link (#level=…) opens its level in the editor.
+    if (isShareFragment(window.location.hash)) void this.openSharedLevel(window.location.hash);
+  }
+
+  /** The level editor (made on first use). */
+  get editor(): LevelEditor {
+    return (this.levelEditor ??= new LevelEditor());
+  }
+
+  private async openSharedLevel(hash: string): Promise<void> {
+    let message: string;
+    try {
+      const text = await decodeShareFragment(hash);
+      const outcome = importLevelText(text, new TextEncoder().encode(text).byteLength, 'shared link');
+      if (outcome.ok) {
+        this.editor.load(outcome.draft, 'Opened a shared level: Save keeps it in this browser');
+        this.ctx.openEditor();
+        return;
+      }
+      message = outcome.message;
+    } catch (error) {
+      message = (error as Error).message;
+    }
+    this.ctx.states.switchTo(new ErrorState('The shared level cannot be opened', message));
+  }
+
+  /** A level from levels/: its best time under its id, the next level after it. */
+  private shippedOrigin(id: string): PlayOrigin {
+    return {
+      progressId: id,
+      nextLevelId: this.ctx?.levels.next(id)?.id,
+      restart: () => void this.startLevel(id),
+      quit: () => this.ctx.showMenu('levelSelect'),
+    };
   }
 
   /** Loads a level by id (from levels/) and starts playing it. */
@@ -95,22 +147,25 @@ export class GameApp {
       this.ctx.states.switchTo(new ErrorState('Unknown level', `No level with id "${id}" in levels/.`));
       return Promise.resolve();
     }
-    return this.startEntry(entry);
+    return this.startEntry(entry, this.shippedOrigin(id));
   }
 
   /** Loads level text as if it were a file in levels/ (the test API uses this for broken levels). */
   startLevelText(text: string, fileName: string): Promise<void> {
-    return this.startEntry(parseEntry(text, fileName));
+    const entry = parseEntry(text, fileName);
+    return this.startEntry(entry, this.shippedOrigin(entry.id));
   }
 
-  private async startEntry(entry: LevelEntry): Promise<void> {
+  private async startEntry(entry: LevelEntry, origin: PlayOrigin): Promise<void> {
     const token = ++this.loadToken;
     if (!entry.level) {
       const error = entry.error;
       const detail = error
         ? `file: ${error.file}\npath: ${error.path}\nreason: ${error.reason}`
         : `${entry.fileName}: unknown problem`;
-      this.ctx.states.switchTo(new ErrorState(`Level "${entry.fileName}" cannot be loaded`, detail));
+      this.ctx.states.switchTo(
+        new ErrorState(`Level "${entry.fileName}" cannot be loaded`, detail, () => origin.quit()),
+      );
       return;
     }
     this.ctx.states.switchTo(new LoadingState(entry.name));
@@ -131,7 +186,10 @@ export class GameApp {
           render: look.waterRender,
           graphicsQuality: look.graphicsQuality,
         },
-        { track: this.ctx.progress.ghost(entry.level.id), show: settings.showGhost },
+        {
+          track: origin.progressId === null ? undefined : this.ctx.progress.ghost(origin.progressId),
+          show: settings.showGhost,
+        },
         {
           shadows: look.shadows,
           postProcess: look.postProcess,
@@ -144,6 +202,7 @@ export class GameApp {
         return;
       }
       this.ctx.session = session;
+      this.ctx.play = origin;
       applySettings(this.ctx);
       this.ctx.music.setMood(entry.level.timeOfDay);
       this.ctx.hud.clearMessage();
@@ -152,7 +211,11 @@ export class GameApp {
     } catch (error) {
       console.error(error);
       this.ctx.states.switchTo(
-        new ErrorState(`Level "${entry.fileName}" failed to start`, (error as Error)?.stack ?? String(error)),
+        new ErrorState(
+          `Level "${entry.fileName}" failed to start`,
+          (error as Error)?.stack ?? String(error),
+          () => origin.quit(),
+        ),
       );
     }
   }

@@ -29,6 +29,7 @@ import type { WaterRenderMode } from '../render/waterSurface/waterView';
 import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
+import type { EditorProbe } from '../editor/levelEditor';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -116,6 +117,10 @@ export interface EoeTestApi {
   waterEnergy(): Promise<(number | null)[]>;
   /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
   environment(): Promise<EnvironmentReport | null>;
+  /** The level editor's state: its draft, selection, first problem, grid, camera, status line. */
+  editor(): EditorProbe;
+  /** Where a world point is drawn in the open editor, CSS pixels from the page's top left (null when closed). */
+  editorScreenPoint(point: number[]): { x: number; y: number } | null;
 }
 
 declare global {
@@ -324,6 +329,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       ctx.session?.setWaterRender(mode);
       return ctx.session?.waterViewInfo() ?? null;
     },
+    editor: () => app.editor.probe(),
+    editorScreenPoint: (point) => app.editor.screenPoint([point[0], point[1], point[2]]),
   };
   window.eoe = api;
   return api;

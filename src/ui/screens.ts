@@ -4,7 +4,7 @@ import { Overlay } from './overlay';
 /** Each function builds one screen's DOM; the states decide when to show it. */
 
 export function titleScreen(
-  actions: { play: () => void; levels: () => void; settings: () => void },
+  actions: { play: () => void; levels: () => void; editor: () => void; settings: () => void },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel(
@@ -16,6 +16,7 @@ export function titleScreen(
         [
           { id: 'play', label: 'Play', action: actions.play },
           { id: 'levels', label: 'Level select', action: actions.levels },
+          { id: 'editor', label: 'Level editor', action: actions.editor },
           { id: 'settings', label: 'Settings', action: actions.settings },
         ],
         click,
@@ -37,8 +38,10 @@ export interface LevelListEntry {
 
 export function levelSelectScreen(
   levels: LevelListEntry[],
-  actions: { start: (id: string) => void; back: () => void },
+  actions: { start: (id: string) => void; back: () => void; startMine?: (key: string) => void },
   click?: () => void,
+  /** The player's own levels (the editor's), listed under "My levels". */
+  myLevels: LevelListEntry[] = [],
 ): HTMLElement {
   const items: MenuItem[] = levels.map((level, index) => ({
     id: `level-${level.id}`,
@@ -53,12 +56,34 @@ export function levelSelectScreen(
     disabled: !level.unlocked,
     action: () => actions.start(level.id),
   }));
+  for (const level of myLevels)
+    items.push({
+      id: `my-${level.id}`,
+      label: level.name,
+      hint: level.broken
+        ? 'does not load'
+        : level.bestSeconds !== undefined
+          ? `best ${formatTime(level.bestSeconds)}${level.medal ? ` · ${level.medal}` : ''}`
+          : 'not finished yet',
+      action: () => actions.startMine?.(level.id),
+    });
   items.push({ id: 'back', label: 'Back', action: actions.back });
-  return Overlay.panel('level-select', 'Choose a level', [menu(items, click)]);
+  const list = menu(items, click);
+  // One list, so ↑ ↓ run through both parts; the heading sits before the first of the player's own.
+  const firstMine = myLevels.length > 0 ? list.children[levels.length] : null;
+  if (firstMine)
+    list.insertBefore(h('h2', { class: 'menu-heading', id: 'my-levels', text: 'My levels' }), firstMine);
+  return Overlay.panel('level-select', 'Choose a level', [list]);
 }
 
 export function pauseScreen(
-  actions: { resume: () => void; restart: () => void; settings: () => void; quit: () => void },
+  actions: {
+    resume: () => void;
+    restart: () => void;
+    settings: () => void;
+    quit: () => void;
+    quitLabel?: string;
+  },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel('pause-menu', 'Paused', [
@@ -67,7 +92,7 @@ export function pauseScreen(
         { id: 'resume', label: 'Resume', action: actions.resume },
         { id: 'restart', label: 'Restart level', action: actions.restart },
         { id: 'settings', label: 'Settings', action: actions.settings },
-        { id: 'quit', label: 'Quit to level select', action: actions.quit },
+        { id: 'quit', label: actions.quitLabel ?? 'Quit to level select', action: actions.quit },
       ],
       click,
     ),
@@ -76,7 +101,7 @@ export function pauseScreen(
 
 export function gameOverScreen(
   levelName: string,
-  actions: { retry: () => void; quit: () => void },
+  actions: { retry: () => void; quit: () => void; quitLabel?: string },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel('game-over', 'Game over', [
@@ -84,7 +109,7 @@ export function gameOverScreen(
     menu(
       [
         { id: 'retry', label: 'Try again', action: actions.retry },
-        { id: 'quit', label: 'Level select', action: actions.quit },
+        { id: 'quit', label: actions.quitLabel ?? 'Level select', action: actions.quit },
       ],
       click,
     ),
@@ -97,17 +122,19 @@ export interface CompletionSummary {
   bestSeconds: number;
   newBest: boolean;
   medal: string | undefined;
+  /** Whether this was the last of the shipped levels (a level of the player's own is not). */
+  finale?: boolean;
 }
 
 export function levelCompleteScreen(
   summary: CompletionSummary,
-  actions: { next?: () => void; replay: () => void; quit: () => void },
+  actions: { next?: () => void; replay: () => void; quit: () => void; quitLabel?: string },
   click?: () => void,
 ): HTMLElement {
   const items: MenuItem[] = [];
   if (actions.next) items.push({ id: 'next', label: 'Next level', action: actions.next });
   items.push({ id: 'replay', label: 'Play again', action: actions.replay });
-  items.push({ id: 'quit', label: 'Level select', action: actions.quit });
+  items.push({ id: 'quit', label: actions.quitLabel ?? 'Level select', action: actions.quit });
   return Overlay.panel('level-complete', `${summary.levelName} complete`, [
     h('dl', { class: 'results' }, [
       h('dt', { text: 'Time' }),
@@ -124,7 +151,9 @@ export function levelCompleteScreen(
         text: summary.medal ?? 'none',
       }),
     ]),
-    actions.next ? null : h('p', { class: 'finale', text: 'That was the last level. Well rolled!' }),
+    actions.next || summary.finale === false
+      ? null
+      : h('p', { class: 'finale', text: 'That was the last level. Well rolled!' }),
     menu(items, click),
   ]);
 }

@@ -1,7 +1,15 @@
 import type { GameContext } from '../gameContext';
 
 export type StateName =
-  'title' | 'levelSelect' | 'loading' | 'playing' | 'paused' | 'gameOver' | 'levelComplete' | 'error';
+  | 'title'
+  | 'levelSelect'
+  | 'loading'
+  | 'playing'
+  | 'paused'
+  | 'gameOver'
+  | 'levelComplete'
+  | 'error'
+  | 'editor';
 
 /**
  * One screen of the game (SpacePirates' States/): `enter` builds what it

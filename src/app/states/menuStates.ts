@@ -2,7 +2,9 @@ import { medalFor } from '../../game/rules';
 import { h } from '../../ui/dom';
 import { Overlay } from '../../ui/overlay';
 import { errorScreen, levelSelectScreen, titleScreen, type LevelListEntry } from '../../ui/screens';
-import type { GameContext } from '../gameContext';
+import type { GameContext, PlayOrigin } from '../gameContext';
+import { checkDraft } from '../../editor/model/validation';
+import { customProgressId, type SavedLevel } from '../../editor/model/levelStore';
 import { showSettings } from '../settingsWiring';
 import type { GameState, StateName } from './gameState';
 
@@ -51,6 +53,7 @@ export class TitleState extends MenuState {
         // Play continues with the furthest level unlocked.
         play: () => void ctx.startLevel(furthestUnlocked(ctx)),
         levels: () => ctx.showMenu('levelSelect'),
+        editor: () => ctx.openEditor(),
         settings: () => {
           this.inSettings = true;
           showSettings(ctx, () => this.showTitle(ctx));
@@ -98,16 +101,87 @@ export class LevelSelectState extends MenuState {
         broken: entry.error !== undefined,
       };
     });
-    ctx.overlay.show(
-      levelSelectScreen(entries, { start: (id) => void ctx.startLevel(id), back: () => this.back(ctx) }, () =>
-        ctx.sounds.play('menu'),
-      ),
-    );
+    const show = (mine: MyLevel[]) =>
+      ctx.overlay.show(
+        levelSelectScreen(
+          entries,
+          {
+            start: (id) => void ctx.startLevel(id),
+            back: () => this.back(ctx),
+            startMine: (key) => playMine(ctx, mine, key),
+          },
+          () => ctx.sounds.play('menu'),
+          mine.map((m) => m.entry),
+        ),
+      );
+    show([]);
+    // The player's own levels come from IndexedDB: listed once they have been read.
+    void myLevels(ctx).then((mine) => {
+      if (ctx.states.current === this && mine.length > 0) show(mine);
+    });
   }
 
   protected override back(ctx: GameContext): void {
     ctx.showMenu('title');
   }
+}
+
+interface MyLevel {
+  entry: LevelListEntry;
+  check: ReturnType<typeof checkDraft>;
+  fileName: string;
+}
+
+/** The saved levels, each checked by parseLevel, with its own best time (`custom:<id>`). */
+async function myLevels(ctx: GameContext): Promise<MyLevel[]> {
+  let saved: SavedLevel[];
+  try {
+    saved = await ctx.customLevels.list();
+  } catch (error) {
+    console.warn(`My levels cannot be read: ${(error as Error).message}`);
+    return [];
+  }
+  return saved.map((record) => {
+    const fileName = `my-levels/${record.key}.json`;
+    const check = checkDraft(record.draft, fileName);
+    const best = check.ok ? ctx.progress.bestTime(customProgressId(check.level.id)) : undefined;
+    const medal =
+      best !== undefined && check.ok ? (medalFor(best, check.level.medals) ?? undefined) : undefined;
+    return {
+      entry: {
+        id: record.key,
+        name: record.name,
+        unlocked: true,
+        bestSeconds: best,
+        medal,
+        broken: !check.ok,
+      },
+      check,
+      fileName,
+    };
+  });
+}
+
+function playMine(ctx: GameContext, mine: MyLevel[], key: string): void {
+  const chosen = mine.find((m) => m.entry.id === key);
+  if (!chosen) return;
+  const check = chosen.check;
+  if (!check.ok) {
+    const { path, reason } = check.problem;
+    ctx.states.switchTo(
+      new ErrorState(
+        `Level "${chosen.fileName}" cannot be loaded`,
+        `file: ${chosen.fileName}\npath: ${path}\nreason: ${reason}`,
+      ),
+    );
+    return;
+  }
+  const origin: PlayOrigin = {
+    progressId: customProgressId(check.level.id),
+    restart: () => void ctx.startCustomLevel(check.level, origin),
+    quit: () => ctx.showMenu('levelSelect'),
+  };
+  void ctx.startCustomLevel(check.level, origin);
 }
 
 export class LoadingState extends MenuState {
@@ -132,6 +206,8 @@ export class ErrorState extends MenuState {
   constructor(
     private readonly title: string,
     private readonly detail: string,
+    /** Where Back goes (default: the level list). */
+    private readonly backTo?: () => void,
   ) {
     super();
   }
@@ -143,6 +219,7 @@ export class ErrorState extends MenuState {
   }
 
   protected override back(ctx: GameContext): void {
-    ctx.showMenu('levelSelect');
+    if (this.backTo) this.backTo();
+    else ctx.showMenu('levelSelect');
   }
 }

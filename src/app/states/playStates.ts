@@ -101,9 +101,10 @@ export class PausedState extends SessionState {
       pauseScreen(
         {
           resume: () => ctx.states.switchTo(new PlayingState()),
-          restart: () => void ctx.startLevel(this.session(ctx).level.id),
+          restart: () => ctx.play.restart(),
           settings: () => this.showSettings(ctx),
-          quit: () => ctx.showMenu('levelSelect'),
+          quit: () => ctx.play.quit(),
+          quitLabel: ctx.play.quitLabel,
         },
         click,
       ),
@@ -149,7 +150,8 @@ export class GameOverState extends SessionState {
             this.session(ctx).tick({ ...NEUTRAL_INPUT, restart: true });
             this.afterTicks(ctx);
           },
-          quit: () => ctx.showMenu('levelSelect'),
+          quit: () => ctx.play.quit(),
+          quitLabel: ctx.play.quitLabel,
         },
         () => ctx.sounds.play('menu'),
       ),
@@ -160,7 +162,7 @@ export class GameOverState extends SessionState {
     const session = this.session(ctx);
     const input = ctx.input.pollFrame();
     if (input.pause) {
-      ctx.showMenu('levelSelect');
+      ctx.play.quit();
       return;
     }
     ctx.overlay.padInput(input.menuMove, input.confirm);
@@ -184,22 +186,35 @@ export class LevelCompleteState extends SessionState {
   enter(ctx: GameContext): void {
     const session = this.session(ctx);
     const level = session.level;
-    const next = ctx.levels.next(level.id);
-    const newBest = ctx.progress.complete(
-      level.id,
-      this.seconds,
-      next?.id,
-      session.ghostRecorder.finish(this.seconds),
-    );
-    const best = ctx.progress.bestTime(level.id) ?? this.seconds;
+    const origin = ctx.play;
+    const next = origin.nextLevelId ? ctx.levels.find(origin.nextLevelId) : undefined;
+    // A play-test (no progress id) records nothing: its level may change before it is saved.
+    const newBest =
+      origin.progressId !== null &&
+      ctx.progress.complete(
+        origin.progressId,
+        this.seconds,
+        next?.id,
+        session.ghostRecorder.finish(this.seconds),
+      );
+    const best = (origin.progressId !== null && ctx.progress.bestTime(origin.progressId)) || this.seconds;
     const medal = medalFor(this.seconds, level.medals) ?? undefined;
     ctx.overlay.show(
       levelCompleteScreen(
-        { levelName: level.name, seconds: this.seconds, bestSeconds: best, newBest, medal },
+        {
+          levelName: level.name,
+          seconds: this.seconds,
+          bestSeconds: best,
+          newBest,
+          medal,
+          // The last shipped level; a level of the player's own has no finale.
+          finale: origin.progressId !== null && ctx.levels.find(origin.progressId) !== undefined,
+        },
         {
           next: next ? () => void ctx.startLevel(next.id) : undefined,
-          replay: () => void ctx.startLevel(level.id),
-          quit: () => ctx.showMenu('levelSelect'),
+          replay: () => origin.restart(),
+          quit: () => origin.quit(),
+          quitLabel: origin.quitLabel,
         },
         () => ctx.sounds.play('menu'),
       ),
@@ -208,7 +223,7 @@ export class LevelCompleteState extends SessionState {
 
   override frame(ctx: GameContext): void {
     const input = ctx.input.pollFrame();
-    if (input.pause) ctx.showMenu('levelSelect');
+    if (input.pause) ctx.play.quit();
     else ctx.overlay.padInput(input.menuMove, input.confirm);
   }
 }
