@@ -23,13 +23,14 @@ import {
   setAtPath,
   setTarget,
   targetFields,
+  withSpawnAbove,
   type DraftLevel,
   type TargetId,
 } from './model/levelDraft';
 import { exportFileName, exportText, importLevelText } from './model/levelFile';
 import type { CustomLevelStore } from './model/levelStore';
 import { panelFields } from './model/panelModel';
-import { proxyBottom, proxyOf, type Proxy } from './model/proxyShapes';
+import { proxyOf, restOn } from './model/proxyShapes';
 import { encodeShareFragment, MAX_LEVEL_BYTES } from './model/shareLink';
 import {
   DEFAULT_GRID,
@@ -80,6 +81,8 @@ const DRAFT_FILE = 'editor';
 
 interface Drag {
   pointerId: number;
+  /** What was clicked: a click that does not move selects it alone. */
+  grabbed: TargetId;
   /** Targets being moved and their values when the drag began. */
   start: { id: TargetId; value: Draft }[];
   /** Where the grab began on the plane of the grab. */
@@ -281,11 +284,9 @@ export class LevelEditor {
     if (kind === 'spawn' || kind === 'goal') {
       const before = getTarget(draft, kind) as Draft;
       const fields = this.fieldsOf(kind);
-      const at = restOn(
-        moveValue(before, fields, minus(point, (before.position as Vec3) ?? point)),
-        fields,
-        point[1],
-      );
+      const position = (before.position as Vec3 | undefined) ?? point;
+      const delta: Vec3 = [point[0] - position[0], point[1] - position[1], point[2] - position[2]];
+      const at = restOn(moveValue(before, fields, delta), fields, point[1]);
       this.apply(changeOne(`Place ${kind}`, draft, kind, at));
       return;
     }
@@ -448,14 +449,10 @@ export class LevelEditor {
     let draft = this.history.draft;
     if (fromSelection) {
       const id = this.selectedTargets()[0];
-      const value = id === undefined ? undefined : getTarget(draft, id);
-      if (id === undefined || !value) return this.say('Select where to start first');
-      const top = proxyTop(proxyOf(value, this.fieldsOf(id)));
-      const spawn = getTarget(draft, 'spawn') as Draft;
-      const anchor = proxyOf(value, this.fieldsOf(id)).shapes[0]?.centre;
-      if (top === null || !anchor) return this.say('The selection has no place to start on');
-      // The ball (0.5 m) set just above the selection's top.
-      draft = setTarget(draft, 'spawn', { ...spawn, position: [anchor[0], top + 0.6, anchor[2]] });
+      if (id === undefined) return this.say('Select where to start first');
+      const moved = withSpawnAbove(LEVEL_EDITOR_SCHEMA, draft, id);
+      if (!moved) return this.say('The selection has no place to start on');
+      draft = moved;
     }
     const check = checkDraft(draft, DRAFT_FILE);
     if (!check.ok) {
@@ -605,6 +602,7 @@ export class LevelEditor {
     const anchorPoint = (anchorValue.position ?? anchorValue.from ?? anchor) as Vec3;
     this.drag = {
       pointerId: event.pointerId,
+      grabbed: hit.id,
       start,
       from: hit.point,
       anchor: anchorPoint,
@@ -649,7 +647,10 @@ export class LevelEditor {
     this.drag = null;
     const preview = this.preview;
     this.preview = null;
-    if (!drag.moved || !preview) return this.refresh();
+    if (!drag.moved || !preview) {
+      this.selection = [drag.grabbed];
+      return this.refresh();
+    }
     const changes = drag.start
       .map(({ id, value }) => ({ target: id, before: value, after: getTarget(preview, id) as Draft }))
       .filter((c) => JSON.stringify(c.before) !== JSON.stringify(c.after));
@@ -812,22 +813,4 @@ export class LevelEditor {
       openList: this.openList,
     };
   }
-}
-
-function minus(a: Vec3, b: Vec3): Vec3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-
-/** Lifts a new element so its lowest solid part sits at `height` (a box on the ground, not half in it). */
-function restOn(value: Draft, fields: ReturnType<typeof targetFields>, height: number): Draft {
-  const bottom = proxyBottom(proxyOf(value, fields));
-  if (bottom === null) return value;
-  return moveValue(value, fields, [0, Math.round((height - bottom) * 1e9) / 1e9, 0]);
-}
-
-/** The highest y of a proxy's solid shapes. */
-function proxyTop(proxy: Proxy): number | null {
-  const solid = proxy.shapes.filter((s) => !s.ghost);
-  if (solid.length === 0) return null;
-  return Math.max(...solid.map((s) => s.centre[1] + s.size[1] / 2));
 }

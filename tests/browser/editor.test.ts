@@ -106,6 +106,33 @@ describe('the level editor (headless Chromium)', () => {
     probe = await editor(page);
     expect(probe.selection).toEqual(['spawn']);
 
+    // Shift-click selects the box and the pool together; an arrow key moves both a grid step (0.5 m).
+    await clickWorld(page, [0, 0, -1]);
+    await page.keyboard.down('Shift');
+    await clickWorld(page, [3.5, 0.75, 3]);
+    await page.keyboard.up('Shift');
+    expect((await editor(page)).selection).toEqual([0, 1]);
+    await page.keyboard.press('ArrowRight');
+    probe = await editor(page);
+    expect(probe.draft.elements.map((e) => (e.position as number[])[0])).toEqual([0.5, 4]);
+    // R turns them a quarter: the box by its rotationY, the pool (no angle of its own) by its size.
+    await page.keyboard.press('KeyR');
+    probe = await editor(page);
+    expect(probe.draft.elements.map((e) => [e.rotationY, e.size])).toEqual([
+      [90, [3, 0.5, 10]],
+      [undefined, [1.5, 0.75, 1.5]],
+    ]);
+    await page.keyboard.press('ControlOrMeta+Z');
+    await page.keyboard.press('ControlOrMeta+Z');
+    expect((await editor(page)).draft.elements).toEqual(EXPECTED.elements);
+
+    // The free camera: C switches, and a click still finds what is under it.
+    await page.keyboard.press('KeyC');
+    expect((await editor(page)).camera.mode).toBe('free');
+    await clickWorld(page, [0, 0, -1]);
+    expect((await editor(page)).selection).toEqual([0]);
+    await page.keyboard.press('KeyC');
+
     // Keys: delete the pool, then undo and redo the delete, then undo it again.
     await page.click('#editor-outline [data-target="1"]');
     await page.keyboard.press('Delete');
@@ -160,7 +187,26 @@ describe('the level editor (headless Chromium)', () => {
     const mine = page.locator('#level-select [data-id="my-my-level"]');
     await mine.waitFor();
     expect(await mine.textContent()).toContain('My level');
+    expect(await mine.textContent()).toContain('not finished yet');
     expect(await page.locator('#my-levels').textContent()).toBe('My levels');
+
+    // Played from My levels, it keeps a best time of its own (apart from the shipped levels').
+    await mine.click();
+    await page.waitForFunction(() => window.eoe?.state().screen === 'playing', undefined, {
+      timeout: 60_000,
+    });
+    await page.evaluate(() => window.eoe!.setInput({ moveY: 1 }));
+    let state = await gameState(page);
+    for (let chunk = 0; chunk < 8 && state.status !== 'complete'; chunk++)
+      state = await page.evaluate(() => window.eoe!.step(60));
+    expect(state.status).toBe('complete');
+    await page.waitForSelector('#level-complete');
+    const bestTimes = await page.evaluate(() => JSON.parse(localStorage.getItem('eoe.bestTimes')!).data);
+    expect(Object.keys(bestTimes)).toEqual(['custom:my-level']);
+    expect(bestTimes['custom:my-level']).toBeCloseTo(state.elapsedSeconds, 6);
+    await page.click('#level-complete [data-id="quit"]');
+    await page.locator('#level-select [data-id="my-my-level"]').waitFor();
+    expect(await page.locator('#level-select [data-id="my-my-level"]').textContent()).toContain('best 0:0');
     await page.click('#level-select [data-id="back"]');
 
     await page.click('[data-id="editor"]');

@@ -2,6 +2,7 @@ import type { z } from 'zod';
 import { LEVEL_SCHEMA_VERSION, levelSchema } from '../../game/levels';
 import { defaultObject, describeSchema, type ElementKind, type FieldEntry } from './schemaForm';
 import { isPointModel, moveValue, type Draft } from './transforms';
+import { proxyOf, proxyTop } from './proxyShapes';
 import type { Vec3 } from '../../core/vec';
 
 /**
@@ -190,4 +191,29 @@ export function pasteCopies(
     if (typeof copy.id === 'string') used.add(copy.id);
     return copy;
   });
+}
+
+/** How far above a target's top a play-test from it sets the ball's centre down, m (its radius and a little). */
+const SPAWN_CLEARANCE = 0.6;
+
+/**
+ * The draft with its spawn moved above a target (a play-test from there): over the centre of the
+ * target's first shape, SPAWN_CLEARANCE above its top. Null when the target has nothing to stand on.
+ */
+export function withSpawnAbove(schema: EditorSchema, draft: DraftLevel, target: TargetId): DraftLevel | null {
+  const value = getTarget(draft, target);
+  const spawn = getTarget(draft, 'spawn');
+  if (!value || !spawn || target === 'level') return null;
+  const proxy = proxyOf(value, targetFields(schema, draft, target));
+  const top = proxyTop(proxy);
+  const centre = proxy.shapes.find((s) => !s.ghost)?.centre;
+  if (top === null || !centre) return null;
+  return setTarget(draft, 'spawn', {
+    ...spawn,
+    position: [centre[0], round(top + SPAWN_CLEARANCE), centre[2]],
+  });
+}
+
+function round(v: number): number {
+  return Math.round(v * 1e9) / 1e9;
 }

@@ -1,5 +1,5 @@
 import type { FieldEntry } from './schemaForm';
-import { asVec3, isExtentModel, isPointModel, type Draft } from './transforms';
+import { asVec3, isExtentModel, isPointModel, moveValue, type Draft } from './transforms';
 import type { Vec3 } from '../../core/vec';
 
 /**
@@ -140,4 +140,18 @@ export function proxyBottom(proxy: Proxy): number | null {
     bottom = bottom === null ? y : Math.min(bottom, y);
   }
   return bottom;
+}
+
+/** The highest y of a proxy's solid shapes, or null when it has none. */
+export function proxyTop(proxy: Proxy): number | null {
+  const solid = proxy.shapes.filter((s) => !s.ghost);
+  if (solid.length === 0) return null;
+  return Math.max(...solid.map((s) => s.centre[1] + s.size[1] / 2));
+}
+
+/** Lifts a value so its lowest solid part sits at `height` (a new box on the ground, not half in it). */
+export function restOn(value: Draft, fields: FieldEntry[], height: number): Draft {
+  const bottom = proxyBottom(proxyOf(value, fields));
+  if (bottom === null) return value;
+  return moveValue(value, fields, [0, Math.round((height - bottom) * 1e9) / 1e9, 0]);
 }

@@ -17,6 +17,7 @@ import {
   targetFields,
   type DraftLevel,
 } from '../../../src/editor/model/levelDraft';
+import { panelFields } from '../../../src/editor/model/panelModel';
 import { snappedDragDelta, snapPoint, snapValue } from '../../../src/editor/model/snapping';
 import { moveValue, resizeValue, rotateValue } from '../../../src/editor/model/transforms';
 import { checkDraft, parsePath, problemTarget } from '../../../src/editor/model/validation';
@@ -216,6 +217,24 @@ describe('an error shows on the element it concerns', () => {
       'edited.json',
     );
     expect(duplicate).toMatchObject({ ok: false, problem: { target: 1, field: ['id'] } });
+  });
+});
+
+describe('the panel puts the problem on its field', () => {
+  it('a tuple item, a nested field, and nothing on the other fields', () => {
+    const rows = panelFields(
+      fieldsOf('box'),
+      { ...box(0), size: [2, -1, 2] },
+      { field: ['size', 1], reason: 'too small' },
+    );
+    expect(rows.filter((r) => r.error).map((r) => [r.key, r.error, r.errorItem])).toEqual([
+      ['size', 'too small', 1],
+    ]);
+    const gate = newElement(S, kindOf(S, 'gate')!, [0, 0, 0], newLevelDraft());
+    const nested = panelFields(fieldsOf('gate'), gate, { field: ['trigger', 'blockId'], reason: 'required' });
+    const trigger = nested.find((r) => r.key === 'trigger')!;
+    expect(trigger.error).toBeUndefined();
+    expect(trigger.children!.filter((r) => r.error).map((r) => r.path)).toEqual([['trigger', 'blockId']]);
   });
 });
 
