@@ -16,7 +16,10 @@ import type { Mesh } from '@babylonjs/core/Meshes/mesh';
 import type { LinesMesh } from '@babylonjs/core/Meshes/linesMesh';
 import type { Vec3 } from '../core/vec';
 import { hashString } from '../core/random';
+import { SURFACE_COLORS } from '../render/materials/lookCache';
 import type { Proxy } from './model/proxyShapes';
+// Registers mesh.enableEdgesRendering (its line shader has a WGSL version).
+import '@babylonjs/core/Rendering/edgesRenderer';
 import type { TargetId } from './model/levelDraft';
 
 /** How the editor looks at the level: straight down (orthographic) or from any side. */
@@ -52,12 +55,14 @@ const GRID_EXTENT = 60;
 /** Straight down, but not exactly (the look-at's up would be undefined): +z up on screen. */
 const TOP_BETA = 1e-4;
 
-function tint(type: string): Color3 {
+/** A target's colour: its surface's (stone, wood, …) where it has one, else one of its type's own. */
+function tint(type: string, surface: string | undefined): Color3 {
   if (type === 'water') return new Color3(0.2, 0.45, 0.95);
   if (type === 'goal') return new Color3(0.2, 0.9, 0.35);
   if (type === 'spawn') return new Color3(1, 0.6, 0.15);
-  const hue = (hashString(type) % 360) / 360;
-  return Color3.FromHSV(hue * 360, 0.45, 0.85);
+  const look = surface && (SURFACE_COLORS as Record<string, readonly number[]>)[surface];
+  if (look) return new Color3(look[0], look[1], look[2]);
+  return Color3.FromHSV(hashString(type) % 360, 0.4, 0.85);
 }
 
 /**
@@ -150,18 +155,18 @@ export class EditorView {
   }
 
   /** Draws the targets; those whose proxy and state are as last time are left alone. */
-  sync(targets: { id: TargetId; type: string; proxy: Proxy; state: ProxyState }[]): void {
+  sync(targets: { id: TargetId; type: string; surface?: string; proxy: Proxy; state: ProxyState }[]): void {
     const seen = new Set<string>();
     for (const target of targets) {
       const key = String(target.id);
       seen.add(key);
-      const signature = JSON.stringify([target.type, target.proxy, target.state]);
+      const signature = JSON.stringify([target.type, target.surface, target.proxy, target.state]);
       const current = this.drawn.get(key);
       if (current?.signature === signature) continue;
       for (const mesh of current?.meshes ?? []) mesh.dispose();
       this.drawn.set(key, {
         signature,
-        meshes: this.build(target.id, target.type, target.proxy, target.state),
+        meshes: this.build(target, target.proxy, target.state),
       });
     }
     for (const [key, entry] of this.drawn) {
@@ -171,7 +176,11 @@ export class EditorView {
     }
   }
 
-  private build(id: TargetId, type: string, proxy: Proxy, state: ProxyState): (Mesh | LinesMesh)[] {
+  private build(
+    { id, type, surface }: { id: TargetId; type: string; surface?: string },
+    proxy: Proxy,
+    state: ProxyState,
+  ): (Mesh | LinesMesh)[] {
     const meshes: (Mesh | LinesMesh)[] = [];
     const translucent = type === 'water' || type === 'goal';
     for (const shape of proxy.shapes) {
@@ -186,7 +195,13 @@ export class EditorView {
       mesh.position.set(...shape.centre);
       mesh.rotation.set(shape.rotation[0], shape.rotation[1], shape.rotation[2]);
       const alpha = shape.ghost ? 0.3 : translucent ? 0.55 : 1;
-      mesh.material = this.material(type, alpha, state);
+      mesh.material = this.material(type, surface, alpha, state);
+      if (state.selected || state.error) {
+        // Outlined: yellow when selected, red where parseLevel finds the level's problem.
+        mesh.enableEdgesRendering();
+        mesh.edgesWidth = 6;
+        mesh.edgesColor = state.error ? new Color4(1, 0.2, 0.2, 1) : new Color4(1, 0.85, 0.25, 1);
+      }
       mesh.metadata = { editorTarget: id };
       // Ghosts (a trigger, where a mover goes) are picked with their element all the same.
       mesh.isPickable = true;
@@ -206,15 +221,20 @@ export class EditorView {
     return meshes;
   }
 
-  private material(type: string, alpha: number, state: ProxyState): StandardMaterial {
-    const key = `${type}|${alpha}|${state.selected}|${state.error}`;
+  private material(
+    type: string,
+    surface: string | undefined,
+    alpha: number,
+    state: ProxyState,
+  ): StandardMaterial {
+    const key = `${type}|${surface}|${alpha}|${state.selected}|${state.error}`;
     let material = this.materials.get(key);
     if (!material) {
       material = new StandardMaterial(`editor-${key}`, this.scene);
-      const base = state.error ? new Color3(0.95, 0.15, 0.15) : tint(type);
+      const base = state.error ? new Color3(0.95, 0.15, 0.15) : tint(type, surface);
       material.diffuseColor = base;
       material.specularColor = new Color3(0.05, 0.05, 0.05);
-      material.emissiveColor = state.selected ? new Color3(0.55, 0.45, 0.1) : base.scale(0.15);
+      material.emissiveColor = state.selected ? new Color3(0.35, 0.28, 0.05) : base.scale(0.15);
       material.alpha = alpha;
       this.materials.set(key, material);
     }

@@ -754,6 +754,7 @@ export class LevelEditor {
         targets.map(({ id, type }) => ({
           id,
           type,
+          surface: stringField(getTarget(draft, id), 'surface'),
           proxy: proxyOf(getTarget(draft, id) ?? {}, this.fieldsOf(id)),
           state: { selected: selected.has(String(id)), error: problem?.target === id },
         })),
@@ -813,4 +814,9 @@ export class LevelEditor {
       openList: this.openList,
     };
   }
+}
+
+function stringField(value: Draft | undefined, key: string): string | undefined {
+  const v = value?.[key];
+  return typeof v === 'string' ? v : undefined;
 }

@@ -85,6 +85,24 @@ const FORBIDDEN: [kind: string, filePath: string, code: string, rule: string][] 
     'boundaries/dependencies',
   ],
   [
+    'editor → game/simulation (the editor draws its own proxies)',
+    'src/editor/x.ts',
+    "import { GameSimulation } from '../game/simulation/GameSimulation';\nexport const a = GameSimulation;\n",
+    'boundaries/dependencies',
+  ],
+  [
+    'render → editor (app imports the editor, nothing below it does)',
+    'src/render/x.ts',
+    "import { LevelEditor } from '../editor/levelEditor';\nexport const a = LevelEditor;\n",
+    'boundaries/dependencies',
+  ],
+  [
+    'Babylon in the editor model',
+    'src/editor/model/x.ts',
+    "import { Vector3 } from '@babylonjs/core/Maths/math.vector';\nexport const a = Vector3;\n",
+    'no-restricted-imports',
+  ],
+  [
     'tools → tests',
     'tools/bench/x.ts',
     "import { poolLevel } from '../../tests/unit/water/pools';\nexport const a = poolLevel;\n",
@@ -131,6 +149,16 @@ const ALLOWED: [kind: string, filePath: string, code: string][] = [
     'render → game/levels',
     'src/render/x.ts',
     "import type { LevelData } from '../game/levels/levelSchema';\nexport type A = LevelData;\n",
+  ],
+  [
+    'editor → game/levels',
+    'src/editor/x.ts',
+    "import { parseLevel } from '../game/levels/parseLevel';\nexport const a = parseLevel;\n",
+  ],
+  [
+    'app → editor',
+    'src/app/x.ts',
+    "import { LevelEditor } from '../editor/levelEditor';\nexport const a = LevelEditor;\n",
   ],
   [
     'tools → testing',
