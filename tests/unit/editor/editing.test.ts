@@ -18,6 +18,7 @@ import {
   type DraftLevel,
 } from '../../../src/editor/model/levelDraft';
 import { panelFields } from '../../../src/editor/model/panelModel';
+import { proxyOf } from '../../../src/editor/model/proxyShapes';
 import { snappedDragDelta, snapPoint, snapValue } from '../../../src/editor/model/snapping';
 import { moveValue, resizeValue, rotateValue } from '../../../src/editor/model/transforms';
 import { checkDraft, parsePath, problemTarget } from '../../../src/editor/model/validation';
@@ -181,6 +182,30 @@ describe('snapping and transforms', () => {
       'medals',
     ]);
   });
+});
+
+describe('every element type of the schema can be placed, moved, turned and resized', () => {
+  for (const kind of S.kinds) {
+    it(kind.type, () => {
+      const draft = newLevelDraft();
+      const placed = newElement(S, kind, [2, 0.5, 3], draft);
+      const fields = kind.fields;
+      const moved = moveValue(placed, fields, [1, 0, -1]);
+      expect(proxyOf(moved, fields).shapes[0].centre[0]).toBeCloseTo(
+        proxyOf(placed, fields).shapes[0].centre[0] + 1,
+        9,
+      );
+      const resized = resizeValue(moved, fields, 'horizontal', 0.5);
+      expect(resized).not.toEqual(moved);
+      const turned = rotateValue(resized, fields, 90);
+      // What has an angle or a segment turns; a size without an angle swaps x and z (a square one
+      // looks the same); a lone sphere (a checkpoint) looks the same either way.
+      if (fields.some((f) => f.key === 'rotationY' || f.key === 'to')) expect(turned).not.toEqual(resized);
+      else if (Array.isArray(resized.size)) expect(turned.size).toEqual([...resized.size].reverse());
+      const check = checkDraft({ ...draft, elements: [turned] }, 'edited.json');
+      expect(check.ok ? 'ok' : `${check.problem.path}: ${check.problem.reason}`).toBe('ok');
+    });
+  }
 });
 
 describe('an error shows on the element it concerns', () => {
