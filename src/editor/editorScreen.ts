@@ -4,7 +4,7 @@ import { GRID_STEPS } from './model/snapping';
 import type { PanelField } from './model/panelModel';
 import { pathKey, propertiesForm, type FieldEdit } from './propertiesPanel';
 import type { TargetId } from './model/levelDraft';
-import type { CameraMode } from './editorView';
+import type { CameraMode } from './model/cameraPose';
 
 /** What the screen's buttons ask of the editor. */
 export interface EditorScreenActions {

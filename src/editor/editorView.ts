@@ -21,28 +21,7 @@ import type { Proxy } from './model/proxyShapes';
 // Registers mesh.enableEdgesRendering (its line shader has a WGSL version).
 import '@babylonjs/core/Rendering/edgesRenderer';
 import type { TargetId } from './model/levelDraft';
-
-/** How the editor looks at the level: straight down (orthographic) or from any side. */
-export type CameraMode = 'top' | 'free';
-
-/** The camera's pose, kept by the editor across play-tests. */
-export interface CameraPose {
-  mode: CameraMode;
-  target: Vec3;
-  /** Free camera: distance to the target, m; top view: the height of the view, m. */
-  distance: number;
-  /** Free camera's orbit angles (Babylon's ArcRotateCamera alpha and beta), radians. */
-  alpha: number;
-  beta: number;
-}
-
-export const DEFAULT_CAMERA: CameraPose = {
-  mode: 'top',
-  target: [0, 0, 4],
-  distance: 24,
-  alpha: -Math.PI / 2.4,
-  beta: 1,
-};
+import { DEFAULT_CAMERA, TOP_ALPHA, type CameraPose } from './model/cameraPose';
 
 /** How a target is drawn besides its shapes. */
 export interface ProxyState {
@@ -112,7 +91,7 @@ export class EditorView {
     c.target = new Vector3(...pose.target);
     if (pose.mode === 'top') {
       c.mode = Camera.ORTHOGRAPHIC_CAMERA;
-      c.alpha = -Math.PI / 2;
+      c.alpha = TOP_ALPHA;
       c.beta = TOP_BETA;
       c.radius = 200;
     } else {
