@@ -3,8 +3,8 @@ import type { LevelData } from '../game/levels';
 import type { Vec3 } from '../core/vec';
 import { editorAction, type EditorAction } from './model/editorKeys';
 import { EditorDocument } from './model/editorDocument';
-import { getTarget, newLevelDraft, type DraftLevel, type TargetId } from './model/levelDraft';
-import type { CustomLevelStore } from './model/levelStore';
+import { getTarget, newLevelDraft, uniqueId, type DraftLevel, type TargetId } from './model/levelDraft';
+import { storeKey, type CustomLevelStore } from './model/levelStore';
 import { proxyOf } from './model/proxyShapes';
 import type { GridSettings } from './model/snapping';
 import {
@@ -239,7 +239,7 @@ export class LevelEditor {
       case 'title':
         return this.host?.exit();
       case 'new':
-        return this.load(newLevelDraft(), 'A new level (Undo brings the last one back)');
+        return void this.newLevel();
       case 'open':
         return void this.showOpenList();
       case 'save':
@@ -276,14 +276,38 @@ export class LevelEditor {
     const host = this.host;
     if (!host) return;
     const draft = this.doc.history.draft;
+    const key = storeKey(draft);
     this.say('Saving…');
+    let taken: boolean;
+    try {
+      taken = (await host.store.load(key)) !== undefined;
+    } catch (error) {
+      return this.say(`Not saved: ${(error as Error).message}`, true);
+    }
+    if (!this.doc.maySaveAs(key, taken))
+      return this.say(
+        `Not saved: another saved level has the id "${key}"; give this one its own id first`,
+        true,
+      );
     const outcome = await host.store.save(draft);
     if (outcome.ok) {
-      this.doc.markSaved(draft);
+      this.doc.markSaved(draft, outcome.key);
       this.say(`Saved as "${outcome.key}" in this browser`);
     } else {
       this.say(`Not saved: ${outcome.reason}. What was saved before is unchanged.`, true);
     }
+  }
+
+  /** A new level, with an id no saved level has (so that saving it replaces none). */
+  private async newLevel(): Promise<void> {
+    const taken = new Set<string>();
+    try {
+      for (const saved of (await this.host?.store.list()) ?? []) taken.add(saved.key);
+    } catch {
+      // Unreadable storage: the save will say so; the new level is made all the same.
+    }
+    const id = taken.has('my-level') ? uniqueId(taken, 'my-level') : 'my-level';
+    this.load(newLevelDraft(id), 'A new level (Undo brings the last one back)');
   }
 
   private async importFile(file: File): Promise<void> {
@@ -333,7 +357,7 @@ export class LevelEditor {
     if (source.startsWith('my:')) {
       const saved = await host.store.load(source.slice(3));
       if (!saved) return this.say('That level is no longer saved', true);
-      this.change(() => this.doc.load(saved.draft, `Opened "${saved.name}"`, true));
+      this.change(() => this.doc.load(saved.draft, `Opened "${saved.name}"`, saved.key));
       return;
     }
     const shipped = host.shippedLevels().find((l) => `shipped:${l.id}` === source);

@@ -225,8 +225,10 @@ describe('the level editor (headless Chromium)', () => {
     const exported = await readFile((await download.path())!, 'utf8');
     expect(JSON.parse(exported)).toEqual(built);
 
+    // New: an empty level whose id no saved level has.
     await page.click('[data-action="new"]');
-    expect((await editor(page)).draft.elements).toEqual([]);
+    await page.waitForFunction(() => window.eoe!.editor().message?.startsWith('A new level'));
+    expect((await editor(page)).draft).toMatchObject({ id: 'my-level-1', elements: [] });
     await page.setInputFiles('#editor-import-file', {
       name: 'my-level.json',
       mimeType: 'application/json',

@@ -68,6 +68,8 @@ export class EditorDocument {
   private preview: DraftLevel | null = null;
   private drag: Drag | null = null;
   private savedJson: string | null = null;
+  /** The store key this level was last saved as or opened from (null: never). */
+  savedKey: string | null = null;
   private checked: { draft: DraftLevel; result: DraftCheck } | null = null;
 
   constructor(
@@ -94,8 +96,17 @@ export class EditorDocument {
     return JSON.stringify(this.history.draft) !== this.savedJson;
   }
 
-  markSaved(draft: DraftLevel = this.history.draft): void {
+  markSaved(draft: DraftLevel = this.history.draft, key: string | null = this.savedKey): void {
     this.savedJson = JSON.stringify(draft);
+    this.savedKey = key;
+  }
+
+  /**
+   * Whether saving under `key` is safe: a key nothing holds, or the one this level came from.
+   * Another saved level under the same id is never replaced unasked.
+   */
+  maySaveAs(key: string, taken: boolean): boolean {
+    return !taken || this.savedKey === key;
   }
 
   fieldsOf(id: TargetId): FieldEntry[] {
@@ -138,11 +149,12 @@ export class EditorDocument {
     if (command) this.selection = [...command.selectAfter];
   }
 
-  /** Another level (New, Open, Import, a link): one undoable step. `saved`: it is what the store holds. */
-  load(draft: DraftLevel, message: string, saved = false): void {
+  /** Another level (New, Open, Import, a link): one undoable step. `savedKey`: the store holds it so. */
+  load(draft: DraftLevel, message: string, savedKey: string | null = null): void {
     this.apply(replaceLevel('Open', this.history.draft, draft));
     this.selection = [];
-    if (saved) this.markSaved(draft);
+    if (savedKey !== null) this.markSaved(draft, savedKey);
+    else this.savedKey = null;
     this.say(message);
   }
 

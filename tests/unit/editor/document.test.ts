@@ -129,6 +129,16 @@ describe('the editor document', () => {
     expect(doc.draft).toEqual(withBoxes(0));
     expect(doc.dirty).toBe(false);
   });
+
+  it('never saves over another saved level with the same id', () => {
+    const doc = new EditorDocument();
+    expect(doc.maySaveAs('my-level', false)).toBe(true);
+    expect(doc.maySaveAs('my-level', true)).toBe(false); // someone else's "my-level"
+    doc.load(newLevelDraft('pond'), 'Opened', 'pond');
+    expect(doc.maySaveAs('pond', true)).toBe(true); // the one it was opened from
+    doc.load(newLevelDraft('pond'), 'Imported');
+    expect(doc.maySaveAs('pond', true)).toBe(false);
+  });
 });
 
 describe('the camera', () => {
