@@ -31,6 +31,7 @@ import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe'
 import type { SkyShot, SkyView } from '../render/sky/skyShot';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
 import type { GameSettings } from '../game/save';
+import type { EditorProbe } from '../editor/levelEditor';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -126,6 +127,10 @@ export interface EoeTestApi {
    * and moon's elevations and the stars drawn.
    */
   skyShots(hours: number[], views: SkyView[], width: number, height: number): Promise<SkyShot[]>;
+  /** The level editor's state: its draft, selection, first problem, grid, camera, status line. */
+  editor(): EditorProbe;
+  /** Where a world point is drawn in the open editor, CSS pixels from the page's top left (null when closed). */
+  editorScreenPoint(point: number[]): { x: number; y: number } | null;
 }
 
 declare global {
@@ -344,6 +349,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       ctx.session?.setWaterRender(mode);
       return ctx.session?.waterViewInfo() ?? null;
     },
+    editor: () => app.editor.probe(),
+    editorScreenPoint: (point) => app.editor.screenPoint([point[0], point[1], point[2]]),
   };
   window.eoe = api;
   return api;

@@ -25,9 +25,13 @@ const coordinate = z
   .number()
   .finite()
   .min(-WORLD_BOUND, `outside the world: at most ${WORLD_BOUND} m from the origin`)
-  .max(WORLD_BOUND, `outside the world: at most ${WORLD_BOUND} m from the origin`);
+  .max(WORLD_BOUND, `outside the world: at most ${WORLD_BOUND} m from the origin`)
+  // What the number is (zod metadata), for readers that cannot tell it from its bounds: the
+  // editor moves coordinates and scales lengths (editor/model/schemaForm.ts).
+  .meta({ role: 'coordinate' });
 /** A length in metres: a box's side, a width, a radius. */
-const length = z.number().finite().min(MIN_SIZE).max(MAX_SIZE);
+const lengthUpTo = (max: number) => z.number().finite().min(MIN_SIZE).max(max).meta({ role: 'length' });
+const length = lengthUpTo(MAX_SIZE);
 export const vec3 = z.tuple([coordinate, coordinate, coordinate]);
 const size3 = z.tuple([length, length, length]);
 const color = z.tuple([z.number().min(0).max(1), z.number().min(0).max(1), z.number().min(0).max(1)]);
@@ -267,7 +271,7 @@ const bouncePad = z.strictObject({
   id: id.optional(),
   position: vec3.describe('Centre of the pad (a box; the ball bounces off its top face), m'),
   size: z
-    .tuple([positive.max(40), positive.max(4), positive.max(40)])
+    .tuple([lengthUpTo(40), lengthUpTo(4), lengthUpTo(40)])
     .default([2, 0.4, 2])
     .describe('Width (x), height (y) and depth (z) of the pad, m'),
   launchSpeed: z
