@@ -8,7 +8,12 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   if (props.class) node.className = props.class;
   if (props.id) node.id = props.id;
   if (props.text !== undefined) node.textContent = props.text;
-  for (const [key, value] of Object.entries(props.attrs ?? {})) node.setAttribute(key, value);
+  for (const [key, value] of Object.entries(props.attrs ?? {})) {
+    // The Content Security Policy (style-src 'self') refuses style attributes; element.style is allowed.
+    if (key === 'style')
+      throw new Error('h(): set inline styles through element.style, not a style attribute');
+    node.setAttribute(key, value);
+  }
   for (const child of children) if (child) node.append(child);
   return node;
 }

@@ -49,30 +49,36 @@ export interface LevelListEntry {
 
 const percent = (v: number) => `${(v * 100).toFixed(1)}%`;
 
+/**
+ * A span with inline style properties set through the CSSOM: the Content Security Policy refuses
+ * a `style` attribute (style-src 'self'), not `element.style`.
+ */
+function styledSpan(
+  className: string,
+  style: Record<string, string>,
+  attrs: Record<string, string> = {},
+): HTMLElement {
+  const element = h('span', { class: className, attrs });
+  for (const [property, value] of Object.entries(style)) element.style.setProperty(property, value);
+  return element;
+}
+
 /** The level's sky as a small card: its colour bands, the sun or moon, a few stars at night. */
 function skyCardElement(card: LevelCard): HTMLElement {
   const [top, middle, bottom] = card.bands;
-  const element = h('span', {
-    class: 'sky-card',
-    attrs: {
-      'aria-hidden': 'true',
-      style: `background: linear-gradient(to bottom, ${top} 0%, ${middle} 62%, ${bottom} 100%)`,
-    },
-  });
+  const element = styledSpan(
+    'sky-card',
+    { background: `linear-gradient(to bottom, ${top} 0%, ${middle} 62%, ${bottom} 100%)` },
+    { 'aria-hidden': 'true' },
+  );
   for (const star of card.stars)
-    element.append(
-      h('span', {
-        class: 'sky-card-star',
-        attrs: { style: `left: ${percent(star.x)}; top: ${percent(star.y)}` },
-      }),
-    );
+    element.append(styledSpan('sky-card-star', { left: percent(star.x), top: percent(star.y) }));
   if (card.body)
     element.append(
-      h('span', {
-        class: `sky-card-${card.body.kind}`,
-        attrs: {
-          style: `left: ${percent(card.body.x)}; top: ${percent(card.body.y)}; background: ${card.body.color}`,
-        },
+      styledSpan(`sky-card-${card.body.kind}`, {
+        left: percent(card.body.x),
+        top: percent(card.body.y),
+        background: card.body.color,
       }),
     );
   return element;

@@ -255,7 +255,7 @@ describe('the level editor (headless Chromium)', () => {
     expect(fragment).toMatch(/^#level=[A-Za-z0-9_-]+$/);
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const fresh = await context.newPage();
-    const freshErrors = collectErrors(fresh);
+    const freshErrors = await collectErrors(fresh);
     await fresh.goto(`${inject('baseUrl')}?test${fragment}`);
     await fresh.waitForFunction(() => document.body.dataset.state === 'editor', undefined, {
       timeout: 120_000,

@@ -92,7 +92,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
       localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 1 } }));
     });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,

@@ -81,8 +81,13 @@ describe('offline after the first load (web app manifest + service worker)', () 
       timeout: 120_000,
     });
 
-    // Another address of the same game, never loaded before, opens from the cache too.
+    // Another address of the same game, never loaded before, opens from the cache too. Leaving
+    // the level cancels what it was still loading (its lazy shader chunks: ERR_ABORTED), which is
+    // this navigation's doing, not a failed load.
+    const leaving = errors.length;
     await page.goto(`${url}?test&water=analytic`);
+    const cancelled = errors.splice(leaving).filter((e) => !e.includes('net::ERR_ABORTED'));
+    errors.push(...cancelled);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
     });
