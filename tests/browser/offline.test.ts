@@ -86,8 +86,8 @@ describe('offline after the first load (web app manifest + service worker)', () 
     // this navigation's doing, not a failed load.
     const leaving = errors.length;
     await page.goto(`${url}?test&water=analytic`);
-    const cancelled = errors.splice(leaving).filter((e) => !e.includes('net::ERR_ABORTED'));
-    errors.push(...cancelled);
+    const kept = errors.splice(leaving).filter((e) => !e.includes('net::ERR_ABORTED'));
+    errors.push(...kept);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
     });
