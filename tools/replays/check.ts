@@ -39,7 +39,7 @@ for (const id of ids.length > 0 ? ids : Object.keys(ROUTES)) {
   const ok = end.status === 'complete' && drift.firstTickOver === null;
   failed ||= !ok;
   console.log(
-    `${id} (${replay.water}${replay.water === 'cpu' ? ` ${replay.waterQuality ?? 'low'}` : ''}): ${end.status} in ${end.elapsedSeconds.toFixed(2)} s` +
+    `${id} (${replay.water}${replay.water === 'cpu' ? ` ${replay.waterQuality ?? 'low'}` : ''}${replay.waterBudget ? `, ≤ ${replay.waterBudget} a pool` : ''}): ${end.status} in ${end.elapsedSeconds.toFixed(2)} s` +
       ` (recorded ${recorded?.toFixed(2) ?? '?'} s); drift at most ${(drift.maxError * 1000).toFixed(2)} mm` +
       (drift.firstTickOver === null ? '' : `, over ${TOLERANCE * 1000} mm from tick ${drift.firstTickOver}`) +
       `; ${((performance.now() - started) / 1000).toFixed(0)} s of wall time`,

@@ -14,14 +14,17 @@ export async function recordRoute(
   havok: unknown,
   maxTicks = TICK_RATE * 180,
   log?: (line: string) => void,
-  /** The pools' water: the labelled analytic fallback (default), or the CPU SPH solver at a quality. */
-  water: { mode: 'analytic' } | { mode: 'cpu'; quality: Quality } = { mode: 'analytic' },
+  /**
+   * The pools' water: the labelled analytic fallback (default), or the CPU SPH solver at a quality,
+   * with at most `budget` particles a pool where given (the worker's budget: WORKER_POOL_BUDGET).
+   */
+  water: { mode: 'analytic' } | { mode: 'cpu'; quality: Quality; budget?: number } = { mode: 'analytic' },
 ): Promise<Replay> {
   const { sim, dispose } = await createHeadlessSimulation(
     level,
     havok,
     undefined,
-    water.mode === 'cpu' ? { water: 'cpu', waterQuality: water.quality } : undefined,
+    water.mode === 'cpu' ? { water: 'cpu', waterQuality: water.quality, waterBudget: water.budget } : undefined,
   );
   const pilot = new Autopilot(route);
   const recorder = new ReplayRecorder();
@@ -52,6 +55,7 @@ export async function recordRoute(
     return recorder.finish(level.id, {
       water: water.mode,
       ...(water.mode === 'cpu' ? { waterQuality: water.quality } : {}),
+      ...(water.mode === 'cpu' && water.budget !== undefined ? { waterBudget: water.budget } : {}),
       ghostEvery,
       ghost,
       result: { status: end.status, elapsedSeconds: end.elapsedSeconds, finalPosition: end.ball.position },
@@ -87,7 +91,9 @@ export async function playReplay(
     level,
     havok,
     undefined,
-    replay.water === 'cpu' ? { water: 'cpu', waterQuality: replay.waterQuality ?? 'low' } : undefined,
+    replay.water === 'cpu'
+      ? { water: 'cpu', waterQuality: replay.waterQuality ?? 'low', waterBudget: replay.waterBudget }
+      : undefined,
   );
   const player = new ReplayPlayer(replay);
   const drift = new DriftMeter(replay, tolerance);

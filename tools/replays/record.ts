@@ -1,11 +1,12 @@
 /**
- * Records the shipped replays: `npx tsx tools/replays/record.ts [--water analytic|cpu[:low|medium|high]] [level-id…]`.
+ * Records the shipped replays: `npx tsx tools/replays/record.ts [--water analytic|cpu[:low|medium|high|worker]] [level-id…]`.
  * Runs each level's autopilot route in Node (NullEngine + Havok) and writes
  * replays/<level-id>.json when the route reaches the goal; fails otherwise.
  * With `--water cpu` the pools are the CPU SPH solver (low quality unless named), not the
  * analytic fallback, and the replay goes to replays/sph/<level-id>.json: slow (a level with
  * pools takes 0.1–0.4 s a tick), so no test plays these back; they show that each route
- * reaches the goal on the real water.
+ * reaches the goal on the real water. `cpu:worker` is the water a browser without WebGPU plays on
+ * (low quality, at most WORKER_POOL_BUDGET particles a pool): coarser, 5–20× cheaper a tick.
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import type { Quality as WaterQuality } from '../../src/core/quality';
@@ -14,8 +15,9 @@ import { loadHavokNode } from '../../src/physics/havokNode';
 import { recordRoute } from './playRoute';
 import { exitWithUsageError, parseCli } from '../cli';
 import { ROUTES } from './routes';
+import { WORKER_POOL_BUDGET } from '../../src/app/waterSetup';
 
-const USAGE = 'usage: npm run replays:record -- [--water analytic|cpu[:low|medium|high]] [level-id…]';
+const USAGE = 'usage: npm run replays:record -- [--water analytic|cpu[:low|medium|high|worker]] [level-id…]';
 const cli = parseCli(USAGE, {
   allowPositionals: true,
   options: { water: { type: 'string', default: 'analytic' } },
@@ -24,10 +26,14 @@ const waterArg = cli.values.water;
 const [waterMode, waterQuality = 'low'] = waterArg.split(':');
 if (waterMode !== 'analytic' && waterMode !== 'cpu')
   exitWithUsageError(`--water: expected analytic or cpu, got "${waterArg}"\n${USAGE}`);
-if (!['low', 'medium', 'high'].includes(waterQuality))
-  exitWithUsageError(`--water cpu:<quality>: expected low, medium or high\n${USAGE}`);
+if (!['low', 'medium', 'high', 'worker'].includes(waterQuality))
+  exitWithUsageError(`--water cpu:<quality>: expected low, medium, high or worker\n${USAGE}`);
 const water =
-  waterMode === 'cpu' ? { mode: 'cpu' as const, quality: waterQuality as WaterQuality } : { mode: 'analytic' as const };
+  waterMode !== 'cpu'
+    ? { mode: 'analytic' as const }
+    : waterQuality === 'worker'
+      ? { mode: 'cpu' as const, quality: 'low' as const, budget: WORKER_POOL_BUDGET }
+      : { mode: 'cpu' as const, quality: waterQuality as WaterQuality };
 const outDir = water.mode === 'cpu' ? 'replays/sph' : 'replays';
 const ids = cli.positionals.length > 0 ? cli.positionals : Object.keys(ROUTES);
 const verbose = process.env.VERBOSE === '1';

@@ -44,6 +44,8 @@ export const replaySchema = z.strictObject({
   water: z.enum(['analytic', 'gpu', 'cpu', 'worker']).default('analytic'),
   /** The water quality it was recorded at, where a fluid solver ran (absent: low, the recorder's default). */
   waterQuality: z.enum(QUALITIES).optional(),
+  /** Particles per pool at most, where it ran at a budget (the CPU worker's: coarser water). */
+  waterBudget: z.number().int().positive().optional(),
   levelId: z.string().min(1),
   tickRate: z.literal(TICK_RATE),
   /** Number of ticks to play. */
@@ -102,7 +104,9 @@ export class ReplayRecorder {
 
   finish(
     levelId: string,
-    extra: Partial<Pick<Replay, 'ghost' | 'ghostEvery' | 'result' | 'water' | 'waterQuality'>> = {},
+    extra: Partial<
+      Pick<Replay, 'ghost' | 'ghostEvery' | 'result' | 'water' | 'waterQuality' | 'waterBudget'>
+    > = {},
   ): Replay {
     return {
       format: REPLAY_FORMAT,

@@ -9,7 +9,7 @@ export async function createHeadlessSimulation(
   level: LevelData,
   havok: unknown,
   settings?: Partial<GameSettings>,
-  water?: Pick<GameSimulationOptions, 'water' | 'waterQuality' | 'coupling'>,
+  water?: Pick<GameSimulationOptions, 'water' | 'waterQuality' | 'waterBudget' | 'coupling'>,
 ): Promise<{ sim: GameSimulation; dispose: () => void }> {
   const engine = new NullEngine();
   const scene = new Scene(engine);
