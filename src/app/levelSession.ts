@@ -2,7 +2,7 @@ import type { AbstractEngine } from '@babylonjs/core/Engines/abstractEngine';
 import { Scene } from '@babylonjs/core/scene';
 import { Quaternion, Vector3 } from '@babylonjs/core/Maths/math.vector';
 import { GameSimulation, type GameSnapshot } from '../game/simulation';
-import type { GameEvent } from '../game/rules';
+import { countWaterIncident, type GameEvent, type WaterIncidents } from '../game/rules';
 import { LevelError, type LevelData } from '../game/levels';
 import { BallSoundTracker } from '../audio/ballSounds';
 import type { GameSettings } from '../game/save';
@@ -102,6 +102,8 @@ export class LevelSession {
   private shownGeneration = -1;
   /** The ball's rolling, impacts and splashes, followed tick by tick (src/audio/ballSounds.ts). */
   readonly ballSounds: BallSoundTracker;
+  /** Pools rebuilt, the non-finite values behind it, failed rebuilds: since the level was loaded (tests, soak). */
+  readonly waterIncidents: WaterIncidents = { resets: 0, nonFiniteValues: 0, failures: 0 };
 
   private constructor(
     readonly level: LevelData,
@@ -206,6 +208,7 @@ export class LevelSession {
     this.readSpin(this.currentSpin);
     for (const event of this.simulation.drainEvents()) {
       this.events.push(event);
+      countWaterIncident(this.waterIncidents, event);
       if (event.type === 'levelRestarted') this.ghostRecorder.reset();
       // A respawn moves the ball across the level: cut, do not ease.
       if (event.type === 'respawn') {

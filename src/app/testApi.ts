@@ -29,6 +29,7 @@ import type { WaterRenderMode } from '../render/waterSurface/waterView';
 import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
+import type { WaterIncidents } from '../game/rules/events';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -46,6 +47,8 @@ export interface EoeState {
   water: PoolInfo[];
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   fluidMsPerTick: number;
+  /** Since the level was loaded: pools rebuilt (waterReset), the non-finite values behind them, failed rebuilds (waterFailed). */
+  waterIncidents: WaterIncidents;
   /** Where the best run's ghost was drawn in the last frame, or null (none kept, hidden, or not started). */
   ghost: number[] | null;
   error?: string;
@@ -147,6 +150,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
         ball: null,
         water: [],
         fluidMsPerTick: 0,
+        waterIncidents: { resets: 0, nonFiniteValues: 0, failures: 0 },
         ghost: null,
         error,
       };
@@ -170,6 +174,7 @@ export function installTestApi(app: GameApp): EoeTestApi {
       },
       water: snap.water.map((w) => ({ ...w })),
       fluidMsPerTick: session.simulation.fluidMsPerTick,
+      waterIncidents: { ...session.waterIncidents },
       ghost: session.ghostAt && [...session.ghostAt],
     };
   };

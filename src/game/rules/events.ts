@@ -26,8 +26,11 @@ export type GameEvent =
   | { type: 'gateOpened'; tick: number; id: string }
   | { type: 'bridgeCollapsed'; tick: number; id: string }
   | { type: 'viewRotated'; tick: number; heading: number }
-  /** A pool's fluid went unstable, or its solver failed (`reason`), and was rebuilt at rest (the ball keeps its state). */
-  | { type: 'waterReset'; tick: number; pool: string; reason?: string }
+  /**
+   * A pool's fluid went unstable (`nonFiniteValues`: the particle axes whose position or velocity came
+   * out NaN or infinite in the step that failed), or its solver failed (`reason`), and was rebuilt at rest (the ball keeps its state).
+   */
+  | { type: 'waterReset'; tick: number; pool: string; reason?: string; nonFiniteValues?: number }
   /**
    * A pool could not be rebuilt by its water mode (`reason`): it runs on the fallback now ('cpu'),
    * or, where that failed too, the pool's water is gone for this attempt ('none').
@@ -38,3 +41,18 @@ export type GameEvent =
   /** `auto` water quality timed the pools and chose a spacing (× medium's), saying why. */
   | { type: 'waterQualityChosen'; tick: number; spacingScale: number; reason: string }
   | { type: 'levelComplete'; tick: number; elapsedSeconds: number; medal: Medal };
+
+/** The water's trouble since a level was loaded: pools rebuilt, the non-finite values that caused it, failed rebuilds. */
+export interface WaterIncidents {
+  resets: number;
+  nonFiniteValues: number;
+  failures: number;
+}
+
+/** Adds one event to the tally (any event but waterReset and waterFailed leaves it as it was). */
+export function countWaterIncident(tally: WaterIncidents, event: GameEvent): void {
+  if (event.type === 'waterReset') {
+    tally.resets++;
+    tally.nonFiniteValues += event.nonFiniteValues ?? 0;
+  } else if (event.type === 'waterFailed') tally.failures++;
+}

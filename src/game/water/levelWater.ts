@@ -229,7 +229,9 @@ export class LevelWater {
       type: 'waterReset',
       tick,
       pool: old.id,
-      ...(cause instanceof FluidPoolError ? { reason: cause.message } : {}),
+      ...(cause instanceof FluidPoolError
+        ? { reason: cause.message }
+        : { nonFiniteValues: cause.nonFiniteValues }),
     });
     old.dispose();
     const scene = this.scenesAround(states.map((s) => s.position))[k];

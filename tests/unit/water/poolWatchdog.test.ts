@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { WATER_DENSITY } from '../../../src/core/constants';
-import type { GameEvent } from '../../../src/game/rules/events';
+import { countWaterIncident, type GameEvent } from '../../../src/game/rules/events';
 import type { CpuFluidPool } from '../../../src/game/water/fluidPool';
 import {
   PoolWatchdog,
@@ -88,8 +88,11 @@ async function tampered(tamper: Tamper) {
     const resets = events.filter(
       (e): e is Extract<GameEvent, { type: 'waterReset' }> => e.type === 'waterReset',
     );
+    const incidents = { resets: 0, nonFiniteValues: 0, failures: 0 };
+    for (const event of events) countWaterIncident(incidents, event);
     return {
       resets,
+      incidents,
       nearKept: sim.fluidPools[0] === near,
       farReplaced: sim.fluidPools[1] !== far,
       speedBefore,
@@ -99,13 +102,15 @@ async function tampered(tamper: Tamper) {
 }
 
 describe('a tampered pool is rebuilt, and no other (GameSimulation, CPU pools)', () => {
-  const cases: [string, Tamper, RegExp][] = [
+  // The last field: whether the reset was the solver's non-finite values (they are then counted).
+  const cases: [string, Tamper, RegExp, boolean][] = [
     [
       'NaN in a position',
       (pool) => {
         pool.solver.positions[4 * 7 + 1] = Number.NaN;
       },
       /unstable|non-finite/,
+      true,
     ],
     [
       'a fifth of its particles thrown outside the walls',
@@ -115,6 +120,7 @@ describe('a tampered pool is rebuilt, and no other (GameSimulation, CPU pools)',
       },
       // The particles pile into the wall as they are put back: the density or the escapes trip it.
       /watchdog stopped it/,
+      false,
     ],
     [
       'a third of its particles crushed into one spot',
@@ -127,14 +133,20 @@ describe('a tampered pool is rebuilt, and no other (GameSimulation, CPU pools)',
         }
       },
       /watchdog stopped it/,
+      false,
     ],
   ];
-  for (const [name, tamper, reason] of cases)
+  for (const [name, tamper, reason, nonFinite] of cases)
     it(`${name}: that pool is reset with the reason, the other keeps running, the ball keeps rolling`, async () => {
       const run = await tampered(tamper);
       console.log(`${name}: ${run.resets.map((e) => `${e.pool}: ${e.reason ?? 'unstable'}`).join('; ')}`);
       expect(run.resets.map((e) => e.pool)).toEqual(['far']);
       expect(run.resets[0].reason ?? 'unstable (non-finite)').toMatch(reason);
+      // The tally the test API shows (state().waterIncidents): one reset, the NaN's values counted.
+      expect(run.incidents.resets).toBe(1);
+      expect(run.incidents.failures).toBe(0);
+      if (nonFinite) expect(run.incidents.nonFiniteValues).toBeGreaterThanOrEqual(1);
+      else expect(run.incidents.nonFiniteValues).toBe(0);
       expect(run.nearKept).toBe(true);
       expect(run.farReplaced).toBe(true);
       // Rock rolling on dry land: the water's reset does not touch it (friction alone slows it).
