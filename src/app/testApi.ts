@@ -28,8 +28,11 @@ export interface EoeCamera {
 import type { WaterRenderMode } from '../render/waterSurface/waterView';
 import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
+import type { SkyShot, SkyView } from '../render/sky/skyShot';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
 import type { WaterIncidents } from '../game/rules/events';
+import type { GameSettings } from '../game/save';
+import type { EditorProbe } from '../editor/levelEditor';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -79,6 +82,8 @@ export interface EoeTestApi {
   ): Promise<EoeState & { ticksPlayed: number; drift: { maxError: number; firstTickOver: number | null } }>;
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
+  /** What this tab holds of the save now (its own changes and what it merged from other tabs). */
+  progress(): { unlocked: string[]; bestTimes: Record<string, number>; settings: GameSettings };
   sounds(): SoundName[];
   /** What reached the ball's sounds since the page opened: impacts, splashes, the loudest rolling. */
   ballSounds(): BallSoundStats;
@@ -119,6 +124,16 @@ export interface EoeTestApi {
   waterEnergy(): Promise<(number | null)[]>;
   /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
   environment(): Promise<EnvironmentReport | null>;
+  /**
+   * The sky alone (no course) at each hour, in scenes of their own: per hour one RGBA image (base64)
+   * per view (azimuth from +x toward +z, elevation, degrees) of `width` × `height`, with the sun's
+   * and moon's elevations and the stars drawn.
+   */
+  skyShots(hours: number[], views: SkyView[], width: number, height: number): Promise<SkyShot[]>;
+  /** The level editor's state: its draft, selection, first problem, grid, camera, status line. */
+  editor(): EditorProbe;
+  /** Where a world point is drawn in the open editor, CSS pixels from the page's top left (null when closed). */
+  editorScreenPoint(point: number[]): { x: number; y: number } | null;
 }
 
 declare global {
@@ -271,6 +286,14 @@ export function installTestApi(app: GameApp): EoeTestApi {
       };
     },
     render,
+    progress: () => {
+      const data = ctx.progress.data;
+      return structuredClone({
+        unlocked: data.progress.unlocked,
+        bestTimes: data.bestTimes,
+        settings: data.settings,
+      });
+    },
     sounds: () => [...ctx.sounds.played],
     camera: cameraState,
     cameraSetup(options) {
@@ -287,6 +310,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       return cameraState();
     },
     environment: async () => (ctx.session ? readEnvironment(ctx.session.scene) : null),
+    skyShots: async (hours, views, width, height) =>
+      (await import('../render/sky/skyShot')).renderSkyShots(ctx.engine, hours, views, width, height),
     placeBall: (position, velocity = [0, 0, 0]) => {
       const session = ctx.session;
       if (!session) throw new Error('eoe.placeBall: no level loaded');
@@ -329,6 +354,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       ctx.session?.setWaterRender(mode);
       return ctx.session?.waterViewInfo() ?? null;
     },
+    editor: () => app.editor.probe(),
+    editorScreenPoint: (point) => app.editor.screenPoint([point[0], point[1], point[2]]),
   };
   window.eoe = api;
   return api;

@@ -8,7 +8,12 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   if (props.class) node.className = props.class;
   if (props.id) node.id = props.id;
   if (props.text !== undefined) node.textContent = props.text;
-  for (const [key, value] of Object.entries(props.attrs ?? {})) node.setAttribute(key, value);
+  for (const [key, value] of Object.entries(props.attrs ?? {})) {
+    // The Content Security Policy (style-src 'self') refuses style attributes; element.style is allowed.
+    if (key === 'style')
+      throw new Error('h(): set inline styles through element.style, not a style attribute');
+    node.setAttribute(key, value);
+  }
   for (const child of children) if (child) node.append(child);
   return node;
 }
@@ -20,6 +25,8 @@ export interface MenuItem {
   /** Stable hook for tests and styling. */
   id?: string;
   hint?: string;
+  /** Drawn before the label (a level's sky card). */
+  icon?: Node;
 }
 
 /**
@@ -32,6 +39,7 @@ export function menu(items: MenuItem[], onSelectSound?: () => void): HTMLElement
   const buttons = items.map((item) => {
     const button = h('button', { class: 'menu-item', text: item.label, attrs: { role: 'menuitem' } });
     if (item.id) button.dataset.id = item.id;
+    if (item.icon) button.prepend(item.icon);
     if (item.hint) button.append(h('span', { class: 'hint', text: item.hint }));
     button.disabled = item.disabled ?? false;
     button.addEventListener('click', () => {

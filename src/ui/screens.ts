@@ -4,7 +4,7 @@ import { Overlay } from './overlay';
 /** Each function builds one screen's DOM; the states decide when to show it. */
 
 export function titleScreen(
-  actions: { play: () => void; levels: () => void; settings: () => void },
+  actions: { play: () => void; levels: () => void; editor: () => void; settings: () => void },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel(
@@ -16,6 +16,7 @@ export function titleScreen(
         [
           { id: 'play', label: 'Play', action: actions.play },
           { id: 'levels', label: 'Level select', action: actions.levels },
+          { id: 'editor', label: 'Level editor', action: actions.editor },
           { id: 'settings', label: 'Settings', action: actions.settings },
         ],
         click,
@@ -26,6 +27,14 @@ export function titleScreen(
   );
 }
 
+/** A level's sky at its hour, as the level select draws it (app/ turns render/sky/skyCard into CSS colours). */
+export interface LevelCard {
+  /** Zenith, horizon and haze, top to bottom. */
+  bands: [string, string, string];
+  body: { kind: 'sun' | 'moon'; x: number; y: number; color: string } | null;
+  stars: { x: number; y: number }[];
+}
+
 export interface LevelListEntry {
   id: string;
   name: string;
@@ -33,32 +42,116 @@ export interface LevelListEntry {
   bestSeconds?: number;
   medal?: string;
   broken?: boolean;
+  /** The times for gold, silver and bronze (absent for a broken file). */
+  medals?: { gold: number; silver: number; bronze: number };
+  card?: LevelCard;
+}
+
+const percent = (v: number) => `${(v * 100).toFixed(1)}%`;
+
+/**
+ * A span with inline style properties set through the CSSOM: the Content Security Policy refuses
+ * a `style` attribute (style-src 'self'), not `element.style`.
+ */
+function styledSpan(
+  className: string,
+  style: Record<string, string>,
+  attrs: Record<string, string> = {},
+): HTMLElement {
+  const element = h('span', { class: className, attrs });
+  for (const [property, value] of Object.entries(style)) element.style.setProperty(property, value);
+  return element;
+}
+
+/** The level's sky as a small card: its colour bands, the sun or moon, a few stars at night. */
+function skyCardElement(card: LevelCard): HTMLElement {
+  const [top, middle, bottom] = card.bands;
+  const element = styledSpan(
+    'sky-card',
+    { background: `linear-gradient(to bottom, ${top} 0%, ${middle} 62%, ${bottom} 100%)` },
+    { 'aria-hidden': 'true' },
+  );
+  for (const star of card.stars)
+    element.append(styledSpan('sky-card-star', { left: percent(star.x), top: percent(star.y) }));
+  if (card.body)
+    element.append(
+      styledSpan(`sky-card-${card.body.kind}`, {
+        left: percent(card.body.x),
+        top: percent(card.body.y),
+        background: card.body.color,
+      }),
+    );
+  return element;
+}
+
+/** "best 0:31.20 · gold", or the times to beat while it is unfinished. */
+function levelHint(level: LevelListEntry): string {
+  if (level.broken) return 'broken level file';
+  if (!level.unlocked) return 'finish the previous level';
+  const targets = level.medals
+    ? `gold ${formatTime(level.medals.gold)} · silver ${formatTime(level.medals.silver)} · bronze ${formatTime(level.medals.bronze)}`
+    : '';
+  if (level.bestSeconds === undefined) return targets ? `not finished yet · ${targets}` : 'not finished yet';
+  const best = `best ${formatTime(level.bestSeconds)} · ${level.medal ?? 'no medal'}`;
+  // The next medal up and the time it takes.
+  const next =
+    level.medals &&
+    (['gold', 'silver', 'bronze'] as const).filter((m) => level.bestSeconds! > level.medals![m]).pop();
+  return next && level.medals ? `${best} · ${next} at ${formatTime(level.medals[next])}` : best;
 }
 
 export function levelSelectScreen(
   levels: LevelListEntry[],
-  actions: { start: (id: string) => void; back: () => void },
+  actions: { start: (id: string) => void; back: () => void; startMine?: (key: string) => void },
   click?: () => void,
+  /** The player's own levels (the editor's), listed under "My levels". */
+  myLevels: LevelListEntry[] = [],
 ): HTMLElement {
-  const items: MenuItem[] = levels.map((level, index) => ({
-    id: `level-${level.id}`,
-    label: `${index + 1}. ${level.name}${level.unlocked ? '' : ' 🔒'}`,
-    hint: level.broken
-      ? 'broken level file'
-      : level.bestSeconds !== undefined
-        ? `best ${formatTime(level.bestSeconds)}${level.medal ? ` · ${level.medal}` : ''}`
-        : level.unlocked
-          ? 'not finished yet'
-          : 'finish the previous level',
-    disabled: !level.unlocked,
-    action: () => actions.start(level.id),
-  }));
+  const items: MenuItem[] = levels.map((level, index) => {
+    const icon = h('span', { class: 'level-icon' }, [
+      level.card ? skyCardElement(level.card) : null,
+      h('span', {
+        class: `medal-badge medal-${level.medal ?? 'none'}`,
+        attrs: { title: level.medal ?? 'no medal' },
+      }),
+    ]);
+    return {
+      id: `level-${level.id}`,
+      label: `${index + 1}. ${level.name}${level.unlocked ? '' : ' 🔒'}`,
+      hint: levelHint(level),
+      disabled: !level.unlocked,
+      action: () => actions.start(level.id),
+      icon,
+    };
+  });
+  for (const level of myLevels)
+    items.push({
+      id: `my-${level.id}`,
+      label: level.name,
+      hint: level.broken
+        ? 'does not load'
+        : level.bestSeconds !== undefined
+          ? `best ${formatTime(level.bestSeconds)}${level.medal ? ` · ${level.medal}` : ''}`
+          : 'not finished yet',
+      action: () => actions.startMine?.(level.id),
+    });
   items.push({ id: 'back', label: 'Back', action: actions.back });
-  return Overlay.panel('level-select', 'Choose a level', [menu(items, click)]);
+  const list = menu(items, click);
+  // One list, so ↑ ↓ run through both parts; the heading sits before the first of the player's own.
+  const firstMine = myLevels.length > 0 ? list.children[levels.length] : null;
+  if (firstMine)
+    list.insertBefore(h('h2', { class: 'menu-heading', id: 'my-levels', text: 'My levels' }), firstMine);
+  return Overlay.panel('level-select', 'Choose a level', [list]);
 }
 
 export function pauseScreen(
-  actions: { resume: () => void; restart: () => void; settings: () => void; quit: () => void },
+  actions: {
+    resume: () => void;
+    restart: () => void;
+    settings: () => void;
+    quit: () => void;
+    quitLabel?: string;
+  },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel('pause-menu', 'Paused', [
@@ -67,7 +160,7 @@ export function pauseScreen(
         { id: 'resume', label: 'Resume', action: actions.resume },
         { id: 'restart', label: 'Restart level', action: actions.restart },
         { id: 'settings', label: 'Settings', action: actions.settings },
-        { id: 'quit', label: 'Quit to level select', action: actions.quit },
+        { id: 'quit', label: actions.quitLabel ?? 'Quit to level select', action: actions.quit },
       ],
       click,
     ),
@@ -76,7 +169,7 @@ export function pauseScreen(
 
 export function gameOverScreen(
   levelName: string,
-  actions: { retry: () => void; quit: () => void },
+  actions: { retry: () => void; quit: () => void; quitLabel?: string },
   click?: () => void,
 ): HTMLElement {
   return Overlay.panel('game-over', 'Game over', [
@@ -84,7 +177,7 @@ export function gameOverScreen(
     menu(
       [
         { id: 'retry', label: 'Try again', action: actions.retry },
-        { id: 'quit', label: 'Level select', action: actions.quit },
+        { id: 'quit', label: actions.quitLabel ?? 'Level select', action: actions.quit },
       ],
       click,
     ),
@@ -97,17 +190,19 @@ export interface CompletionSummary {
   bestSeconds: number;
   newBest: boolean;
   medal: string | undefined;
+  /** Whether this was the last of the shipped levels (a level of the player's own is not). */
+  finale?: boolean;
 }
 
 export function levelCompleteScreen(
   summary: CompletionSummary,
-  actions: { next?: () => void; replay: () => void; quit: () => void },
+  actions: { next?: () => void; replay: () => void; quit: () => void; quitLabel?: string },
   click?: () => void,
 ): HTMLElement {
   const items: MenuItem[] = [];
   if (actions.next) items.push({ id: 'next', label: 'Next level', action: actions.next });
   items.push({ id: 'replay', label: 'Play again', action: actions.replay });
-  items.push({ id: 'quit', label: 'Level select', action: actions.quit });
+  items.push({ id: 'quit', label: actions.quitLabel ?? 'Level select', action: actions.quit });
   return Overlay.panel('level-complete', `${summary.levelName} complete`, [
     h('dl', { class: 'results' }, [
       h('dt', { text: 'Time' }),
@@ -124,7 +219,9 @@ export function levelCompleteScreen(
         text: summary.medal ?? 'none',
       }),
     ]),
-    actions.next ? null : h('p', { class: 'finale', text: 'That was the last level. Well rolled!' }),
+    actions.next || summary.finale === false
+      ? null
+      : h('p', { class: 'finale', text: 'That was the last level. Well rolled!' }),
     menu(items, click),
   ]);
 }

@@ -32,7 +32,7 @@ describe('offline after the first load (web app manifest + service worker)', () 
   it('installs a manifest and a service worker; with the server stopped the title and a level load', async () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
@@ -81,8 +81,13 @@ describe('offline after the first load (web app manifest + service worker)', () 
       timeout: 120_000,
     });
 
-    // Another address of the same game, never loaded before, opens from the cache too.
+    // Another address of the same game, never loaded before, opens from the cache too. Leaving
+    // the level cancels what it was still loading (its lazy shader chunks: ERR_ABORTED), which is
+    // this navigation's doing, not a failed load.
+    const leaving = errors.length;
     await page.goto(`${url}?test&water=analytic`);
+    const kept = errors.splice(leaving).filter((e) => !e.includes('net::ERR_ABORTED'));
+    errors.push(...kept);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
     });
