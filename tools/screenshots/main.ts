@@ -1,12 +1,10 @@
-import { mkdirSync, mkdtempSync, rmSync, statSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { build, preview } from 'vite';
+import { mkdirSync, statSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../../testing/chromium';
 import { shippedLevelIds } from '../../testing/shippedLevels';
 import type { EoeState } from '../../src/app/testApi';
 import { parseCli } from '../cli';
+import { serveBuild } from '../servedBuild';
 
 /**
  * `npm run screenshots`: the README's pictures, made from the game itself. Builds the game,
@@ -83,17 +81,9 @@ async function capture(page: Page, ticks: number, path: string): Promise<void> {
 }
 
 async function main(): Promise<void> {
-  const dist = mkdtempSync(join(tmpdir(), 'eoe-screenshots-'));
   console.log('building…');
-  await build({ logLevel: 'error', build: { outDir: dist, emptyOutDir: true } });
-  const server = await preview({
-    logLevel: 'error',
-    build: { outDir: dist },
-    preview: { host: '127.0.0.1', port: 0, strictPort: false },
-  });
-  const address = server.httpServer.address();
-  if (!address || typeof address === 'string') throw new Error('Vite preview did not report a port');
-  const url = `http://127.0.0.1:${address.port}/`;
+  const served = await serveBuild('screenshots');
+  const url = served.url;
   const browser = await launchChromium();
   try {
     mkdirSync(OUT, { recursive: true });
@@ -113,8 +103,7 @@ async function main(): Promise<void> {
     await page.context().close();
   } finally {
     await browser.close();
-    await server.close();
-    rmSync(dist, { recursive: true, force: true });
+    await served.close();
   }
 }
 
