@@ -1,10 +1,11 @@
-import { mkdirSync, statSync } from 'node:fs';
+import { mkdirSync, readFileSync, statSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../../testing/chromium';
 import { shippedLevelIds } from '../../testing/shippedLevels';
 import type { EoeState } from '../../src/app/testApi';
 import { parseCli } from '../cli';
 import { serveBuild } from '../servedBuild';
+import { encodeShareFragment } from '../../src/editor/model/shareLink';
 
 /**
  * `npm run screenshots`: the README's pictures, made from the game itself. Builds the game,
@@ -12,7 +13,7 @@ import { serveBuild } from '../servedBuild';
  * browser tests' flags) and, through the `?test` API, loads each level, lets it run a moment and
  * saves docs/screenshots/level-N.jpg; then a pool with a wooden ball in it, water.jpg; and the
  * title screen as a player first sees it (no `?test`: its own quality and the camera circling),
- * title.jpg. JPEG at quality 85: a PNG of these frames was 430–680 KB, too heavy for a README.
+ * title.jpg; and the level editor holding level 2, opened from a shared link, editor.jpg. JPEG at quality 85: a PNG of these frames was 430–680 KB, too heavy for a README.
  */
 const OUT = 'docs/screenshots';
 const VIEWPORT = { width: 960, height: 540 };
@@ -74,8 +75,11 @@ async function capture(page: Page, ticks: number, path: string): Promise<void> {
   for (let done = 0; done < ticks; done += 10)
     state = await page.evaluate((n) => window.eoe!.step(n), Math.min(10, ticks - done));
   if (state?.screen !== 'playing') throw new Error(`${path}: the level is on screen "${state?.screen}"`);
-  // The level's name flashes over the middle for its first seconds: keep it out of the picture.
-  await page.addStyleTag({ content: '#hud-message { visibility: hidden; }' });
+  // The level's name flashes over the middle for its first seconds: keep it out of the picture
+  // (through the CSSOM: the Content Security Policy refuses an injected <style>).
+  await page.evaluate(() =>
+    document.getElementById('hud-message')?.style.setProperty('visibility', 'hidden'),
+  );
   await page.evaluate(() => window.eoe!.render());
   await save(page, path);
 }
@@ -101,6 +105,21 @@ async function main(): Promise<void> {
     await page.evaluate((text) => window.eoe!.loadLevelText(text, 'levels/screenshot-pool.json'), POOL_LEVEL);
     await capture(page, POOL_TICKS, `${OUT}/water.jpg`);
     await page.context().close();
+    // The editor as a shared link opens it: level 2 (bridges, gates, a lift) from the top.
+    const link = await encodeShareFragment(JSON.parse(readFileSync('levels/level-2.json', 'utf8')));
+    const editor = await (await browser.newContext({ viewport: VIEWPORT })).newPage();
+    editor.on('pageerror', (e) => console.error(`  page error: ${e.message}`));
+    await editor.goto(`${url}?test${link}`);
+    await editor.waitForFunction(() => document.body.dataset.state === 'editor', undefined, {
+      timeout: 180_000,
+    });
+    // Under ?test the page draws on its own about once a second: let a few frames of the editor land.
+    const drawn = await editor.evaluate(() => window.eoeBoot?.framesRendered ?? 0);
+    await editor.waitForFunction((n) => (window.eoeBoot?.framesRendered ?? 0) >= n + 2, drawn, {
+      timeout: 60_000,
+    });
+    await save(editor, `${OUT}/editor.jpg`);
+    await editor.context().close();
   } finally {
     await browser.close();
     await served.close();
