@@ -5,7 +5,7 @@ import { Mesh } from '@babylonjs/core/Meshes/mesh';
 import { VertexData } from '@babylonjs/core/Meshes/mesh.vertexData';
 import { VertexBuffer } from '@babylonjs/core/Buffers/buffer';
 import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial';
-import { RawTexture } from '@babylonjs/core/Materials/Textures/rawTexture';
+import { rgbaTexture } from '../materials/rawTextures';
 import { Texture } from '@babylonjs/core/Materials/Textures/texture';
 import { Constants } from '@babylonjs/core/Engines/constants';
 import { Color3 } from '@babylonjs/core/Maths/math.color';
@@ -226,15 +226,7 @@ export function createNightSky(scene: Scene, daylight: Daylight): NightSky {
       data.uvs = [0, 0, 1, 0, 1, 1, 0, 1];
       data.indices = [0, 1, 2, 0, 2, 3];
       data.applyToMesh(mesh);
-      const texture = RawTexture.CreateRGBATexture(
-        pixels,
-        size,
-        size,
-        scene,
-        true,
-        false,
-        Texture.TRILINEAR_SAMPLINGMODE,
-      );
+      const texture = rgbaTexture(scene, pixels, size, `${name}-texture`);
       texture.hasAlpha = true;
       texture.wrapU = texture.wrapV = Texture.CLAMP_ADDRESSMODE;
       const material = new StandardMaterial(name, scene);
