@@ -49,6 +49,38 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [0, 60], speed: 3 },
     { to: [0, 64], speed: 3, stop: true, radius: 0.3 },
   ],
+  'level-5': [
+    // The paper switcher on the corridor, then onto the first updraft and up to the terrace.
+    { to: [0, 11], speed: 4 },
+    { to: [0, 20.5], speed: 3, stop: true, radius: 0.3 },
+    { riseAbove: 4, at: [0, 20.5] },
+    { to: [0, 25], speed: 3 },
+    { to: [0, 37], speed: 3, stop: true, radius: 0.3 },
+    { rotate: 1 },
+    // The gusty strip: set off as the gusts stop (40% of each 4 s).
+    { to: [4.6, 37], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.4, period: 4 },
+    { to: [14.5, 37], speed: 5 },
+    { to: [19.5, 37], speed: 3 },
+    // Over the chasm on the air bridge.
+    { to: [36, 37], speed: 3 },
+    { to: [40, 37], speed: 3, stop: true, radius: 0.4 },
+    { to: [43, 37], speed: 2, stop: true, radius: 0.3 },
+    { rotate: -1 },
+    // The sweepers: set off as each leaves the path, to pass behind it.
+    { to: [43, 42.9], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.25, period: 4 },
+    { to: [43, 50.9], speed: 4, stop: true, radius: 0.3 },
+    { waitPhase: 0.25, period: 5 },
+    // Along the rail track, then down on the lift to the goal lawn.
+    { to: [43, 57], speed: 3 },
+    { to: [43, 69], speed: 3 },
+    { to: [43, 73], speed: 2, stop: true, radius: 0.3 },
+    { waitPhase: 0.97, period: 8 },
+    { to: [43, 75.75], speed: 2, radius: 0.3 },
+    { ride: { from: [43, 75.75], to: [43, 75.75], period: 8 }, untilPhase: 0.5 },
+    { to: [43, 86], speed: 3, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },

@@ -17,8 +17,10 @@ function errorOf(json: unknown, file = 'levels/broken.json'): LevelError {
 
 describe('shipped levels', () => {
   const files = readdirSync('levels').filter((f) => f.endsWith('.json'));
-  it('there are four, level-1 … level-4', () => {
-    expect(files.sort()).toEqual(['level-1.json', 'level-2.json', 'level-3.json', 'level-4.json']);
+  it('they are level-1 … level-N, numbered without a gap', () => {
+    const numbers = files.map((f) => Number(/^level-(\d+)\.json$/.exec(f)?.[1])).sort((a, b) => a - b);
+    expect(numbers.length).toBeGreaterThanOrEqual(5);
+    expect(numbers).toEqual(numbers.map((_, i) => i + 1));
   });
   for (const file of files) {
     it(`${file} validates and its id matches its file name`, () => {

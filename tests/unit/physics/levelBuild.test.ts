@@ -10,9 +10,10 @@ import { levelElementSchema } from '../../../src/game/levels/levelSchema';
 import { GameSimulation } from '../../../src/game/simulation/GameSimulation';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { levelJson } from '../game/testLevels';
+import { shippedLevelIds } from '../../../testing/shippedLevels';
 
 describe('building the shipped levels', () => {
-  for (const id of ['level-1', 'level-2', 'level-3', 'level-4']) {
+  for (const id of shippedLevelIds()) {
     it(`${id}: meshes under levelRoot with built-in StandardMaterials only; dispose leaves an empty scene`, async () => {
       const level = parseLevel(readFileSync(`levels/${id}.json`, 'utf8'), `levels/${id}.json`);
       const engine = new NullEngine();

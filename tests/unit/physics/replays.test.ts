@@ -1,9 +1,10 @@
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseLevel } from '../../../src/game/levels/parseLevel';
 import { parseReplay } from '../../../src/game/replay/replayFormat';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { playReplay } from '../../../tools/replays/playRoute';
+import { shippedLevelIds } from '../../../testing/shippedLevels';
 
 /** Plays a shipped replay from a fresh scene and Havok world. */
 async function play(id: string) {
@@ -15,7 +16,10 @@ async function play(id: string) {
 }
 
 describe('shipped replays', () => {
-  for (const id of ['level-1', 'level-2', 'level-3', 'level-4']) {
+  it('every shipped level has a replay', () => {
+    expect(shippedLevelIds().filter((id) => !existsSync(`replays/${id}.json`))).toEqual([]);
+  });
+  for (const id of shippedLevelIds()) {
     it(`${id}: the replay reaches the goal, identically on a second run, on the recorded ball states`, async () => {
       const first = await play(id);
       expect(first.drift.firstTickOver).toBeNull();
