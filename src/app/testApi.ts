@@ -30,6 +30,7 @@ import type { WaterViewInfo } from './levelSession';
 import { readEnvironment, type EnvironmentReport } from '../render/sky/skyProbe';
 import type { SkyShot, SkyView } from '../render/sky/skyShot';
 import { NEUTRAL_INPUT, type InputFrame } from '../core/input';
+import type { GameSettings } from '../game/save';
 
 /** What `window.eoe.state()` returns (docs/test-api.md). */
 export interface EoeState {
@@ -77,6 +78,8 @@ export interface EoeTestApi {
   ): Promise<EoeState & { ticksPlayed: number; drift: { maxError: number; firstTickOver: number | null } }>;
   /** Draws a frame with the camera on the ball; resolves once it is on screen. */
   render(): Promise<void>;
+  /** What this tab holds of the save now (its own changes and what it merged from other tabs). */
+  progress(): { unlocked: string[]; bestTimes: Record<string, number>; settings: GameSettings };
   sounds(): SoundName[];
   /** What reached the ball's sounds since the page opened: impacts, splashes, the loudest rolling. */
   ballSounds(): BallSoundStats;
@@ -118,11 +121,11 @@ export interface EoeTestApi {
   /** The environment light: the sky's cube map read back (mean colour per face) and the materials reflecting it; null without one. */
   environment(): Promise<EnvironmentReport | null>;
   /**
-   * The sky alone (no course) at `hour`, in a scene of its own: one PNG per view (azimuth from +x
-   * toward +z, elevation, degrees) of `width` × `height`, with the sun's and moon's elevations and
-   * the stars drawn.
+   * The sky alone (no course) at each hour, in scenes of their own: per hour one RGBA image (base64)
+   * per view (azimuth from +x toward +z, elevation, degrees) of `width` × `height`, with the sun's
+   * and moon's elevations and the stars drawn.
    */
-  skyShot(hour: number, views: SkyView[], width: number, height: number): Promise<SkyShot>;
+  skyShots(hours: number[], views: SkyView[], width: number, height: number): Promise<SkyShot[]>;
 }
 
 declare global {
@@ -273,6 +276,14 @@ export function installTestApi(app: GameApp): EoeTestApi {
       };
     },
     render,
+    progress: () => {
+      const data = ctx.progress.data;
+      return structuredClone({
+        unlocked: data.progress.unlocked,
+        bestTimes: data.bestTimes,
+        settings: data.settings,
+      });
+    },
     sounds: () => [...ctx.sounds.played],
     camera: cameraState,
     cameraSetup(options) {
@@ -289,8 +300,8 @@ export function installTestApi(app: GameApp): EoeTestApi {
       return cameraState();
     },
     environment: async () => (ctx.session ? readEnvironment(ctx.session.scene) : null),
-    skyShot: async (hour, views, width, height) =>
-      (await import('../render/sky/skyShot')).renderSkyShot(ctx.engine, hour, views, width, height),
+    skyShots: async (hours, views, width, height) =>
+      (await import('../render/sky/skyShot')).renderSkyShots(ctx.engine, hours, views, width, height),
     placeBall: (position, velocity = [0, 0, 0]) => {
       const session = ctx.session;
       if (!session) throw new Error('eoe.placeBall: no level loaded');

@@ -85,12 +85,18 @@ describe('menus and play through the UI (headless Chromium)', () => {
   });
 
   it('level select: "unlock all levels" opens every level; each shows its sky at its hour, its best time and medal', async () => {
-    const { page, errors } = await openTestPage(browser, 'test', { unlockAllLevels: true });
-    await page.evaluate(() =>
-      localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 1 } })),
-    );
-    await page.reload();
-    await page.waitForFunction(() => document.body.dataset.state === 'title');
+    // A save with the setting on and level 1 finished in 1 s, but no level unlocked beyond it.
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    await context.addInitScript(() => {
+      localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data: { unlockAllLevels: true } }));
+      localStorage.setItem('eoe.bestTimes', JSON.stringify({ version: 1, data: { 'level-1': 1 } }));
+    });
+    const page = await context.newPage();
+    const errors = collectErrors(page);
+    await page.goto(`${inject('baseUrl')}?test`);
+    await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
+      timeout: 120_000,
+    });
     await page.click('#title-screen [data-id="levels"]');
     await page.waitForSelector('#level-select');
     const rows = await page.locator('#level-select [data-id^="level-"]').evaluateAll((buttons) =>
@@ -139,11 +145,13 @@ describe('menus and play through the UI (headless Chromium)', () => {
     expect(Math.hypot(...state.ghost!.map((v, a) => v - recorded[a]))).toBeLessThan(0.005);
     expect(Math.hypot(...state.ghost!.map((v, a) => v - state.ball!.position[a]))).toBeGreaterThan(1);
     // Hidden by the setting (from the next level start).
-    await page.evaluate(() => {
-      const s = JSON.parse(localStorage.getItem('eoe.settings')!);
-      s.data.showGhost = false;
-      localStorage.setItem('eoe.settings', JSON.stringify(s));
-    });
+    // (Set in storage: nothing wrote the settings part yet, as no setting was changed.)
+    await page.evaluate(() =>
+      localStorage.setItem(
+        'eoe.settings',
+        JSON.stringify({ version: 2, data: { values: { showGhost: false }, changedAt: {} } }),
+      ),
+    );
     await page.reload();
     await page.waitForFunction(() => document.body.dataset.state === 'title');
     await page.evaluate(() => window.eoe!.loadLevel('level-1'));
@@ -174,7 +182,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     await context.addInitScript(fakeGamepadScript);
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(`${inject('baseUrl')}?test`);
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,
@@ -222,7 +230,7 @@ describe('menus and play through the UI (headless Chromium)', () => {
   it('without ?test the wall clock runs the game (the HUD timer advances)', async () => {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const page = await context.newPage();
-    const errors = collectErrors(page);
+    const errors = await collectErrors(page);
     await page.goto(inject('baseUrl'));
     await page.waitForFunction(() => document.body.dataset.state === 'title', undefined, {
       timeout: 120_000,

@@ -321,6 +321,8 @@ export class GpuSolver {
         kn.spikyGradientCoefficient *
         (p.pressureGradientCorrection ?? 1) *
         (p.boundaryPressureCorrection ?? 1),
+      bodyPressureCoefficient:
+        kn.spikyGradientCoefficient * (p.pressureGradientCorrection ?? 1) * (p.bodyPressureCorrection ?? 1),
     });
     this.device.queue.writeBuffer(this.buffers.params, 0, data);
   }
@@ -354,6 +356,7 @@ export class GpuSolver {
 
   private encodeForces(encoder: GPUCommandEncoder): void {
     encoder.clearBuffer(this.buffers.stats, 0, 8); // the maxima; escape and NaN counters accumulate
+    encoder.clearBuffer(this.buffers.stats, 24, 4); // the largest density
     if (this.averageRestart) {
       for (let k = 0; k < this.bodies.length; k++)
         encoder.clearBuffer(this.buffers.stats, STATS_BYTES + BODY_STATS_BYTES * k + 32, 32);
@@ -672,7 +675,7 @@ export class GpuSolver {
       accelerations: new Float32Array(acc),
       ids: new Uint32Array(ids),
       cellStarts: new Uint32Array(starts),
-      stats: parseStats(stats, this.stepCount, this.bodies.length),
+      stats: { ...parseStats(stats, this.stepCount, this.bodies.length), landedAt: performance.now() },
     };
   }
 

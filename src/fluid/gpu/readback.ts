@@ -69,8 +69,12 @@ export interface StepStats {
   recycled: number;
   /** Particles emitters took from their sinks, since the start. */
   emitted: number;
+  /** The largest density in that step (kg/m³; Infinity where one was not finite). */
+  maxDensity: number;
   /** The fluid's force and torque on each body in that step, and their sums over the averaging window. */
   bodies: BodyStats[];
+  /** performance.now() when the read-back landed (what a pool's submission-to-read-back time ends at). */
+  landedAt: number;
 }
 
 export interface BodyStats {
@@ -86,7 +90,7 @@ export interface BodyStats {
 /** Bytes per body after the statistics: (force, contacts), (torque, 0), (Σ F·dt, Σ dt), (Σ τ·dt, 0). */
 export const BODY_STATS_BYTES = 64;
 
-/** maxV², maxA², escaped, nonFinite, recycled, emitted, 2 words of padding: bodies start on a vec4. */
+/** maxV², maxA², escaped, nonFinite, recycled, emitted, max ρ, 1 word of padding: bodies start on a vec4. */
 export const STATS_BYTES = 32;
 
 /** Each body's BodyStats from the stats buffer's floats, after the 8 words of statistics. */
@@ -105,7 +109,7 @@ function parseBodyResults(f: Float32Array, bodies: number): StepStats['bodies'] 
 }
 
 /** The stats buffer's bytes (STATS_BYTES, then BODY_STATS_BYTES per body) as StepStats of `step`. */
-export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): StepStats {
+export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): Omit<StepStats, 'landedAt'> {
   const u = new Uint32Array(bytes);
   const f = new Float32Array(bytes);
   return {
@@ -116,6 +120,7 @@ export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): St
     nonFinite: u[3],
     recycled: u[4],
     emitted: u[5],
+    maxDensity: f[6],
     bodies: parseBodyResults(f, bodies),
   };
 }
@@ -165,7 +170,8 @@ export class StatsRing {
       const bytes = slot.getMappedRange().slice(0);
       slot.unmap();
       this.free.push(slot);
-      if (!this.latest || step >= this.latest.step) this.latest = parseStats(bytes, step, this.bodies);
+      if (!this.latest || step >= this.latest.step)
+        this.latest = { ...parseStats(bytes, step, this.bodies), landedAt: performance.now() };
     };
     const done: Promise<void> = slot
       .mapAsync(GPUMapMode.READ)

@@ -3,7 +3,7 @@ import { loadFluidKernels } from '../../fluid/wasm/wasmKernels';
 import { elementsOfType, type LevelData } from '../levels/levelSchema';
 import type { GameEvent } from '../rules/events';
 import { TICK_RATE } from '../../core/constants';
-import type { Quality } from '../../core/quality';
+import type { WaterQuality } from '../../core/quality';
 import type { Vec3 } from '../../core/vec';
 import type { CoupledShape } from './addedMass';
 import { WaterCoupling, type ArrivedForce, type CoupledForce, type CouplingOptions } from './coupling';
@@ -15,7 +15,11 @@ import {
   type FluidPool,
   type PoolInfo,
 } from './fluidPool';
-import { poolScenes, type PoolScene } from './poolScene';
+import { AutoQualityProbe, type AutoChoice } from './autoQuality';
+import { planWaterBudget } from './particleBudget';
+import { poolScenes, type PoolScene, type WaterResolution } from './poolScene';
+
+const reasonOf = (error: unknown): string => (error instanceof Error ? error.message : String(error));
 
 /**
  * How pools run: 'cpu' is the SPH reference solver in this thread (Node tests, tools); a function
@@ -37,16 +41,20 @@ export interface LevelWaterOptions {
   level: LevelData;
   /** Default 'analytic'. */
   water?: WaterMode;
-  waterQuality?: Quality;
+  /** 'auto': medium's spacing, timed at the start and rebuilt at the finest that fits (autoQuality.ts). */
+  waterQuality?: WaterQuality;
   /** Particles per pool at most (the CPU worker's budget); default: the quality's spacing alone. */
   waterBudget?: number;
-  /** What rebuilds a pool when `water`'s factory rejects: the app passes its CPU worker; default a CPU pool here. */
+  /**
+   * What builds a pool when `water`'s factory rejects: the app passes its CPU worker. Rebuilds
+   * default to a CPU pool here; a pool that fails to start with none given makes the water analytic.
+   */
   fallbackWater?: PoolFactory;
   /** How the pools' lagged forces are made implicit (coupling.ts); default: all of it. */
   coupling?: CouplingOptions;
   /** The coupled bodies' shapes: the ball (body 0), then the floaters (floatingBodies order). */
   shapes: readonly CoupledShape[];
-  /** Where the water's events go (slow-downs, resets, failed rebuilds), as they happen. */
+  /** Where the water's events go (the budget's verdict, slow-downs, resets, failed builds), as they happen. */
   emit: (event: GameEvent) => void;
 }
 
@@ -77,29 +85,66 @@ export class LevelWater {
   private disposed = false;
   /** Wall milliseconds the pools took in the last tick (on the GPU: recording and submitting only). */
   msPerTick = 0;
+  /** Counts every replacement of a pool (a rebuild, `auto`'s choice): a view bound to their buffers rebinds. */
+  generation = 0;
+  /** The pools' resolution now (under `auto`, medium's spacing until the probe chooses). */
+  private resolution: WaterResolution;
+  private readonly autoProbe: AutoQualityProbe | null;
+  /** `auto` quality's choice and why, once made (state().water, the F3 overlay). */
+  autoChoice: AutoChoice | null = null;
 
+  /**
+   * Builds the level's pools. Water over the quality's particle budget is scaled down or refused
+   * (planWaterBudget; a `waterBudget` event says which). A pool whose solver fails to start runs
+   * on `fallbackWater` where one is given; where that fails too, or the budget refused the water,
+   * the whole level's water is the analytic fallback. Each failure is a `waterFailed` event.
+   */
   static async create(opts: LevelWaterOptions): Promise<LevelWater> {
     const mode = opts.water ?? 'analytic';
     const makePool = mode === 'cpu' ? cpuPools : mode === 'analytic' ? null : mode;
-    const scenes = makePool ? poolScenes(opts.level, opts.waterQuality, undefined, opts.waterBudget) : [];
+    const analytic = () => new LevelWater(opts, [], [], cpuPools, 1);
+    if (!makePool) return analytic();
+    // `auto` starts at medium's spacing, so medium's budget holds until it chooses (probeQuality).
+    const resolution = initialResolution(opts.waterQuality);
+    const quality = typeof resolution === 'string' ? resolution : 'medium';
+    const plan = planWaterBudget(poolScenes(opts.level, resolution, undefined, opts.waterBudget), quality);
+    if (plan.verdict !== 'fits')
+      opts.emit({ type: 'waterBudget', tick: 0, verdict: plan.verdict, message: plan.message ?? '' });
+    if (plan.verdict === 'refused') return analytic();
+    const scenes = poolScenes(opts.level, resolution, undefined, opts.waterBudget, plan.spacingScale);
     const pools: FluidPool[] = [];
-    try {
-      for (const scene of scenes) pools.push(await makePool!(scene));
-    } catch (error) {
-      for (const pool of pools) pool.dispose();
-      throw error;
+    for (const scene of scenes) {
+      const fail = (error: unknown, fallback: 'cpu' | 'analytic') =>
+        opts.emit({ type: 'waterFailed', tick: 0, pool: scene.id, reason: reasonOf(error), fallback });
+      try {
+        pools.push(
+          await makePool(scene).catch((error: unknown) => {
+            if (!opts.fallbackWater) throw error;
+            fail(error, 'cpu');
+            return opts.fallbackWater(scene);
+          }),
+        );
+      } catch (error) {
+        for (const pool of pools) pool.dispose();
+        fail(error, 'analytic');
+        return analytic();
+      }
     }
-    return new LevelWater(opts, scenes, pools, makePool ?? cpuPools);
+    return new LevelWater(opts, scenes, pools, makePool, plan.spacingScale);
   }
 
   private constructor(
     private readonly opts: LevelWaterOptions,
-    /** Each pool's scene as the level built it. */
+    /** Each pool's scene as the level built it (none when the water is analytic). */
     readonly scenes: readonly PoolScene[],
     private readonly pools: FluidPool[],
     private makePool: PoolFactory,
+    /** The particle budget's scale on every pool's spacing (planWaterBudget; `auto` re-plans it). */
+    private spacingScale: number,
   ) {
     this.fallbackPool = opts.fallbackWater ?? cpuPools;
+    this.resolution = initialResolution(opts.waterQuality);
+    this.autoProbe = opts.waterQuality === 'auto' && pools.length > 0 ? new AutoQualityProbe(1) : null;
     this.coupling = new WaterCoupling(
       opts.shapes,
       scenes.map((p) => p.water),
@@ -155,7 +200,48 @@ export class LevelWater {
     const relaxingResidents = [...new Set(this.pools.flatMap((p) => p.relaxingResidents))];
     const forces = arrived.map((list, b) => this.coupling.forBody(b, list));
     this.msPerTick = performance.now() - started;
+    this.probeQuality(states, tick);
     return { forces, relaxingResidents };
+  }
+
+  /**
+   * `auto` quality: the pools' summed cost of this tick goes to the probe (null while any pool has
+   * none measured or is being rebuilt); once it chooses a spacing far enough from medium's, every
+   * pool is rebuilt at it around the bodies, the old ones running until the new are ready.
+   */
+  private probeQuality(states: readonly CoupledBodyState[], tick: number): void {
+    if (!this.autoProbe || this.autoChoice) return;
+    let ms: number | null = this.rebuilding.size > 0 ? null : 0;
+    for (const pool of this.pools) ms = ms === null || pool.fluidMs === null ? null : ms + pool.fluidMs;
+    const choice = this.autoProbe.record(ms);
+    if (!choice) return;
+    this.autoChoice = choice;
+    this.opts.emit({
+      type: 'waterQualityChosen',
+      tick,
+      spacingScale: choice.spacingScale,
+      reason: choice.reason,
+    });
+    if (!AutoQualityProbe.worthRebuilding(choice)) return;
+    // Finer than medium, all pools together stay within high quality's particle budget.
+    const resolution = { spacingScale: choice.spacingScale };
+    const { level, waterBudget } = this.opts;
+    const plan = planWaterBudget(poolScenes(level, resolution, undefined, waterBudget), 'high');
+    if (plan.verdict === 'refused') return;
+    this.resolution = resolution;
+    this.spacingScale = plan.spacingScale;
+    void this.rebuildAll(
+      this.makePool,
+      states.map((s) => s.position),
+    ).catch((error: unknown) => {
+      // The pools at medium's spacing keep running.
+      const why = error instanceof Error ? error.message : String(error);
+      this.autoChoice = {
+        ...choice,
+        spacingScale: 1,
+        reason: `${choice.reason}; the rebuild failed (${why}), medium kept`,
+      };
+    });
   }
 
   /** Whether the ball touches water this tick (paper dissolves); undefined under the analytic water. */
@@ -186,7 +272,7 @@ export class LevelWater {
     old.dispose();
     const scene = this.scenesAround(states.map((s) => s.position))[k];
     const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {
-      const reason = error instanceof Error ? error.message : String(error);
+      const reason = reasonOf(error);
       this.opts.emit({ type: 'waterFailed', tick, pool: old.id, reason, fallback });
       if (fallback === 'none') this.failures.set(k, reason);
     };
@@ -201,6 +287,7 @@ export class LevelWater {
         (pool) => {
           if (this.disposed) return pool.dispose();
           this.pools[k] = pool;
+          this.generation++;
           this.rebuilding.delete(k);
           this.failures.delete(k);
         },
@@ -213,18 +300,25 @@ export class LevelWater {
    * re-seeded at rest around the bodies at `positions`. Resolves when all are running again.
    */
   async rebuildAll(makePool: PoolFactory, positions: readonly Vec3[]): Promise<void> {
+    // Analytic water (or none) has no pools to rebuild, even on a device that could run them now.
+    if (this.scenes.length === 0) return;
     this.makePool = makePool;
     const fresh = await Promise.all(this.scenesAround(positions).map((scene) => makePool(scene)));
+    if (this.disposed) {
+      for (const pool of fresh) pool.dispose();
+      return;
+    }
     for (const pool of this.pools) pool.dispose();
     fresh.forEach((pool, k) => (this.pools[k] = pool));
+    this.generation++;
     this.rebuilding.clear();
     this.failures.clear();
   }
 
   /** Every pool's scene with its water seeded around bodies at `positions` (the pools' body order). */
   private scenesAround(positions: readonly Vec3[]): PoolScene[] {
-    const { level, waterQuality, waterBudget } = this.opts;
-    return poolScenes(level, waterQuality, positions, waterBudget);
+    const { level, waterBudget } = this.opts;
+    return poolScenes(level, this.resolution, positions, waterBudget, this.spacingScale);
   }
 
   /** One entry per water element: which solver runs it, its particles and fluid time. */
@@ -232,7 +326,8 @@ export class LevelWater {
     if (this.pools.length > 0)
       return this.pools.map((p, k) => {
         const failure = this.failures.get(k);
-        return failure === undefined ? p.info() : { ...p.info(), particles: 0, failure };
+        const info = this.autoChoice ? { ...p.info(), auto: this.autoInfo(this.autoChoice) } : p.info();
+        return failure === undefined ? info : { ...info, particles: 0, failure };
       });
     return elementsOfType(this.opts.level, 'water').map((w, i) => ({
       id: w.id ?? `water-${i}`,
@@ -244,8 +339,17 @@ export class LevelWater {
     }));
   }
 
+  private autoInfo(choice: AutoChoice): NonNullable<PoolInfo['auto']> {
+    return { spacingScale: choice.spacingScale, measuredMs: choice.measuredMs, reason: choice.reason };
+  }
+
   dispose(): void {
     this.disposed = true;
     for (const pool of this.pools) pool.dispose();
   }
+}
+
+/** `auto` starts at medium's spacing (scale 1); a preset is its own. */
+function initialResolution(quality: WaterQuality | undefined): WaterResolution {
+  return quality === 'auto' ? { spacingScale: 1 } : (quality ?? 'medium');
 }
