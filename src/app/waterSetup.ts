@@ -14,13 +14,6 @@ import { WorkerFluidPool } from '../game/water/workerFluidPool';
  */
 export type WaterChoice = 'gpu' | 'worker' | 'cpu' | 'analytic';
 
-/**
- * Particles per pool in the worker. On the 2-core test machine (Node, one thread) a tick of
- * 2,048 particles took 17.5 ms (5.4 sub-steps): the water then runs at about 48% speed, with held
- * ticks between. 864 particles took 5.8 ms, faster than the 120 ticks a second real time needs.
- */
-export const WORKER_POOL_BUDGET = 2048;
-
 export function chooseWater(engine: AbstractEngine, search: string): WaterChoice {
   const asked = new URLSearchParams(search).get('water');
   if (asked === 'worker' || asked === 'cpu' || asked === 'analytic') return asked;

@@ -15,7 +15,7 @@ import { loadHavokNode } from '../../src/physics/havokNode';
 import { recordRoute } from './playRoute';
 import { exitWithUsageError, parseCli } from '../cli';
 import { ROUTES } from './routes';
-import { WORKER_POOL_BUDGET } from '../../src/app/waterSetup';
+import { WORKER_POOL_BUDGET } from '../../src/game/water/particleBudget';
 
 const USAGE = 'usage: npm run replays:record -- [--water analytic|cpu[:low|medium|high|worker]] [level-id…]';
 const cli = parseCli(USAGE, {

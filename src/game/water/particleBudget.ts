@@ -30,6 +30,14 @@ export const WATER_PARTICLE_BUDGET: Readonly<Record<Quality, number>> = {
  */
 export const COARSEST_SPACING = 1;
 
+/**
+ * Particles per pool in the worker. On the 2-core test machine (Node, one thread) a tick of
+ * 2,048 particles took 17.5 ms (5.4 sub-steps): the water then runs at about 48% speed, with held
+ * ticks between. 864 particles took 5.8 ms, faster than the 120 ticks a second real time needs.
+ * Here, not in app/waterSetup.ts, so Node tools (record.ts) import it without the browser's shaders.
+ */
+export const WORKER_POOL_BUDGET = 2048;
+
 /** Pools that run as fluid at once: each is a solver of its own, stepped every tick (the shipped levels have at most 3). */
 export const MAX_FLUID_POOLS = 8;
 

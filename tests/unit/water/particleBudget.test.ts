@@ -6,18 +6,24 @@ import {
   COARSEST_SPACING,
   MAX_FLUID_POOLS,
   WATER_PARTICLE_BUDGET,
+  WORKER_POOL_BUDGET,
   planWaterBudget,
 } from '../../../src/game/water/particleBudget';
 import { poolScenes } from '../../../src/game/water/poolScene';
 import { QUALITIES, type Quality } from '../../../src/core/quality';
 import { levelWith } from './pools';
+import { shippedLevelIds } from '../../../testing/shippedLevels';
 
 const spawn = { position: [0, 3, -20] as [number, number, number], material: 'wood' as const };
 const plan = (elements: unknown[], quality: Quality = 'medium') =>
   planWaterBudget(poolScenes(levelWith(elements, spawn), quality), quality);
 
 describe('the water particle budget (pure)', () => {
-  const shipped = [3, 4].map((n) => parseLevel(readFileSync(`levels/level-${n}.json`, 'utf8'), `level-${n}`));
+  const level3 = parseLevel(readFileSync('levels/level-3.json', 'utf8'), 'level-3');
+  // Every shipped level with water (docs/levels.md states each one's budget).
+  const shipped = shippedLevelIds()
+    .map((id) => parseLevel(readFileSync(`levels/${id}.json`, 'utf8'), id))
+    .filter((level) => level.elements.some((e) => e.type === 'water'));
 
   it('the shipped pools fit every quality, and the worker’s per-pool budget too', () => {
     for (const level of shipped)
@@ -27,13 +33,15 @@ describe('the water particle budget (pure)', () => {
         expect(result.message).toBeUndefined();
         expect(result.particles).toBeLessThan(0.65 * WATER_PARTICLE_BUDGET[quality]);
       }
-    const worker = planWaterBudget(poolScenes(shipped[0], 'low', undefined, 2048), 'low');
-    expect(worker.verdict).toBe('fits');
+    for (const level of shipped) {
+      const worker = planWaterBudget(poolScenes(level, 'low', undefined, WORKER_POOL_BUDGET), 'low');
+      expect(worker.verdict).toBe('fits');
+    }
   });
 
   it('its counts are what the fluid builds: particles at most the lattice (solids take some), boundary samples at least as many and within 30% (the walls counted closed)', () => {
     // Level 3 at medium: three pools, one with geometry in it (built without the wall balance, as counts go).
-    const pools = poolScenes(shipped[0], 'medium');
+    const pools = poolScenes(level3, 'medium');
     let particles = 0;
     let boundary = 0;
     for (const pool of pools) {
