@@ -1,5 +1,11 @@
 import type { LevelData } from '../../game/levels';
-import { courseFootprints, courseTopNear, distanceToCourse, type Footprint } from './courseBounds';
+import {
+  courseFootprints,
+  coursePoints,
+  courseTopNear,
+  distanceToCourse,
+  type Footprint,
+} from './courseBounds';
 import { hashString, mulberry32 } from '../../core/random';
 
 export type TreeDensity = 'off' | 'few' | 'full';
@@ -140,6 +146,7 @@ export function placeNature(level: LevelData, options: PlacementOptions = {}): N
       if (d >= clearance && d <= outer) addIsland(plan, footprints, x, z, d, clearance, random, fewest, most);
       else if (d >= 3 && d < clearance && roll < 0.35) addLowIsland(plan, x, z, b.lowestTop, random);
     }
+  fillGaps(plan, footprints, clearance, outer, random, fewest, most);
   // The forest far below: anywhere under and around the course, scattered.
   const groundSpacing = density === 'full' ? 14 : 22;
   const r = ground.radius - 20;
@@ -161,6 +168,52 @@ export function placeNature(level: LevelData, options: PlacementOptions = {}): N
         plan.rocks.push({ x: x + 3, y: groundY, z: z - 2, scale: 1 + random() * 2, yaw: random() * 6.3 });
     }
   return plan;
+}
+
+/** How far around a course point every direction should show an island tree, m. */
+const VIEW_RADIUS = 60;
+
+/**
+ * The jittered grid leaves a direction bare now and then (a sparse grid, crowns that do not fit
+ * the clearance): from every course point, each of the 8 directions (45° sectors) gets an island
+ * within VIEW_RADIUS (its trees' crowns outside the clearance). Only bare directions get one, so
+ * a layout without gaps is unchanged.
+ */
+function fillGaps(
+  plan: NaturePlan,
+  footprints: readonly Footprint[],
+  clearance: number,
+  outer: number,
+  random: () => number,
+  fewest: number,
+  most: number,
+): void {
+  const sector = Math.PI / 4;
+  const sectorOf = (dx: number, dz: number): number =>
+    Math.min(7, Math.floor((Math.atan2(dz, dx) + Math.PI) / sector));
+  const covers = (t: PlacedTree, px: number, pz: number, s: number): boolean =>
+    !t.below && Math.hypot(t.x - px, t.z - pz) <= VIEW_RADIUS && sectorOf(t.x - px, t.z - pz) === s;
+  for (const [px, , pz] of coursePoints(footprints, 2)) {
+    for (let s = 0; s < 8; s++) {
+      if (plan.trees.some((t) => covers(t, px, pz, s))) continue;
+      // Spots in the sector, farthest from the course first (there every crown fits), at most 4 tried.
+      const spots: { x: number; z: number; d: number }[] = [];
+      for (let r = 12; r <= VIEW_RADIUS - 4; r += 2)
+        for (const offset of [0, 0.2, -0.2, 0.4, -0.4]) {
+          const a = -Math.PI + (s + 0.5) * sector + offset;
+          const x = px + Math.cos(a) * r;
+          const z = pz + Math.sin(a) * r;
+          const d = distanceToCourse(footprints, x, z);
+          if (d >= clearance + 2 && d <= outer) spots.push({ x, z, d });
+        }
+      spots.sort((p, q) => q.d - p.d);
+      for (const spot of spots.slice(0, 4)) {
+        const before = plan.trees.length;
+        addIsland(plan, footprints, spot.x, spot.z, spot.d, clearance, random, Math.max(2, fewest), most);
+        if (plan.trees.slice(before).some((t) => covers(t, px, pz, s))) break;
+      }
+    }
+  }
 }
 
 function addIsland(
