@@ -1,7 +1,7 @@
 import { NEUTRAL_INPUT, type InputFrame } from '../../src/core/input';
 import type { GameSnapshot } from '../../src/game/simulation/GameSimulation';
 import { quantizeAxis } from '../../src/game/replay/replayFormat';
-import { TICK_RATE } from '../../src/core/constants';
+import { GRAVITY, TICK_RATE } from '../../src/core/constants';
 
 /**
  * A scripted player: follows a route of waypoints by steering the ball's
@@ -23,7 +23,13 @@ export type RouteStep =
   /** Stay on the centre of a moving platform until it reaches `untilPhase`. */
   | { ride: { from: [number, number]; to: [number, number]; period: number }; untilPhase: number }
   /** Push box `push` until its centre is within `radius` of (x, z), keeping the ball on the line box → target. */
-  | { push: string; to: [number, number]; speed: number; radius?: number };
+  | { push: string; to: [number, number]; speed: number; radius?: number }
+  /**
+   * Airborne (a bounce pad's throw): steer so the ball comes down on (x, z) at height `landY` (its
+   * centre as it lands), by the horizontal speed that covers the distance in the time the fall
+   * still takes; done when it bounces back up within 1 m of the point.
+   */
+  | { hopTo: [number, number]; landY: number };
 
 /** Where each push box's centre is now, (x, z) by id. */
 export type BoxPositions = ReadonlyMap<string, [number, number]>;
@@ -47,6 +53,8 @@ export class Autopilot {
   private index = 0;
   private waited = 0;
   private legStart: [number, number] | null = null;
+  /** A hop has seen the ball coming down (so rising again means it bounced). */
+  private falling = false;
   finished = false;
 
   constructor(private readonly route: RouteStep[]) {}
@@ -91,6 +99,7 @@ export class Autopilot {
       return this.steer(input, state, wantX - vx, wantZ - vz);
     }
     if ('push' in step) return this.push(step, input, state, boxes);
+    if ('hopTo' in step) return this.hop(step, input, state);
     const [tx, tz] = step.to;
     const [sx, sz] = this.legStart;
     const dx = tx - px;
@@ -143,9 +152,27 @@ export class Autopilot {
     return this.steer(input, state, wantX - vx, wantZ - vz);
   }
 
+  private hop(step: { hopTo: [number, number]; landY: number }, input: InputFrame, state: GameSnapshot): InputFrame {
+    const [px, py, pz] = state.ball.position;
+    const [vx, vy, vz] = state.ball.velocity;
+    const [tx, tz] = step.hopTo;
+    const near = Math.hypot(tx - px, tz - pz) < 1;
+    // Bounced: rising again off the target (the pad threw it), or rolling on it.
+    if (near && vy > 1 && this.falling) {
+      this.advance(px, pz, step.hopTo);
+      return this.steer(input, state, 0, 0);
+    }
+    if (vy < 0) this.falling = true;
+    // Time until the centre is back down at landY: y + vy·t − g·t²/2 = landY (drag neglected).
+    const drop = Math.max(0, py - step.landY);
+    const t = Math.max(0.15, (vy + Math.sqrt(vy * vy + 2 * GRAVITY * drop)) / GRAVITY);
+    return this.steer(input, state, (tx - px) / t - vx, (tz - pz) / t - vz);
+  }
+
   private advance(px: number, pz: number, at?: [number, number]): void {
     this.index++;
     this.waited = 0;
+    this.falling = false;
     this.legStart = at ?? [px, pz];
   }
 

@@ -117,6 +117,38 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [8.5, 58], speed: 3 },
     { to: [8.5, 66], speed: 2, stop: true, radius: 0.3 },
   ],
+  'level-7': [
+    // Rubber, the only ball the pads throw over the terrace wall.
+    { to: [3, 3], speed: 3, stop: true, radius: 0.4 },
+    { to: [0, 8], speed: 3 },
+    { to: [0, 14.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 4, at: [0, 14.5] },
+    { to: [0, 19], speed: 2 },
+    // Wood stops the bouncing and pushes the block into the pit.
+    { to: [0, 21], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 24.1], speed: 1.5, stop: true, radius: 0.1 },
+    { push: 'block', to: [0, 30.4], speed: 2, radius: 0.15 },
+    { wait: 60 },
+    { to: [0, 34], speed: 2 },
+    { to: [0, 36.5], speed: 2, stop: true, radius: 0.3 },
+    // Rubber again, up the second pad, then the hops.
+    { to: [0, 43.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 7, at: [0, 43.5] },
+    { to: [0, 49], speed: 2 },
+    { to: [0, 55], speed: 2 },
+    { to: [0, 58], speed: 2.5, radius: 0.3 },
+    { hopTo: [0, 62.5], landY: 6.5 },
+    { hopTo: [0, 67], landY: 6.5 },
+    { hopTo: [0, 71.5], landY: 6.5 },
+    { hopTo: [0, 77], landY: 6.5 },
+    // East along the beam, behind the sweeper.
+    { to: [0, 82], speed: 2, stop: true, radius: 0.3 },
+    { rotate: 1 },
+    { to: [7.8, 82], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.78, period: 5 },
+    { to: [16.5, 82], speed: 3 },
+    { to: [19.5, 82], speed: 2, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
