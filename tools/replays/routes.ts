@@ -149,6 +149,36 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [16.5, 82], speed: 3 },
     { to: [19.5, 82], speed: 2, stop: true, radius: 0.3 },
   ],
+  'level-8': [
+    // Wood, then along the floating bridge that the paddle's waves rock.
+    { to: [0, -2.5], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 1], speed: 2 },
+    { to: [0, 10.5], speed: 2 },
+    { to: [0, 14], speed: 2, stop: true, radius: 0.3 },
+    { rotate: 1 },
+    // The rail track, then the ferry.
+    { to: [2, 14], speed: 2 },
+    { to: [14.5, 14], speed: 3 },
+    { to: [19, 14], speed: 2, stop: true, radius: 0.3 },
+    { waitPhase: 0.9, period: 8 },
+    { to: [21.5, 14], speed: 2, radius: 0.4 },
+    { ride: { from: [21.5, 14], to: [29.5, 14], period: 8 }, untilPhase: 0.5 },
+    { to: [33, 14], speed: 2 },
+    // Paper, up the updraft, then over the gusty strip in a lull.
+    { to: [34, 14], speed: 2, stop: true, radius: 0.3 },
+    { rotate: -1 },
+    { to: [34, 18.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 5.6, at: [34, 18.5] },
+    { to: [34, 23], speed: 3 },
+    { to: [34, 29.6], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.4, period: 4 },
+    { to: [34, 40.5], speed: 5 },
+    // Wood again, down the ramp and along the rails to the light.
+    { to: [34, 45], speed: 2, stop: true, radius: 0.3 },
+    { to: [34, 55], speed: 2.5 },
+    { to: [34, 66.5], speed: 2.5 },
+    { to: [34, 70], speed: 2, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
