@@ -179,6 +179,32 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [34, 66.5], speed: 2.5 },
     { to: [34, 70], speed: 2, stop: true, radius: 0.3 },
   ],
+  'level-9': [
+    // Rock, down into the sump onto the plate that opens the sluice gate, and up out of it.
+    { to: [2.5, 0], speed: 3, stop: true, radius: 0.4 },
+    { to: [0, 5], speed: 2 },
+    { to: [0, 10], speed: 2 },
+    { to: [0, 17], speed: 2 },
+    { to: [0, 26.5], speed: 2 },
+    { to: [0, 30], speed: 2, stop: true, radius: 0.3 },
+    // The rails.
+    { to: [0, 36], speed: 2, stop: true, radius: 0.2 },
+    { to: [0, 52.5], speed: 2 },
+    { to: [0, 55], speed: 2, stop: true, radius: 0.3 },
+    { rotate: 1 },
+    // The culvert: under the barrier along its floor.
+    { to: [3, 55], speed: 2 },
+    { to: [8, 55], speed: 2 },
+    { to: [19.5, 55], speed: 2 },
+    { to: [24.5, 55], speed: 2, stop: true, radius: 0.3 },
+    // The ferry to the goal.
+    { waitPhase: 0.9, period: 8 },
+    { to: [27, 55], speed: 2, radius: 0.4 },
+    // Rock is slow to roll off: it leaves as the ferry slows, before the ferry turns back.
+    { ride: { from: [27, 55], to: [35, 55], period: 8 }, untilPhase: 0.42 },
+    { to: [38.5, 55], speed: 3 },
+    { to: [40, 55], speed: 2, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
