@@ -205,6 +205,36 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [38.5, 55], speed: 3 },
     { to: [40, 55], speed: 2, stop: true, radius: 0.3 },
   ],
+  'level-10': [
+    // The ball arrives as rock: wood pushes the crate into the ditch and rolls across on it afloat.
+    { to: [2.8, 3], speed: 3, stop: true, radius: 0.4 },
+    { to: [0, 4.6], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 16], speed: 3 },
+    // Paper, the only ball the footbridge carries, over it in a lull of the crosswind.
+    { to: [0, 21], speed: 2 },
+    { to: [0, 26], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.4, period: 4 },
+    { to: [0, 34], speed: 5 },
+    { to: [0, 38], speed: 3 },
+    // Up the updraft to the terrace.
+    { to: [0, 45.8], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 5.5, at: [0, 45.8] },
+    { to: [0, 50], speed: 3 },
+    // The sweepers: set off as each leaves the path, to pass behind it.
+    { to: [0, 57.2], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.25, period: 4 },
+    { to: [0, 65.2], speed: 4, stop: true, radius: 0.3 },
+    { waitPhase: 0.25, period: 5 },
+    // Along the rail track, then down on the lift to the goal lawn.
+    { to: [0, 73], speed: 3 },
+    { to: [0, 77], speed: 3 },
+    { to: [0, 89.5], speed: 3 },
+    { to: [0, 94.5], speed: 2, stop: true, radius: 0.3 },
+    { waitPhase: 0.97, period: 8 },
+    { to: [0, 97.8], speed: 2, radius: 0.3 },
+    { ride: { from: [0, 97.8], to: [0, 97.8], period: 8 }, untilPhase: 0.5 },
+    { to: [0, 104.5], speed: 3, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
