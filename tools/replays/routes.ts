@@ -235,6 +235,33 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { ride: { from: [0, 97.8], to: [0, 97.8], period: 8 }, untilPhase: 0.5 },
     { to: [0, 104.5], speed: 3, stop: true, radius: 0.3 },
   ],
+  'level-11': [
+    // Wood across the floating deck (rock would push it under).
+    { to: [0, -2.5], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 1], speed: 2 },
+    { to: [0, 10.5], speed: 2 },
+    { to: [0, 14], speed: 2 },
+    // Rock on the weighbridge's plate opens the gate.
+    { to: [-1.2, 18], speed: 2, stop: true, radius: 0.4 },
+    { to: [1.2, 21.5], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 25], speed: 2 },
+    { to: [0, 30], speed: 2 },
+    // Rubber up the springboard onto the terrace, then wood to stop the bouncing.
+    { to: [0, 32], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 36.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 4.5, at: [0, 36.5] },
+    { to: [0, 41], speed: 2 },
+    { to: [0, 43], speed: 2, stop: true, radius: 0.3 },
+    // The rails, then the ferry to the goal.
+    { to: [0, 51], speed: 2 },
+    { to: [0, 66], speed: 2 },
+    { to: [0, 71], speed: 2, stop: true, radius: 0.3 },
+    { waitPhase: 0.9, period: 8 },
+    { to: [0, 73.5], speed: 2, radius: 0.4 },
+    { ride: { from: [0, 73.5], to: [0, 81.5], period: 8 }, untilPhase: 0.5 },
+    { to: [0, 85], speed: 2 },
+    { to: [0, 87], speed: 2, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
