@@ -262,6 +262,34 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [0, 85], speed: 2 },
     { to: [0, 87], speed: 2, stop: true, radius: 0.3 },
   ],
+  'level-12': [
+    // Rock pushes the block into the pit as a step.
+    { to: [-2.5, 2], speed: 3, stop: true, radius: 0.4 },
+    { to: [0, 6], speed: 2, stop: true, radius: 0.2 },
+    { to: [0, 8.4], speed: 1.5, stop: true, radius: 0.1 },
+    { push: 'block', to: [0, 13.4], speed: 2, radius: 0.15 },
+    { wait: 60 },
+    { to: [0, 17], speed: 2 },
+    // Down into the sump onto the sluice's plate, and up out of it.
+    { to: [0, 20], speed: 2 },
+    { to: [0, 27], speed: 2 },
+    { to: [0, 36.5], speed: 2 },
+    { to: [0, 40], speed: 2 },
+    // Paper up the updraft to the terrace.
+    { to: [0, 44], speed: 2 },
+    { to: [0, 48.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 5.5, at: [0, 48.5] },
+    { to: [0, 53], speed: 3 },
+    // Rubber over the hops to the goal lawn.
+    { to: [0, 59], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 62], speed: 2 },
+    { to: [0, 65], speed: 2.5, radius: 0.3 },
+    { hopTo: [0, 69.5], landY: 5 },
+    { hopTo: [0, 74], landY: 5 },
+    { hopTo: [0, 78.5], landY: 5 },
+    { hopTo: [0, 84], landY: 5 },
+    { to: [0, 90], speed: 2, stop: true, radius: 0.3 },
+  ],
   'level-4': [
     { to: [0, 22], speed: 4, stop: true, radius: 0.3 },
     { riseAbove: 7, at: [0, 22] },
