@@ -3,6 +3,8 @@ import type { Browser } from 'playwright-core';
 import { collectErrors, launchChromium, saveScreenshot } from '../../testing/chromium';
 import { openWebGl2Page, shippedLevelIds, waitFrames } from './gameHelpers';
 import { decodePng, imageVariety } from './image';
+import { readFileSync } from 'node:fs';
+import { sunDirectionAt } from '../../src/render/sky/daylight';
 
 /** Mean RGB (0..255) of the top `fraction` of the frame's rows: where the sky is. */
 function meanTop(png: Buffer, fraction: number): [number, number, number] {
@@ -112,21 +114,37 @@ describe('light and sky: one day across the levels (headless Chromium, WebGPU)',
 
     expect(shots.length).toBeGreaterThanOrEqual(4);
     for (const shot of shots) expect(shot.stdDev, `${shot.id} luminance σ`).toBeGreaterThan(MIN_LUMA_STDDEV);
-    for (let i = 0; i < shots.length; i++)
-      for (let j = i + 1; j < shots.length; j++)
-        expect(distance(shots[i].sky, shots[j].sky), `${shots[i].id} vs ${shots[j].id}`).toBeGreaterThan(
-          MIN_SKY_DISTANCE,
-        );
+    // The frame's sky by day: after sunset every level's top rows are near black in 8 bits (levels
+    // 6–12: RGB 13–19), so the night skies' distinctness is night-sky.test.ts's (the sky alone, two
+    // views each, all twelve hours of the schedule).
+    const sunElevation = (id: string): number =>
+      sunDirectionAt(
+        (JSON.parse(readFileSync(`levels/${id}.json`, 'utf8')) as { timeOfDay: number }).timeOfDay,
+      ).elevation;
+    const sunUp = (id: string): boolean => sunElevation(id) >= 0;
+    const daytime = shots.filter((s) => sunUp(s.id));
+    expect(daytime.length).toBeGreaterThanOrEqual(4);
+    for (let i = 0; i < daytime.length; i++)
+      for (let j = i + 1; j < daytime.length; j++)
+        expect(
+          distance(daytime[i].sky, daytime[j].sky),
+          `${daytime[i].id} vs ${daytime[j].id}`,
+        ).toBeGreaterThan(MIN_SKY_DISTANCE);
     const first = shots.find((s) => s.id === 'level-1')!;
     const fourth = shots.find((s) => s.id === 'level-4')!;
     expect(Math.abs(first.luma - fourth.luma)).toBeGreaterThan(MIN_LUMA_GAP_1_4);
     // The environment light is the sky's own image: a cube map of it on every level, reflected by
     // the course, lit (no face black), and as different between morning and dusk as the skies.
+    // From sunset (level 5 on) the sky's image is dark, its zenith face black (RGB 0–1 in headless
+    // Chromium): there it must only be darker than the morning's.
+    const brightest = (s: (typeof shots)[number]) => Math.max(...s.environment!.faces.flat());
     for (const shot of shots) {
       const env = shot.environment;
       expect(env, `${shot.id} environment`).not.toBeNull();
       expect(env!.reflecting, `${shot.id} materials reflecting the sky`).toBeGreaterThanOrEqual(2);
-      for (const face of env!.faces) expect(Math.max(...face), `${shot.id} cube face`).toBeGreaterThan(10);
+      if (sunElevation(shot.id) >= 1)
+        for (const face of env!.faces) expect(Math.max(...face), `${shot.id} cube face`).toBeGreaterThan(10);
+      else expect(brightest(shot), `${shot.id} brightest face`).toBeLessThan(brightest(first));
     }
     const up = (s: (typeof shots)[number]) => s.environment!.faces[2];
     expect(distance(up(first), up(fourth)), 'zenith, level 1 vs level 4').toBeGreaterThan(MIN_SKY_DISTANCE);
