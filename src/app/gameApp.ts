@@ -10,7 +10,7 @@ import { Overlay } from '../ui/overlay';
 import { showNotice } from '../ui/notice';
 import { LevelCatalog, parseEntry, type LevelEntry } from './levelCatalog';
 import { LevelSession } from './levelSession';
-import { chooseWater, wantsDiffuse } from './waterSetup';
+import { chooseWater, wantsDiffuse, waterQualityFor } from './waterSetup';
 import { ProgressStore } from './progressStore';
 import { FrameClock } from './frameClock';
 import { applySettings } from './settingsWiring';
@@ -217,14 +217,7 @@ export class GameApp {
         {
           choice: this.ctx.water,
           diffuse: wantsDiffuse(this.ctx.testMode, window.location.search),
-          // Fixed-step tests need the same pools on every run, and `auto` chooses by the clock:
-          // under ?test it is medium's spacing unless the page asks for ?autoQuality.
-          quality:
-            look.waterQuality === 'auto' &&
-            this.ctx.testMode &&
-            !new URLSearchParams(window.location.search).has('autoQuality')
-              ? 'medium'
-              : look.waterQuality,
+          quality: waterQualityFor(this.ctx.testMode, window.location.search, look.waterQuality),
           render: look.waterRender,
           graphicsQuality: look.graphicsQuality,
         },

@@ -5,6 +5,7 @@ import { gpuContextFromDevice } from '../fluid/gpu/context';
 import type { WaterMode } from '../game/water/levelWater';
 import { GpuFluidPool } from '../game/water/gpuFluidPool';
 import { WorkerFluidPool } from '../game/water/workerFluidPool';
+import type { WaterQuality } from '../core/quality';
 
 /**
  * Which solver runs the pools: the GPU solver on Babylon's own device under WebGPU; under WebGL2
@@ -28,6 +29,17 @@ export function chooseWater(engine: AbstractEngine, search: string): WaterChoice
  */
 export function wantsDiffuse(testMode: boolean, search: string): boolean {
   return !testMode || new URLSearchParams(search).has('diffuse');
+}
+
+/**
+ * The water quality a level starts with: the setting, except that under `?test` `auto` is medium
+ * unless the page asks for `?autoQuality`: fixed-step tests need the same pools on every run, and
+ * `auto` chooses by the clock.
+ */
+export function waterQualityFor(testMode: boolean, search: string, setting: WaterQuality): WaterQuality {
+  return setting === 'auto' && testMode && !new URLSearchParams(search).has('autoQuality')
+    ? 'medium'
+    : setting;
 }
 
 /** The simulation's water mode for a choice, on the engine's current device. */

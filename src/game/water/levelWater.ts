@@ -107,11 +107,15 @@ export class LevelWater {
     // `auto` starts at medium's spacing, so medium's budget holds until it chooses (probeQuality).
     const resolution = initialResolution(opts.waterQuality);
     const quality = typeof resolution === 'string' ? resolution : 'medium';
-    const plan = planWaterBudget(poolScenes(opts.level, resolution, undefined, opts.waterBudget), quality);
+    const asked = poolScenes(opts.level, resolution, undefined, opts.waterBudget);
+    const plan = planWaterBudget(asked, quality);
     if (plan.verdict !== 'fits')
       opts.emit({ type: 'waterBudget', tick: 0, verdict: plan.verdict, message: plan.message ?? '' });
     if (plan.verdict === 'refused') return analytic();
-    const scenes = poolScenes(opts.level, resolution, undefined, opts.waterBudget, plan.spacingScale);
+    const scenes =
+      plan.spacingScale === 1
+        ? asked
+        : poolScenes(opts.level, resolution, undefined, opts.waterBudget, plan.spacingScale);
     const pools: FluidPool[] = [];
     for (const scene of scenes) {
       const fail = (error: unknown, fallback: 'cpu' | 'analytic') =>
