@@ -1,7 +1,14 @@
 /** Tiny DOM builders for the overlay screens: no framework, nothing to download. */
 export function h<K extends keyof HTMLElementTagNameMap>(
   tag: K,
-  props: { class?: string; text?: string; id?: string; attrs?: Record<string, string> } = {},
+  props: {
+    class?: string;
+    text?: string;
+    id?: string;
+    attrs?: Record<string, string>;
+    /** Inline style properties, set through the CSSOM (the CSP refuses a `style` attribute). */
+    style?: Record<string, string>;
+  } = {},
   children: (Node | string | null | undefined | false)[] = [],
 ): HTMLElementTagNameMap[K] {
   const node = document.createElement(tag);
@@ -10,10 +17,10 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   if (props.text !== undefined) node.textContent = props.text;
   for (const [key, value] of Object.entries(props.attrs ?? {})) {
     // The Content Security Policy (style-src 'self') refuses style attributes; element.style is allowed.
-    if (key === 'style')
-      throw new Error('h(): set inline styles through element.style, not a style attribute');
+    if (key === 'style') throw new Error('h(): pass inline styles as props.style, not a style attribute');
     node.setAttribute(key, value);
   }
+  for (const [property, value] of Object.entries(props.style ?? {})) node.style.setProperty(property, value);
   for (const child of children) if (child) node.append(child);
   return node;
 }

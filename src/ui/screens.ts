@@ -49,36 +49,23 @@ export interface LevelListEntry {
 
 const percent = (v: number) => `${(v * 100).toFixed(1)}%`;
 
-/**
- * A span with inline style properties set through the CSSOM: the Content Security Policy refuses
- * a `style` attribute (style-src 'self'), not `element.style`.
- */
-function styledSpan(
-  className: string,
-  style: Record<string, string>,
-  attrs: Record<string, string> = {},
-): HTMLElement {
-  const element = h('span', { class: className, attrs });
-  for (const [property, value] of Object.entries(style)) element.style.setProperty(property, value);
-  return element;
-}
-
 /** The level's sky as a small card: its colour bands, the sun or moon, a few stars at night. */
 function skyCardElement(card: LevelCard): HTMLElement {
   const [top, middle, bottom] = card.bands;
-  const element = styledSpan(
-    'sky-card',
-    { background: `linear-gradient(to bottom, ${top} 0%, ${middle} 62%, ${bottom} 100%)` },
-    { 'aria-hidden': 'true' },
-  );
+  const element = h('span', {
+    class: 'sky-card',
+    attrs: { 'aria-hidden': 'true' },
+    style: { background: `linear-gradient(to bottom, ${top} 0%, ${middle} 62%, ${bottom} 100%)` },
+  });
   for (const star of card.stars)
-    element.append(styledSpan('sky-card-star', { left: percent(star.x), top: percent(star.y) }));
+    element.append(
+      h('span', { class: 'sky-card-star', style: { left: percent(star.x), top: percent(star.y) } }),
+    );
   if (card.body)
     element.append(
-      styledSpan(`sky-card-${card.body.kind}`, {
-        left: percent(card.body.x),
-        top: percent(card.body.y),
-        background: card.body.color,
+      h('span', {
+        class: `sky-card-${card.body.kind}`,
+        style: { left: percent(card.body.x), top: percent(card.body.y), background: card.body.color },
       }),
     );
   return element;
