@@ -29,6 +29,7 @@ import { waterMode, type WaterChoice } from './waterSetup';
 import { WORKER_POOL_BUDGET } from '../game/water/particleBudget';
 import { GhostRecorder, type GhostTrack } from '../game/replay/ghost';
 import { GhostLook } from '../render/ghostLook';
+import { releaseSceneGpuCaches } from '../render/gpuCaches';
 import { TICK_SECONDS, TICK_RATE, GRAVITY } from '../core/constants';
 import type { InputFrame } from '../core/input';
 import type { Quality, WaterQuality } from '../core/quality';
@@ -399,6 +400,8 @@ export class LevelSession {
     this.ghostLook?.dispose();
     this.simulation.dispose();
     this.ballLook.dispose();
+    const engine = this.scene.getEngine();
     this.scene.dispose();
+    releaseSceneGpuCaches(engine);
   }
 }

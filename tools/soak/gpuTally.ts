@@ -1,6 +1,6 @@
 /**
  * The page's WebGPU memory, counted from the calls that allocate it: an init script wraps
- * GPUDevice.prototype.createBuffer / createTexture and their destroy(), and keeps the live bytes of
+ * GPUDevice.prototype.createBuffer / createTexture and their destroy() (and createBindGroup), and keeps the live bytes of
  * every buffer, ours (labelled by src/fluid/gpu and the jets, OUR_BUFFER_LABELS) apart from
  * Babylon's. A buffer dropped without destroy() leaves the tally when it is garbage-collected
  * (a FinalizationRegistry), and is counted as such: the soak forces a collection before it reads.
@@ -16,6 +16,8 @@ export interface GpuTally {
   textures: number;
   /** Buffers that were garbage-collected without destroy(), since the page opened. */
   collectedUndestroyed: number;
+  /** Live bind groups (they have no destroy(): they go when garbage-collected). */
+  bindGroups: number;
 }
 
 /**
@@ -53,6 +55,8 @@ function installGpuTally(ourLabels: string[]): void {
   const ours = ourLabels.map((pattern) => new RegExp(pattern));
   const buffers = new Map<number, { bytes: number; ours: boolean }>();
   const textures = new Set<number>();
+  let bindGroups = 0;
+  const collectedGroups = new FinalizationRegistry<number>(() => bindGroups--);
   const ids = new WeakMap<object, number>();
   let nextId = 0;
   let collectedUndestroyed = 0;
@@ -86,6 +90,13 @@ function installGpuTally(ourLabels: string[]): void {
       textures.add(track(texture, false));
       return texture;
     };
+    const createBindGroup = device.createBindGroup;
+    device.createBindGroup = function (this: GPUDevice, descriptor: GPUBindGroupDescriptor) {
+      const group = createBindGroup.call(this, descriptor);
+      bindGroups++;
+      collectedGroups.register(group, 0);
+      return group;
+    };
     const destroyTexture = GPUTexture.prototype.destroy;
     GPUTexture.prototype.destroy = function (this: GPUTexture) {
       const id = ids.get(this);
@@ -101,6 +112,7 @@ function installGpuTally(ourLabels: string[]): void {
       babylonBuffers: 0,
       textures: textures.size,
       collectedUndestroyed,
+      bindGroups,
     };
     for (const b of buffers.values()) {
       if (b.ours) {

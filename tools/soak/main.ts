@@ -250,7 +250,12 @@ async function soak(options: Options): Promise<boolean> {
         particles.observe({ lap, level: route.level, tick: state.tick, pools: state.water });
         if (index === 0) {
           const memory = await readMemory(page, cdp);
-          lapStarts.push({ lap, heapBytes: memory.heapBytes, ourGpuBytes: memory.gpu.ourBufferBytes });
+          lapStarts.push({
+            lap,
+            heapBytes: memory.heapBytes,
+            ourGpuBytes: memory.gpu.ourBufferBytes,
+            bindGroups: memory.gpu.bindGroups,
+          });
         }
         let played = 0;
         let seenIncidents = { ...state.waterIncidents };

@@ -10,6 +10,8 @@ export const MEMORY_GROWTH_LIMIT = 0.1;
 export interface MemoryReading {
   heapBytes: number;
   ourGpuBytes: number;
+  /** Live GPU bind groups (ours and Babylon's). */
+  bindGroups: number;
 }
 
 /** A lap's start: its first level just loaded (the last lap's levels disposed), memory after a forced GC. */
@@ -37,7 +39,7 @@ function grewPast(value: number, baseline: number, limit: number): boolean {
 }
 
 /**
- * Heap and our GPU bytes at each lap's start against the start of lap 2 (the end of the first lap:
+ * Heap, our GPU bytes and the live bind groups at each lap's start against the start of lap 2 (the end of the first lap:
  * the page's caches, compiled shaders and JIT have warmed up by then); and our GPU bytes at each
  * level's end against the same level in lap 1 (our buffers have no warm-up: a pool's are sized
  * once). Either growing past `limit` is a problem.
@@ -58,6 +60,10 @@ export function memoryVerdict(
     if (grewPast(s.ourGpuBytes, baseline!.ourGpuBytes, limit))
       problems.push(
         `our GPU buffers at lap ${s.lap}'s start: ${mb(s.ourGpuBytes)}, over ${mb(baseline!.ourGpuBytes)} (lap 2's start) by more than ${limit * 100}%`,
+      );
+    if (grewPast(s.bindGroups, baseline!.bindGroups, limit))
+      problems.push(
+        `GPU bind groups at lap ${s.lap}'s start: ${s.bindGroups}, over ${baseline!.bindGroups} (lap 2's start) by more than ${limit * 100}%`,
       );
   }
   let comparedEnds = false;
