@@ -205,7 +205,31 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [34, 45], speed: 2, stop: true, radius: 0.3 },
     { to: [34, 55], speed: 2.5 },
     { to: [34, 66.5], speed: 2.5 },
-    { to: [34, 70], speed: 2, stop: true, radius: 0.3 },
+    { to: [34, 69], speed: 2 },
+    // The second swell: five long planks, a faster paddle.
+    { to: [34, 72.5], speed: 2 },
+    { to: [34, 82.5], speed: 2 },
+    { to: [34, 86], speed: 2, stop: true, radius: 0.3 },
+    // The rails north, then the second ferry.
+    { to: [34, 88], speed: 2 },
+    { to: [34, 99.5], speed: 3 },
+    { to: [34, 105], speed: 2, stop: true, radius: 0.3 },
+    { waitPhase: 0.9, period: 8 },
+    { to: [34, 107.5], speed: 2, radius: 0.4 },
+    { ride: { from: [34, 107.5], to: [34, 115.5], period: 8 }, untilPhase: 0.5 },
+    { to: [34, 119], speed: 2 },
+    // Paper again, up the second updraft and over the second gusty strip.
+    { to: [34, 120], speed: 2, stop: true, radius: 0.3 },
+    { to: [34, 124.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 6.61, at: [34, 124.5] },
+    { to: [34, 129], speed: 3 },
+    { to: [34, 135.6], speed: 2, stop: true, radius: 0.2 },
+    { waitPhase: 0.4, period: 4 },
+    { to: [34, 146.5], speed: 5 },
+    // Wood, down the ramp to the goal lawn.
+    { to: [34, 151], speed: 2, stop: true, radius: 0.3 },
+    { to: [34, 160], speed: 2.5 },
+    { to: [34, 163.5], speed: 2, stop: true, radius: 0.3 },
   ],
   'level-9': [
     // Rock, down into the sump onto the plate that opens the sluice gate, and up out of it.
