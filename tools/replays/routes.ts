@@ -312,7 +312,29 @@ export const ROUTES: Record<string, RouteStep[]> = {
     { to: [0, 73.5], speed: 2, radius: 0.4 },
     { ride: { from: [0, 73.5], to: [0, 81.5], period: 8 }, untilPhase: 0.5 },
     { to: [0, 85], speed: 2 },
-    { to: [0, 87], speed: 2, stop: true, radius: 0.3 },
+    // Wood over the plank bridge (rock would break it), rock onto the island's weighbridge.
+    { to: [0, 88], speed: 2 },
+    { to: [0, 99.5], speed: 2 },
+    { to: [-2, 101.5], speed: 2, stop: true, radius: 0.4 },
+    { to: [2, 104], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 107.5], speed: 2 },
+    // Rubber up the second springboard, wood along the long rails, the second ferry.
+    { to: [0, 111.5], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 115.5], speed: 2, stop: true, radius: 0.3 },
+    { riseAbove: 7.5, at: [0, 115.5] },
+    { to: [0, 120], speed: 2 },
+    { to: [0, 122], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 130], speed: 2 },
+    { to: [0, 150], speed: 2 },
+    { to: [0, 155], speed: 2, stop: true, radius: 0.3 },
+    { waitPhase: 0.9, period: 8 },
+    { to: [0, 157.5], speed: 2, radius: 0.4 },
+    { ride: { from: [0, 157.5], to: [0, 165.5], period: 8 }, untilPhase: 0.5 },
+    { to: [0, 169], speed: 2 },
+    // Paper, the only ball the footbridge carries, to the goal.
+    { to: [0, 171.5], speed: 2, stop: true, radius: 0.3 },
+    { to: [0, 184], speed: 2 },
+    { to: [0, 186.5], speed: 2, stop: true, radius: 0.3 },
   ],
   'level-12': [
     // Rock pushes the block into the pit as a step.
