@@ -34,7 +34,9 @@ for (const id of ids.length > 0 ? ids : Object.keys(ROUTES)) {
   const replay = parseReplay(readFileSync(file, 'utf8'));
   const level = parseLevel(readFileSync(`levels/${id}.json`, 'utf8'), `levels/${id}.json`);
   const started = performance.now();
-  const { end, drift } = await playReplay(level, replay, havok, TOLERANCE);
+  const { end, drift, events } = await playReplay(level, replay, havok, TOLERANCE);
+  // A pool the watchdog rebuilt shows the player "water was reset": a route should not need one.
+  const resets = events.filter((type) => type === 'waterReset').length;
   const recorded = replay.result?.elapsedSeconds;
   const ok = end.status === 'complete' && drift.firstTickOver === null;
   failed ||= !ok;
@@ -42,6 +44,7 @@ for (const id of ids.length > 0 ? ids : Object.keys(ROUTES)) {
     `${id} (${replay.water}${replay.water === 'cpu' ? ` ${replay.waterQuality ?? 'low'}` : ''}${replay.waterBudget ? `, ≤ ${replay.waterBudget} a pool` : ''}): ${end.status} in ${end.elapsedSeconds.toFixed(2)} s` +
       ` (recorded ${recorded?.toFixed(2) ?? '?'} s); drift at most ${(drift.maxError * 1000).toFixed(2)} mm` +
       (drift.firstTickOver === null ? '' : `, over ${TOLERANCE * 1000} mm from tick ${drift.firstTickOver}`) +
+      (resets > 0 ? `; the water was reset ${resets} time${resets > 1 ? 's' : ''}` : '') +
       `; ${((performance.now() - started) / 1000).toFixed(0)} s of wall time`,
   );
 }
