@@ -84,6 +84,16 @@ export function handedOut(force: Readonly<ArrivedForce>, compensating: boolean):
   return compensating && force.ageTicks !== null ? { ...force, compensated: true } : force;
 }
 
+/**
+ * The forces of the bodies that were out of a pool's reach this tick, dropped: such a body waits
+ * parked in the pool's headroom, where a splash or a jet can still reach it (level 6 at high
+ * quality: paper "died in water" five metres from any pool), and what touches it there is not
+ * the body's, wherever Havok has it.
+ */
+export function outOfReachDropped(forces: BodyForce[], present: readonly boolean[]): BodyForce[] {
+  return forces.map((f, k) => (present[k] ? f : { force: [0, 0, 0], torque: [0, 0, 0], contacts: 0 }));
+}
+
 /** What a pool runs beside its fluid. */
 export interface PoolOptions {
   /**
@@ -480,7 +490,7 @@ export class CpuFluidPool implements FluidPool {
           }
           carried[k].position = p;
         });
-        contacts = Math.max(contacts, s.bodies[BALL_BODY].contacts);
+        if (present[BALL_BODY]) contacts = Math.max(contacts, s.bodies[BALL_BODY].contacts);
         elapsed += dt;
       },
     });
@@ -490,11 +500,14 @@ export class CpuFluidPool implements FluidPool {
     this.compensating = dynamics !== undefined && (lockStep || this.useInFlight);
     this.forces.record(
       this.tickCount,
-      impulses.map((j, k) => ({
-        force: [j[0] / elapsed, j[1] / elapsed, j[2] / elapsed],
-        torque: [j[3] / elapsed, j[4] / elapsed, j[5] / elapsed],
-        contacts: s.bodies[k].contacts,
-      })),
+      outOfReachDropped(
+        impulses.map((j, k) => ({
+          force: [j[0] / elapsed, j[1] / elapsed, j[2] / elapsed],
+          torque: [j[3] / elapsed, j[4] / elapsed, j[5] / elapsed],
+          contacts: s.bodies[k].contacts,
+        })),
+        present,
+      ),
     );
     // What Havok applies in this tick (the force handed out next), against what the fluid pushed.
     if (offsets && dynamics)

@@ -11,6 +11,7 @@ import {
   FluidPoolError,
   LaggedForces,
   handedOut,
+  outOfReachDropped,
   bodySlots,
   runTick,
   PoolRelaxation,
@@ -58,6 +59,8 @@ export class GpuFluidPool implements FluidPool {
   private tickCount = 0;
   /** When each tick still awaiting its read-back was submitted (performance.now()). */
   private readonly submittedAt = new Map<number, number>();
+  /** Which bodies were in reach in each tick still awaiting its read-back (outOfReachDropped). */
+  private readonly presentAt = new Map<number, boolean[]>();
   fluidMs: number | null = null;
   private readonly watchdog: PoolWatchdog;
   /** The stats' step the watchdog last saw (one look per read-back). */
@@ -209,6 +212,10 @@ export class GpuFluidPool implements FluidPool {
         IN_FLIGHT_SECONDS,
       );
     this.submittedAt.set(this.tickCount, performance.now());
+    this.presentAt.set(
+      this.tickCount,
+      bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k])),
+    );
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {
         if (!last) return;
@@ -255,23 +262,28 @@ export class GpuFluidPool implements FluidPool {
     const tick = this.stepTicks.get(stats.step);
     if (tick === undefined || tick <= this.forces.newestTick) return;
     // The tick's mean force and torque (impulse over the tick's fluid time), as on the CPU.
+    const present = this.presentAt.get(tick) ?? stats.bodies.map(() => true);
     this.forces.record(
       tick,
-      stats.bodies.map((b) =>
-        b.elapsed > 0
-          ? {
-              force: b.impulse.map((v) => v / b.elapsed) as Vec3,
-              torque: b.angularImpulse.map((v) => v / b.elapsed) as Vec3,
-              contacts: b.contacts,
-            }
-          : { force: [...b.force], torque: [...b.torque], contacts: b.contacts },
+      outOfReachDropped(
+        stats.bodies.map((b) =>
+          b.elapsed > 0
+            ? {
+                force: b.impulse.map((v) => v / b.elapsed) as Vec3,
+                torque: b.angularImpulse.map((v) => v / b.elapsed) as Vec3,
+                contacts: b.contacts,
+              }
+            : { force: [...b.force], torque: [...b.torque], contacts: b.contacts },
+        ),
+        present,
       ),
     );
-    this.ballContacts = stats.bodies[BALL_BODY].contacts;
+    this.ballContacts = present[BALL_BODY] ? stats.bodies[BALL_BODY].contacts : 0;
     const submitted = this.submittedAt.get(tick);
     if (submitted !== undefined) this.fluidMs = stats.landedAt - submitted;
     for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
     for (const t of this.submittedAt.keys()) if (t <= tick) this.submittedAt.delete(t);
+    for (const t of this.presentAt.keys()) if (t <= tick) this.presentAt.delete(t);
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {
