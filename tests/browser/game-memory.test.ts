@@ -1,9 +1,8 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { inject } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { collectErrors, launchChromium } from '../../testing/chromium';
+import { launchChromium } from '../../testing/chromium';
 import { gpuTallyScript } from '../../tools/soak/gpuTally';
-import { LIGHT_LOOK } from './gameHelpers';
+import { LIGHT_LOOK, openTestPage } from './gameHelpers';
 
 /**
  * Levels played one after another leave nothing behind on the GPU side: Babylon's WebGPU bind-group
@@ -16,20 +15,7 @@ let errors: string[];
 
 beforeAll(async () => {
   browser = await launchChromium();
-  const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
-  await context.addInitScript(
-    (data) => localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data })),
-    LIGHT_LOOK,
-  );
-  await context.addInitScript({ content: gpuTallyScript() });
-  page = await context.newPage();
-  errors = await collectErrors(page);
-  await page.goto(`${inject('baseUrl')}?test&water=analytic`);
-  await page.waitForFunction(
-    () => document.body.dataset.state === 'title' && (window.eoeBoot?.framesRendered ?? 0) >= 1,
-    undefined,
-    { timeout: 120_000 },
-  );
+  ({ page, errors } = await openTestPage(browser, 'test&water=analytic', LIGHT_LOOK, gpuTallyScript()));
 });
 
 afterAll(async () => {

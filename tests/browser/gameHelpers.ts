@@ -31,6 +31,8 @@ export async function openTestPage(
   query = 'test',
   /** Saved settings the page starts with (the rest at their defaults), e.g. LIGHT_LOOK. */
   settings?: Record<string, unknown>,
+  /** A script that runs in the page before its own (e.g. the soak's GPU tally). */
+  initScript?: string,
 ): Promise<{ page: Page; errors: string[] }> {
   const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
   if (settings)
@@ -38,6 +40,7 @@ export async function openTestPage(
       (data) => localStorage.setItem('eoe.settings', JSON.stringify({ version: 1, data })),
       settings,
     );
+  if (initScript) await context.addInitScript({ content: initScript });
   const page = await context.newPage();
   const errors = await collectErrors(page);
   await page.goto(`${inject('baseUrl')}?${query}`);

@@ -202,20 +202,18 @@ export class GpuFluidPool implements FluidPool {
     // In-flight offsets (coupling.ts): what Havok applies in this tick is the force handed out
     // next; the GPU moves each body's samples by what it has pushed beyond that.
     this.compensating = dynamics !== undefined;
+    const present = bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k]));
     if (dynamics)
       s.setBodyOffsetInputs(
         s.bodies.map((_, k) => ({
           applied: this.forces.forBody(k, this.tickCount + 1).force,
           inverseMass: dynamics[k] ? 1 / dynamics[k].mass : 0,
-          reset: !dynamics[k] || !strictlyInsideBox(bodies[k].position, this.slots.reach[k]),
+          reset: !dynamics[k] || !present[k],
         })),
         IN_FLIGHT_SECONDS,
       );
     this.submittedAt.set(this.tickCount, performance.now());
-    this.presentAt.set(
-      this.tickCount,
-      bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k])),
-    );
+    this.presentAt.set(this.tickCount, present);
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {
         if (!last) return;
