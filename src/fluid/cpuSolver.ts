@@ -71,6 +71,14 @@ function grow(list: Uint32Array): Uint32Array {
 export const SAFETY_NET_RESTITUTION = 0.3;
 
 /**
+ * A particle caught outside counts in `escapedParticles` again only this long after it last did, so
+ * one particle pinned against the safety net (a body holding it there) counts once a second, not
+ * every step: the pools' watchdog asks how many particles leave, not how often one does. The time it
+ * last counted rides in its velocity's w (0: never; nothing else uses it), sorted with it.
+ */
+export const ESCAPE_RECOUNT_SECONDS = 1;
+
+/**
  * Weakly compressible SPH after Müller, Charypar & Gross 2003, in SI units, on the CPU.
  * The reference the GPU solver is checked against. One step:
  *   1. counting sort by grid cell and reorder (positions, velocities, ids);
@@ -116,6 +124,8 @@ export class CpuSolver {
   lastTimeStep = 0;
   /** Particle-steps the safety net had to catch outside the domain: the boundary failed there. */
   escaped = 0;
+  /** Particles caught outside, each counted again only ESCAPE_RECOUNT_SECONDS after it last was. */
+  escapedParticles = 0;
   /** Particles that left through an open face and re-entered at the respawn box. */
   recycled = 0;
   readonly open: OpenDomain | null;
@@ -766,7 +776,7 @@ export class CpuSolver {
     const t0 = performance.now();
     const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
     this.relaxation?.steer(this.velocities, this.accelerations, this.count);
-    this.integrate(chosen);
+    this.integrate(chosen, this.time + chosen);
     if (this.integrateBodies)
       for (const body of this.bodies) body.integrate(chosen, this.params.gravity, this.walls);
     if (this.emitters.length > 0) this.runEmitters(chosen, this.time + chosen);
@@ -793,7 +803,7 @@ export class CpuSolver {
   }
 
   /** Symplectic Euler (v += a·dt, then x += v·dt), with the domain box as a damped safety net. */
-  private integrate(dt: number): void {
+  private integrate(dt: number, endTime: number): void {
     const { positions: pos, velocities: vel, accelerations: acc } = this;
     const { min, max } = this.domain;
     const n = this.count;
@@ -837,7 +847,14 @@ export class CpuSolver {
         this.recycled++;
         continue;
       }
-      if (outside) this.escaped++;
+      if (outside) {
+        this.escaped++;
+        const lastCounted = vel[4 * i + 3];
+        if (lastCounted === 0 || endTime - lastCounted >= ESCAPE_RECOUNT_SECONDS) {
+          this.escapedParticles++;
+          vel[4 * i + 3] = endTime;
+        }
+      }
     }
   }
 

@@ -2,7 +2,12 @@ import { RigidBody, writeBodySamples, type BodyForce, type RigidBodyState } from
 import { Emitter } from '../emitters';
 import { SceneError } from '../sceneSchema';
 import { openFaceMask, respawnDims, respawnVelocity, type OpenDomain } from '../recycle';
-import { FluidUnstableError, SAFETY_NET_RESTITUTION, type FluidSetup } from '../cpuSolver';
+import {
+  ESCAPE_RECOUNT_SECONDS,
+  FluidUnstableError,
+  SAFETY_NET_RESTITUTION,
+  type FluidSetup,
+} from '../cpuSolver';
 import { kineticEnergy, type FluidSnapshot } from '../diagnostics';
 import { CellSort, GridGeometry } from '../grid';
 import { SphKernels } from '../kernels';
@@ -124,7 +129,7 @@ export class GpuSolver {
   private readonly neighbourDispatch: Dispatch;
   private readonly statsRing: StatsRing;
   private readonly reader: BufferReader;
-  private readonly dtScratch = new Float32Array(1);
+  private readonly dtScratch = new Float32Array(2);
   private relaxing = false;
   private relaxDispatches: Dispatch[] = [];
   private forcesCurrent = false;
@@ -299,6 +304,8 @@ export class GpuSolver {
       viscosity: p.viscosity,
       viscosityLaplacianCoefficient: kn.viscosityLaplacianCoefficient,
       timeStep: p.timeStep ?? 0,
+      stepEndTime: this.time,
+      escapeRecountSeconds: ESCAPE_RECOUNT_SECONDS,
       restitution: SAFETY_NET_RESTITUTION,
       bodyCount: this.bodies.length,
       openFaces: this.open ? openFaceMask(this.open.faces) : 0,
@@ -583,6 +590,7 @@ export class GpuSolver {
   step(dt?: number, limit = Infinity): number {
     const chosen = dt ?? Math.min(this.params.timeStep ?? this.stableTimeStep(), limit);
     this.dtScratch[0] = chosen;
+    this.dtScratch[1] = this.time + chosen; // stepEndTime, the next field
     this.device.queue.writeBuffer(this.buffers.params, SIM_PARAMS.offsets.timeStep, this.dtScratch);
     const encoder = this.device.createCommandEncoder({ label: 'GpuSolver.step' });
     if (!this.forcesCurrent) this.encodeForces(encoder);

@@ -121,6 +121,8 @@ export const SIM_PARAMS = defineStruct('SimParams', [
   ['viscosity', 'f32', 'mu'],
   ['viscosityLaplacianCoefficient', 'f32', '45 / (pi h^6)'],
   ['timeStep', 'f32', 'dt of this step, written every step'],
+  ['stepEndTime', 'f32', 'the time this step ends at, written with timeStep'],
+  ['escapeRecountSeconds', 'f32', 'a particle caught outside counts again this long after it last did'],
   ['restitution', 'f32', 'safety net: normal velocity kept'],
   ['artificialViscosityFactor', 'f32', '2 m alpha c h C_spiky (Monaghan, approaching pairs)'],
   ['noSlip', 'u32', '1: physical viscosity against resting wall samples'],

@@ -63,6 +63,8 @@ export interface StepStats {
   maxAcceleration: number;
   /** Particle-steps caught outside the domain, since the start. */
   escaped: number;
+  /** Particles caught outside, each counted again only ESCAPE_RECOUNT_SECONDS after it last was (CpuSolver.escapedParticles). */
+  escapedParticles: number;
   /** Non-finite components met, since the start. */
   nonFinite: number;
   /** Particles recycled through open faces, since the start. */
@@ -90,7 +92,7 @@ export interface BodyStats {
 /** Bytes per body after the statistics: (force, contacts), (torque, 0), (Σ F·dt, Σ dt), (Σ τ·dt, 0). */
 export const BODY_STATS_BYTES = 64;
 
-/** maxV², maxA², escaped, nonFinite, recycled, emitted, max ρ, 1 word of padding: bodies start on a vec4. */
+/** maxV², maxA², escaped, nonFinite, recycled, emitted, max ρ, escaped particles: bodies start on a vec4. */
 export const STATS_BYTES = 32;
 
 /** Each body's BodyStats from the stats buffer's floats, after the 8 words of statistics. */
@@ -121,6 +123,7 @@ export function parseStats(bytes: ArrayBuffer, step: number, bodies: number): Om
     recycled: u[4],
     emitted: u[5],
     maxDensity: f[6],
+    escapedParticles: u[7],
     bodies: parseBodyResults(f, bodies),
   };
 }

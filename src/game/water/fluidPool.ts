@@ -543,7 +543,7 @@ export class CpuFluidPool implements FluidPool {
     this.watchdog ??= new PoolWatchdog(s.params.restDensity, s.count);
     let maxDensity = 0;
     for (let i = 0; i < s.count; i++) if (!(s.densities[i] <= maxDensity)) maxDensity = s.densities[i];
-    const why = this.watchdog.update({ maxDensity, escaped: s.escaped });
+    const why = this.watchdog.update({ maxDensity, escapedParticles: s.escapedParticles });
     if (why) throw new FluidPoolError(`the watchdog stopped it: ${why}`);
   }
 

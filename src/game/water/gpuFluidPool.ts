@@ -173,7 +173,10 @@ export class GpuFluidPool implements FluidPool {
     if (stats && stats.nonFinite > 0) throw new FluidUnstableError(stats.step, stats.nonFinite);
     if (stats && stats.step !== this.watchedStep) {
       this.watchedStep = stats.step;
-      const why = this.watchdog.update({ maxDensity: stats.maxDensity, escaped: stats.escaped });
+      const why = this.watchdog.update({
+        maxDensity: stats.maxDensity,
+        escapedParticles: stats.escapedParticles,
+      });
       if (why) throw new FluidPoolError(`the watchdog stopped it: ${why}`);
     }
     // Behind: submit nothing this tick. The water slows down (less fluid time per tick) and the

@@ -6,6 +6,7 @@ import {
   PoolWatchdog,
   WATCHDOG_DENSITY_ERROR,
   WATCHDOG_ESCAPE_WINDOW,
+  WATCHDOG_ESCAPED_FRACTION,
   WATCHDOG_GROWING_TICKS,
 } from '../../../src/game/water/poolWatchdog';
 import { levelWith, withFluidSim } from './pools';
@@ -18,7 +19,7 @@ describe('the pools’ watchdog (pure)', () => {
     for (let t = 0; t < 200; t++) {
       // 2.5× over for 20 ticks, then back to 2%.
       const error = t > 50 && t < 70 ? 2.5 : 0.02;
-      expect(splash.update({ maxDensity: rho0 * (1 + error), escaped: 0 })).toBeNull();
+      expect(splash.update({ maxDensity: rho0 * (1 + error), escapedParticles: 0 })).toBeNull();
     }
     expect(splash.peakDensityError).toBeCloseTo(2.5, 9);
 
@@ -29,7 +30,7 @@ describe('the pools’ watchdog (pure)', () => {
       ticks++;
       tripped = growing.update({
         maxDensity: rho0 * (1 + WATCHDOG_DENSITY_ERROR + 0.001 * ticks),
-        escaped: 0,
+        escapedParticles: 0,
       });
     }
     expect(ticks).toBe(WATCHDOG_GROWING_TICKS);
@@ -38,22 +39,33 @@ describe('the pools’ watchdog (pure)', () => {
     // Held high but not growing (a deep, stiff corner): not a blow-up.
     const steady = new PoolWatchdog(rho0, 1000);
     for (let t = 0; t < 300; t++)
-      expect(steady.update({ maxDensity: rho0 * (1 + WATCHDOG_DENSITY_ERROR + 0.1), escaped: 0 })).toBeNull();
+      expect(
+        steady.update({ maxDensity: rho0 * (1 + WATCHDOG_DENSITY_ERROR + 0.1), escapedParticles: 0 }),
+      ).toBeNull();
 
-    expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: 4.01 * rho0, escaped: 0 })).toMatch(
+    expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: 4.01 * rho0, escapedParticles: 0 })).toMatch(
       /density reached/,
     );
-    expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: Number.NaN, escaped: 0 })).toMatch(/density/);
+    expect(new PoolWatchdog(rho0, 1000).update({ maxDensity: Number.NaN, escapedParticles: 0 })).toMatch(
+      /density/,
+    );
   });
 
-  it('trips when particles keep leaving the walls (a fifth of the pool within the window), not on a geyser’s', () => {
+  it('trips when particles keep leaving the walls (a twentieth of the pool within the window), not on fewer', () => {
+    const window = WATCHDOG_ESCAPE_WINDOW;
+    const limit = WATCHDOG_ESCAPED_FRACTION * 10_000;
     const few = new PoolWatchdog(rho0, 10_000);
-    for (let t = 0; t < 500; t++) expect(few.update({ maxDensity: rho0, escaped: 15 * t })).toBeNull(); // 1,800 per window: 18%
+    // Just under the limit every window, for four windows.
+    for (let t = 0; t < 4 * window; t++)
+      expect(
+        few.update({ maxDensity: rho0, escapedParticles: Math.floor(((limit - 1) * t) / window) }),
+      ).toBeNull();
+    expect(few.peakEscapedFraction).toBeGreaterThan(0.9 * WATCHDOG_ESCAPED_FRACTION);
     const many = new PoolWatchdog(rho0, 10_000);
     let tripped: string | null = null;
-    for (let t = 0; t < WATCHDOG_ESCAPE_WINDOW && !tripped; t++)
-      tripped = many.update({ maxDensity: rho0, escaped: 30 * t });
-    expect(tripped).toMatch(/left its walls/);
+    for (let t = 0; t < window && !tripped; t++)
+      tripped = many.update({ maxDensity: rho0, escapedParticles: Math.ceil((2 * limit * t) / window) });
+    expect(tripped).toMatch(/particles left its walls/);
   });
 });
 
@@ -100,6 +112,30 @@ async function tampered(tamper: Tamper) {
     };
   });
 }
+
+describe('a particle held against a pool’s safety net is not a failed boundary (GameSimulation, CPU pools)', () => {
+  it('one particle pushed through the floor every tick for 3 s: no reset; a fifth of the pool held so: a reset', async () => {
+    const hold = (every: number) =>
+      withFluidSim(twoPools(), async ({ sim, tick, events }) => {
+        const far = sim.fluidPools[1] as CpuFluidPool;
+        const s = far.solver;
+        // Small enough that one particle-step a tick was over the limit when particle-steps counted.
+        expect(Math.max(50, WATCHDOG_ESCAPED_FRACTION * s.count)).toBeLessThan(WATCHDOG_ESCAPE_WINDOW);
+        for (let t = 0; t < 3 * WATCHDOG_ESCAPE_WINDOW; t++) {
+          // What a sunk block does to a particle under it: pressed through the floor, each tick.
+          for (let i = 0; i < s.count; i++)
+            if (s.ids[i] % every === 0) s.positions[4 * i + 1] = s.domain.min[1] - 0.01;
+          tick();
+          if (sim.fluidPools[1] !== far) break;
+        }
+        return { resets: events.filter((e) => e.type === 'waterReset').length, particles: s.count };
+      });
+    const one = await hold(Number.MAX_SAFE_INTEGER); // only id 0
+    expect(one.resets).toBe(0);
+    const fifth = await hold(5);
+    expect(fifth.resets).toBe(1);
+  });
+});
 
 describe('a tampered pool is rebuilt, and no other (GameSimulation, CPU pools)', () => {
   // The last field: whether the reset was the solver's non-finite values (they are then counted).

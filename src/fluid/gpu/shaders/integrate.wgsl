@@ -1,7 +1,9 @@
 // Symplectic Euler (v += a dt, then x += v dt) from the sorted state into positions and
 // velocities, with the domain box as a damped safety net: a particle past a wall is put on
 // it and its outward normal velocity reflected with restitution (CpuSolver.integrate).
-// stats[2] counts particle-steps caught outside (the boundary failed there), stats[3]
+// stats[2] counts particle-steps caught outside (the boundary failed there), stats[7] particles
+// caught outside, each again only escapeRecountSeconds after it last counted (the time it did
+// rides in velocity.w, 0: never; CpuSolver.integrate), stats[3]
 // non-finite components, stats[4] particles recycled: out through an open face, a particle takes
 // the next slot of the respawn lattice (the counter's old value) and falls back in (recycle.ts). Unlike the CPU, which rejects the whole step, a particle whose
 // new state would be non-finite keeps its old state here; the count reports it.
@@ -64,9 +66,14 @@ fn integrate(thread: Thread) {
     velocities[i] = vec4f(params.respawnVelocity, v0.w);
     return;
   }
+  var lastCounted = v0.w;
   if (outside) {
     atomicAdd(&stats[2], 1u);
+    if (lastCounted == 0.0 || params.stepEndTime - lastCounted >= params.escapeRecountSeconds) {
+      atomicAdd(&stats[7], 1u);
+      lastCounted = params.stepEndTime;
+    }
   }
   positions[i] = vec4f(x, x0.w);
-  velocities[i] = vec4f(v, v0.w);
+  velocities[i] = vec4f(v, lastCounted);
 }

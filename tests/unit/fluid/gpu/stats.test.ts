@@ -3,6 +3,7 @@ import { CpuSolver, FluidUnstableError } from '../../../../src/fluid/cpuSolver';
 import { GpuSolver } from '../../../../src/fluid/gpu/gpuSolver';
 import { buildScene } from '../../../../src/fluid/scene';
 import { testGpu } from './gpuContext';
+import { pinnedParticlesSetup } from '../escapes';
 import { damBreakScene } from './scenes';
 
 function maxNorm(v: Float32Array): number {
@@ -48,5 +49,20 @@ describe('GPU step statistics', () => {
     expect(after.stats.nonFinite).toBeGreaterThan(0);
     expect(Array.from(after.positions)).toEqual(Array.from(before.positions));
     await expect(gpu.advance(1e-3)).rejects.toBeInstanceOf(FluidUnstableError);
+  });
+
+  it('particles pinned against the safety net are counted as the CPU counts them: every step, and once a recount time', async () => {
+    const setup = pinnedParticlesSetup();
+    const cpu = new CpuSolver(setup);
+    const gpu = await GpuSolver.create(await testGpu(), setup);
+    solvers.push(gpu);
+    for (let s = 0; s < 1500; s++) gpu.step(cpu.step());
+    await gpu.finish();
+    const stats = gpu.latestStats!;
+    expect(cpu.time).toBeGreaterThan(1); // past one recount
+    expect(cpu.escapedParticles).toBe(20);
+    expect(stats.escapedParticles).toBe(cpu.escapedParticles);
+    expect(stats.escaped).toBeGreaterThan(0.9 * 10 * 1500);
+    expect(Math.abs(stats.escaped - cpu.escaped)).toBeLessThanOrEqual(0.01 * cpu.escaped);
   });
 });
