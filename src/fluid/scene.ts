@@ -119,6 +119,10 @@ function expandBox(b: Box, by: number): Box {
   };
 }
 
+function fillWanted(fillTo: number | undefined, count: number): boolean {
+  return fillTo !== undefined && count < fillTo;
+}
+
 /** Half-open in every axis, so a box n·d long holds exactly n lattice points wherever it sits. */
 function insideHalfOpen(p: Vec3, b: Box, tolerance: number): boolean {
   for (let a = 0; a < 3; a++) if (p[a] < b.min[a] - tolerance || p[a] >= b.max[a] - tolerance) return false;
@@ -225,25 +229,44 @@ export function buildScene(
   const lattice: number[] = [];
   const lo: Vec3 = [Infinity, Infinity, Infinity];
   const hi: Vec3 = [-Infinity, -Infinity, -Infinity];
-  for (let k = 0; k < counts[2]; k++) {
-    for (let j = 0; j < counts[1]; j++) {
+  // A particle stands for the cube of side d around it: kept where that cube is outside every solid.
+  const free = (p: Vec3): boolean => !solidDistances.some((distance) => distance(p) < d / 2 - tolerance);
+  const latticePoint = (i: number, j: number, k: number): Vec3 => [
+    origin[0] + (i + 0.5) * cell[0],
+    origin[1] + (j + 0.5) * cell[1],
+    origin[2] + (k + 0.5) * cell[2],
+  ];
+  const keep = (p: Vec3, i: number, j: number, k: number): void => {
+    for (let a = 0; a < 3; a++) {
+      if (jitter > 0) p[a] += (random() * 2 - 1) * jitter;
+      lo[a] = Math.min(lo[a], p[a]);
+      hi[a] = Math.max(hi[a], p[a]);
+    }
+    points.push(p[0], p[1], p[2], 0);
+    lattice.push(i, j, k);
+  };
+  for (let k = 0; k < counts[2]; k++)
+    for (let j = 0; j < counts[1]; j++)
       for (let i = 0; i < counts[0]; i++) {
-        const p: Vec3 = [
-          origin[0] + (i + 0.5) * cell[0],
-          origin[1] + (j + 0.5) * cell[1],
-          origin[2] + (k + 0.5) * cell[2],
-        ];
-        if (!scene.fluid.some((b) => insideHalfOpen(p, b, tolerance))) continue;
-        // A particle stands for the cube of side d around it: keep it where that cube is outside every solid.
-        if (solidDistances.some((distance) => distance(p) < d / 2 - tolerance)) continue;
-        for (let a = 0; a < 3; a++) {
-          if (jitter > 0) p[a] += (random() * 2 - 1) * jitter;
-          lo[a] = Math.min(lo[a], p[a]);
-          hi[a] = Math.max(hi[a], p[a]);
-        }
-        points.push(p[0], p[1], p[2], 0);
-        lattice.push(i, j, k);
+        const p = latticePoint(i, j, k);
+        if (scene.fluid.some((b) => insideHalfOpen(p, b, tolerance)) && free(p)) keep(p, i, j, k);
       }
+  // fillTo: layers over the boxes' footprint until the count is reached; the last one partly, its
+  // points spread evenly over it so the water levels out where it stands.
+  for (let j = counts[1]; fillWanted(scene.fillTo, points.length / 4); j++) {
+    if (origin[1] + (j + 1) * cell[1] > domain.max[1] + tolerance) break; // the domain's top
+    const layer: [Vec3, number, number][] = [];
+    for (let k = 0; k < counts[2]; k++)
+      for (let i = 0; i < counts[0]; i++) {
+        const p = latticePoint(i, j, k);
+        const under = (b: Box): boolean => insideHalfOpen([p[0], b.min[1], p[2]], b, tolerance);
+        if (scene.fluid.some(under) && free(p)) layer.push([p, i, k]);
+      }
+    if (layer.length === 0) break; // solid all over
+    const need = Math.min(layer.length, scene.fillTo! - points.length / 4);
+    for (let q = 0; q < need; q++) {
+      const [p, i, k] = layer[Math.floor((q * layer.length) / need)];
+      keep(p, i, j, k);
     }
   }
   if (points.length === 0)

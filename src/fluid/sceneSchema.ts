@@ -147,6 +147,12 @@ export const sceneSchema = z
     jitter: z.number().min(0).max(0.5, 'must be at most 0.5').optional(),
     initialVelocity: finiteVec3.optional(),
     /**
+     * At least this many particles: where bodies and obstacles displace so much of the boxes that
+     * fewer fit, the water stands higher, layer by layer over the boxes' footprint (a pool rebuilt
+     * around a block sunk in it holds the water it had, brimming as it was, not a box's worth less).
+     */
+    fillTo: z.number({ error: 'expected a number' }).int('must be a whole number').min(1).optional(),
+    /**
      * Seconds of solver time the fluid relaxes toward its energy minimum before t = 0 (relaxFluid,
      * FIRE): a tank that starts at rest, not ringing. Costs that many simulated seconds on the CPU at build time.
      */

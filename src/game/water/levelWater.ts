@@ -237,6 +237,7 @@ export class LevelWater {
     void this.rebuildAll(
       this.makePool,
       states.map((s) => s.position),
+      false,
     ).catch((error: unknown) => {
       // The pools at medium's spacing keep running.
       const why = error instanceof Error ? error.message : String(error);
@@ -275,8 +276,13 @@ export class LevelWater {
         ? { reason: cause.message }
         : { nonFiniteValues: cause.nonFiniteValues }),
     });
+    const kept: number[] = [];
+    kept[k] = old.info().particles; // the water it had, standing over what sank in it since
     old.dispose();
-    const scene = this.scenesAround(states.map((s) => s.position))[k];
+    const scene = this.scenesAround(
+      states.map((s) => s.position),
+      kept,
+    )[k];
     const failed = (error: unknown, fallback: 'cpu' | 'none'): void => {
       const reason = reasonOf(error);
       this.opts.emit({ type: 'waterFailed', tick, pool: old.id, reason, fallback });
@@ -303,13 +309,15 @@ export class LevelWater {
 
   /**
    * Rebuilds every pool with `makePool` (a new GPU device after Babylon restored a lost one),
-   * re-seeded at rest around the bodies at `positions`. Resolves when all are running again.
+   * re-seeded at rest around the bodies at `positions`, each holding the water it had (at its
+   * spacing; `auto`'s new spacing seeds the boxes). Resolves when all are running again.
    */
-  async rebuildAll(makePool: PoolFactory, positions: readonly Vec3[]): Promise<void> {
+  async rebuildAll(makePool: PoolFactory, positions: readonly Vec3[], sameSpacing = true): Promise<void> {
     // Analytic water (or none) has no pools to rebuild, even on a device that could run them now.
     if (this.scenes.length === 0) return;
     this.makePool = makePool;
-    const fresh = await Promise.all(this.scenesAround(positions).map((scene) => makePool(scene)));
+    const kept = sameSpacing ? this.pools.map((p) => p.info().particles) : [];
+    const fresh = await Promise.all(this.scenesAround(positions, kept).map((scene) => makePool(scene)));
     if (this.disposed) {
       for (const pool of fresh) pool.dispose();
       return;
@@ -321,10 +329,14 @@ export class LevelWater {
     this.failures.clear();
   }
 
-  /** Every pool's scene with its water seeded around bodies at `positions` (the pools' body order). */
-  private scenesAround(positions: readonly Vec3[]): PoolScene[] {
+  /**
+   * Every pool's scene with its water seeded around bodies at `positions` (the pools' body order),
+   * pool k with at least keepParticles[k] particles where given (0: a pool that had none).
+   */
+  private scenesAround(positions: readonly Vec3[], keepParticles: readonly number[] = []): PoolScene[] {
     const { level, waterBudget } = this.opts;
-    return poolScenes(level, this.resolution, positions, waterBudget, this.spacingScale);
+    const keep = keepParticles.map((n) => (n > 0 ? n : undefined));
+    return poolScenes(level, this.resolution, positions, waterBudget, this.spacingScale, keep);
   }
 
   /** One entry per water element: which solver runs it, its particles and fluid time. */

@@ -266,6 +266,11 @@ export function poolScenes(
   maxParticles = Infinity,
   /** Every pool's spacing times this: the particle budget's scale-down (particleBudget.ts). */
   spacingScale = 1,
+  /**
+   * Pool k holds at least keepParticles[k] particles (a rebuild at the same spacing: the water it
+   * had, standing higher around the bodies sunk in it, SceneDescription.fillTo).
+   */
+  keepParticles: readonly (number | undefined)[] = [],
 ): PoolScene[] {
   const pools: PoolScene[] = [];
   // The same bodies in every pool (parked where they are away): the ball, then the floaters, then
@@ -356,6 +361,7 @@ export function poolScenes(
         })),
       ],
       emitters,
+      ...(keepParticles[index] ? { fillTo: keepParticles[index] } : {}),
       duration: 1,
       recordEvery: 1,
     });
