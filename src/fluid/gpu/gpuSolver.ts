@@ -30,6 +30,8 @@ import {
 } from './readback';
 import { SOLVER_PASS_NAMES } from './shaderSources';
 import {
+  BODY_OFFSET_BYTES,
+  BODY_OFFSET_INPUT_BYTES,
   createSolverBuffers,
   destroySolverBuffers,
   solverBufferBytes,
@@ -118,7 +120,7 @@ export class GpuSolver {
   private offsetAdvanceDispatch: Dispatch | null = null;
   private bodyOffsetsOn = false;
   private offsetAdvanceRequested = false;
-  private readonly offsetInputScratch = new Float32Array(8 * MAX_GPU_BODIES);
+  private readonly offsetInputScratch = new Float32Array((BODY_OFFSET_INPUT_BYTES / 4) * MAX_GPU_BODIES);
   /** Workgroups of every per-particle pass (2D beyond the per-dimension limit). */
   private readonly particleGrid: [number, number];
   private readonly device: GPUDevice;
@@ -445,21 +447,36 @@ export class GpuSolver {
   /**
    * In-flight offsets (game/water/coupling.ts, InFlightOffsets, on the GPU): from now on each
    * body's samples are moved by its offset, and `inputs` (one per body) say what its owner applies
-   * in the coming game tick: the force (N), 1/mass, and whether to start again from zero (the
-   * body is out of reach). The tick's last step, marked by requestBodyOffsetAdvance(), advances
-   * the offsets from the tick's fluid impulse, on the GPU: the CPU never reads them back.
+   * in the coming game tick: the force (N) and torque (N·m), 1/mass, the world inverse inertia where
+   * its spin is in flight too (a box), and whether to start again from zero (the body is out of
+   * reach). The tick's last step, marked by requestBodyOffsetAdvance(), advances the offsets from
+   * the tick's fluid impulse, on the GPU: the CPU never reads them back.
    */
   setBodyOffsetInputs(
-    inputs: readonly { applied: readonly number[]; inverseMass: number; reset: boolean }[],
+    inputs: readonly {
+      applied: readonly number[];
+      appliedTorque: readonly number[];
+      inverseMass: number;
+      inverseInertia?: readonly number[];
+      reset: boolean;
+    }[],
     seconds: number,
   ): void {
     this.bodyOffsetsOn = true;
     const data = this.offsetInputScratch;
+    const stride = BODY_OFFSET_INPUT_BYTES / 4;
     inputs.forEach((input, k) => {
-      data.set([input.applied[0], input.applied[1], input.applied[2], input.inverseMass], 8 * k);
-      data.set([seconds, input.reset ? 1 : 0, 0, 0], 8 * k + 4);
+      const inverse = input.inverseInertia;
+      data.set([input.applied[0], input.applied[1], input.applied[2], input.inverseMass], stride * k);
+      data.set([seconds, input.reset ? 1 : 0, inverse ? 1 : 0, 0], stride * k + 4);
+      data.set([input.appliedTorque[0], input.appliedTorque[1], input.appliedTorque[2], 0], stride * k + 8);
+      for (let row = 0; row < 3; row++)
+        data.set(
+          inverse ? [inverse[3 * row], inverse[3 * row + 1], inverse[3 * row + 2], 0] : [0, 0, 0, 0],
+          stride * k + 12 + 4 * row,
+        );
     });
-    this.device.queue.writeBuffer(this.buffers.bodyOffsetInputs, 0, data, 0, 8 * this.bodies.length);
+    this.device.queue.writeBuffer(this.buffers.bodyOffsetInputs, 0, data, 0, stride * this.bodies.length);
   }
 
   /** The next step ends a game tick: it advances the in-flight offsets (setBodyOffsetInputs). */
@@ -481,15 +498,25 @@ export class GpuSolver {
     );
   }
 
-  /** Each body's in-flight offset: dx and dv (tests; a read-back the game never waits on). */
-  async readBodyOffsets(): Promise<{ position: number[]; velocity: number[] }[]> {
+  /** Each body's in-flight offset: dx, dv, dθ and dω (tests; a read-back the game never waits on). */
+  async readBodyOffsets(): Promise<
+    { position: number[]; velocity: number[]; rotation: number[]; spin: number[] }[]
+  > {
     const [raw] = await this.reader.read([
-      { buffer: this.buffers.bodyOffsets, size: 32 * this.bodies.length },
+      { buffer: this.buffers.bodyOffsets, size: BODY_OFFSET_BYTES * this.bodies.length },
     ]);
     const f = new Float32Array(raw);
+    const stride = BODY_OFFSET_BYTES / 4;
+    const vec = (k: number, i: number) => [
+      f[stride * k + 4 * i],
+      f[stride * k + 4 * i + 1],
+      f[stride * k + 4 * i + 2],
+    ];
     return this.bodies.map((_, k) => ({
-      position: [f[8 * k], f[8 * k + 1], f[8 * k + 2]],
-      velocity: [f[8 * k + 4], f[8 * k + 5], f[8 * k + 6]],
+      position: vec(k, 0),
+      velocity: vec(k, 1),
+      rotation: vec(k, 2),
+      spin: vec(k, 3),
     }));
   }
 

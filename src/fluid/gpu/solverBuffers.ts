@@ -35,9 +35,12 @@ export interface SolverBuffers {
   bodyPartials: GPUBuffer;
   /** Uniform: each body's centre and reach (extent + h + d: room for its offset), 16 × vec4. */
   bodyBounds: GPUBuffer;
-  /** Per body: its in-flight offset (dx, 0), (dv, 0), which bodyOffsetApply adds to its samples. */
+  /** Per body: its in-flight offset (dx, 0), (dv, 0), (dθ, 0), (dω, 0), which bodyOffsetApply adds to its samples. */
   bodyOffsets: GPUBuffer;
-  /** Per body, written each game tick: (force its owner applies, 1/m), (offset time constant, reset). */
+  /**
+   * Per body, written each game tick: (force its owner applies, 1/m), (offset time constant, reset,
+   * spin), (torque it applies, 0), its world inverse inertia's rows.
+   */
   bodyOffsetInputs: GPUBuffer;
   /** One Emitter struct per emitter, written every step; their disk offsets; their claim counters. */
   emitters: GPUBuffer;
@@ -94,8 +97,8 @@ export function createSolverBuffers(
     bodyCellStarts: make('bodyCellStarts', 4 * cells),
     bodyPartials: make('bodyPartials', 32 * bodies.bodies * bodies.partialGroups),
     bodyBounds: make('bodyBounds', 16 * MAX_GPU_BODIES, GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST),
-    bodyOffsets: make('bodyOffsets', 32 * bodies.bodies),
-    bodyOffsetInputs: make('bodyOffsetInputs', 32 * bodies.bodies),
+    bodyOffsets: make('bodyOffsets', BODY_OFFSET_BYTES * bodies.bodies),
+    bodyOffsetInputs: make('bodyOffsetInputs', BODY_OFFSET_INPUT_BYTES * bodies.bodies),
     emitters: make('emitters', EMITTER.size * emitters.count),
     emitterDisks: make('emitterDisks', 16 * emitters.diskPoints),
     emitterClaims: make('emitterClaims', 4 * emitters.count),
@@ -135,3 +138,8 @@ export function destroySolverBuffers(b: SolverBuffers): void {
 export function solverBufferBytes(b: SolverBuffers): number {
   return Object.values(b).reduce((sum, buffer) => sum + buffer.size, 0);
 }
+
+/** A body's in-flight offset on the GPU: dx, dv, dθ, dω (vec4 each). */
+export const BODY_OFFSET_BYTES = 64;
+/** What the game writes per body each tick for its offset: six vec4 (bodyOffsetAdvance.wgsl). */
+export const BODY_OFFSET_INPUT_BYTES = 96;

@@ -61,6 +61,8 @@ export type CoupledBodyState = RigidBodyState;
 export interface BodyDynamics {
   mass: number;
   otherAcceleration: Vec3;
+  /** World inverse inertia (row-major 3×3) where the body's spin is the in-flight offsets' too (a box). */
+  inverseInertia?: readonly number[];
 }
 
 /** What a pool hands out before any force has arrived. */
@@ -424,7 +426,7 @@ export class CpuFluidPool implements FluidPool {
   private compensating = false;
 
   /** Body k's in-flight offset (tests: the GPU pool's twin). */
-  inFlightOffset(k: number): { position: Vec3; velocity: Vec3 } {
+  inFlightOffset(k: number): ReturnType<InFlightOffsets['offset']> {
     return this.inFlight.offset(k);
   }
 
@@ -440,7 +442,7 @@ export class CpuFluidPool implements FluidPool {
   tick(
     bodies: readonly CoupledBodyState[],
     dynamics?: readonly BodyDynamics[],
-    applied?: readonly Vec3[],
+    applied?: readonly Pick<BodyForce, 'force' | 'torque'>[],
   ): void {
     const started = performance.now();
     const s = this.solver;
@@ -513,14 +515,11 @@ export class CpuFluidPool implements FluidPool {
     if (offsets && dynamics)
       dynamics.forEach((d, k) => {
         if (!present[k]) return;
-        const force = applied?.[k] ?? this.forces.forBody(k, this.tickCount + 1).force;
-        offsets.advance(
-          k,
-          elapsed,
-          [0, 1, 2].map((a) => impulses[k][a] / elapsed),
-          force,
-          d.mass,
-        );
+        const fluid = {
+          force: [0, 1, 2].map((a) => impulses[k][a] / elapsed) as Vec3,
+          torque: [3, 4, 5].map((a) => impulses[k][a] / elapsed) as Vec3,
+        };
+        offsets.advance(k, elapsed, fluid, applied?.[k] ?? this.forces.forBody(k, this.tickCount + 1), d);
       });
     this.tickCount++;
     this.fluidMs = performance.now() - started;

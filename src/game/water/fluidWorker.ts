@@ -19,7 +19,7 @@ export type WorkerRequest =
       bodies: CoupledBodyState[];
       /** The bodies' dynamics and the forces the page applies in this tick: the in-flight offsets (coupling.ts). */
       dynamics?: BodyDynamics[];
-      applied?: Vec3[];
+      applied?: Pick<BodyForce, 'force' | 'torque'>[];
     };
 
 export type WorkerReply =

@@ -208,11 +208,16 @@ export class GpuFluidPool implements FluidPool {
     const present = bodies.map((b, k) => strictlyInsideBox(b.position, this.slots.reach[k]));
     if (dynamics)
       s.setBodyOffsetInputs(
-        s.bodies.map((_, k) => ({
-          applied: this.forces.forBody(k, this.tickCount + 1).force,
-          inverseMass: dynamics[k] ? 1 / dynamics[k].mass : 0,
-          reset: !dynamics[k] || !present[k],
-        })),
+        s.bodies.map((_, k) => {
+          const applied = this.forces.forBody(k, this.tickCount + 1);
+          return {
+            applied: applied.force,
+            appliedTorque: applied.torque,
+            inverseMass: dynamics[k] ? 1 / dynamics[k].mass : 0,
+            inverseInertia: dynamics[k]?.inverseInertia,
+            reset: !dynamics[k] || !present[k],
+          };
+        }),
         IN_FLIGHT_SECONDS,
       );
     this.submittedAt.set(this.tickCount, performance.now());

@@ -112,7 +112,10 @@ export class WorkerFluidPool implements FluidPool {
         ...(dynamics
           ? {
               dynamics: dynamics.map((d) => ({ ...d })),
-              applied: bodies.map((_, k) => [...this.forces.forBody(k, this.tickCount + 1).force] as Vec3),
+              applied: bodies.map((_, k) => {
+                const { force, torque } = this.forces.forBody(k, this.tickCount + 1);
+                return { force: [...force] as Vec3, torque: [...torque] as Vec3 };
+              }),
             }
           : {}),
       };

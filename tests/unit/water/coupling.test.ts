@@ -8,7 +8,15 @@ import {
   SLEEP_KINETIC_ENERGY,
   type CoupledBodyState,
 } from '../../../src/game/water/fluidPool';
-import { IN_FLIGHT_SECONDS, InFlightOffsets, WaterCoupling } from '../../../src/game/water/coupling';
+import {
+  IN_FLIGHT_SECONDS,
+  InFlightOffsets,
+  WaterCoupling,
+  boxInverseInertia,
+  turnedBy,
+} from '../../../src/game/water/coupling';
+import { quatToMatrix, rotate } from '../../../src/core/quat';
+import type { Vec3 } from '../../../src/core/vec';
 import { loadHavokNode } from '../../../src/physics/havokNode';
 import { waterLevel } from '../fluid/tanks';
 import { poolScenes } from '../../../src/game/water/poolScene';
@@ -158,23 +166,76 @@ describe('the in-flight offsets and WaterCoupling (bookkeeping, no fluid)', () =
 
   it('an offset holds what the fluid pushed beyond what Havok applied, and hands it back over IN_FLIGHT_SECONDS', () => {
     const offsets = new InFlightOffsets(1);
+    const push = (y: number) => ({ force: [0, y, 0] as Vec3, torque: [0, 0, 0] as Vec3 });
+    const ball = { mass: 100 };
     // Havok applies what the fluid pushes: nothing is in flight.
-    for (let t = 0; t < 10; t++) offsets.advance(0, dt, [0, 500, 0], [0, 500, 0], 100);
+    for (let t = 0; t < 10; t++) offsets.advance(0, dt, push(500), push(500), ball);
     expect(offsets.offset(0).velocity[1]).toBe(0);
     // The fluid pushes 100 N more than Havok got, for one tick: Δv = 100 N · dt / 100 kg, then the leak.
-    offsets.advance(0, dt, [0, 600, 0], [0, 500, 0], 100);
+    offsets.advance(0, dt, push(600), push(500), ball);
     const keep = Math.exp(-dt / IN_FLIGHT_SECONDS);
     expect(offsets.offset(0).velocity[1]).toBeCloseTo(dt * keep, 12);
     expect(offsets.offset(0).position[1]).toBeCloseTo(dt * keep * dt * keep, 12);
     // Havok then gets it (two ticks late, as the pool hands it out): the offset leaks to nothing.
-    for (let t = 0; t < TICK_RATE; t++) offsets.advance(0, dt, [0, 500, 0], [0, 500, 0], 100);
+    for (let t = 0; t < TICK_RATE; t++) offsets.advance(0, dt, push(500), push(500), ball);
     expect(offsets.offset(0).velocity[1]).toBeCloseTo(
       dt * Math.exp((-(TICK_RATE + 1) * dt) / IN_FLIGHT_SECONDS),
       12,
     );
     expect(offsets.shifted(0, at(1)).position[1]).toBeCloseTo(1 + offsets.offset(0).position[1], 12);
     offsets.reset(0);
-    expect(offsets.offset(0)).toEqual({ position: [0, 0, 0], velocity: [0, 0, 0] });
+    expect(offsets.offset(0)).toEqual({
+      position: [0, 0, 0],
+      velocity: [0, 0, 0],
+      rotation: [0, 0, 0],
+      spin: [0, 0, 0],
+    });
+  });
+
+  it("a box's spin is in flight too: the torque Havok has not applied turns it through its inverse inertia", () => {
+    // A 0.6 × 0.6 × 3 m plank of 600 kg/m³ (level 4's), turned 90° about y: its long side along x.
+    const halfSize = [0.3, 0.3, 1.5];
+    const mass = 600 * 0.6 * 0.6 * 3;
+    const yaw90: [number, number, number, number] = [0, Math.SQRT1_2, 0, Math.SQRT1_2];
+    const inverse = boxInverseInertia(halfSize, mass, yaw90);
+    // Its long side lies along world x: about world z its inertia is m(0.6² + 3²)/12, about world
+    // x (its long axis) m(0.6² + 0.6²)/12, and the tensor has no cross terms.
+    expect(1 / inverse[8]).toBeCloseTo((mass * (0.36 + 9)) / 12, 6);
+    expect(1 / inverse[0]).toBeCloseTo((mass * (0.36 + 0.36)) / 12, 6);
+    expect(Math.abs(inverse[1]) + Math.abs(inverse[2]) + Math.abs(inverse[5])).toBeLessThan(1e-9);
+    const offsets = new InFlightOffsets(1);
+    const plank = { mass, inverseInertia: inverse };
+    // The fluid rolls it about its long axis with 50 N·m more than Havok applied, for one tick.
+    offsets.advance(
+      0,
+      dt,
+      { force: [0, 0, 0], torque: [50, 0, 0] },
+      { force: [0, 0, 0], torque: [0, 0, 0] },
+      plank,
+    );
+    const keep = Math.exp(-dt / IN_FLIGHT_SECONDS);
+    const spin = 50 * inverse[0] * dt * keep;
+    expect(offsets.offset(0).spin[0]).toBeCloseTo(spin, 12);
+    expect(offsets.offset(0).rotation[0]).toBeCloseTo(spin * dt * keep, 12);
+    expect(offsets.offset(0).velocity).toEqual([0, 0, 0]);
+    // The fluid sees it turned by Δθ about world x and spinning faster.
+    const seen = offsets.shifted(0, { ...at(0), orientation: yaw90 });
+    const expected = turnedBy(yaw90, [spin * dt * keep, 0, 0]);
+    seen.orientation.forEach((c, i) => expect(c).toBeCloseTo(expected[i], 12));
+    expect(seen.angularVelocity[0]).toBeCloseTo(spin, 12);
+    // A 90° turn about x by turnedBy takes +y to +z.
+    const quarter = turnedBy([0, 0, 0, 1], [Math.PI / 2, 0, 0]);
+    expect(rotate(quatToMatrix(quarter), [0, 1, 0]).map((c) => Math.round(c * 1e9) / 1e9)).toEqual([0, 0, 1]);
+    // Without an inverse inertia (a sphere) the spin stays Havok's.
+    const ballOffsets = new InFlightOffsets(1);
+    ballOffsets.advance(
+      0,
+      dt,
+      { force: [0, 0, 0], torque: [50, 0, 0] },
+      { force: [0, 0, 0], torque: [0, 0, 0] },
+      { mass },
+    );
+    expect(ballOffsets.offset(0).spin).toEqual([0, 0, 0]);
   });
 
   it('a compensated force goes to Havok as it is; an uncompensated one gets the added-mass correction of its own age', () => {
@@ -218,7 +279,7 @@ describe("the worker's pool keeps the offsets from the forces its page applies",
       };
       // What the page applies in this tick: the force it hands out next (as WorkerFluidPool sends it).
       page.tick([ball], dynamics);
-      worker.tick([ball], dynamics, [page.bodyForce(0).force]);
+      worker.tick([ball], dynamics, [page.bodyForce(0)]);
     }
     const [p, w] = [page.inFlightOffset(0).velocity[1], worker.inFlightOffset(0).velocity[1]];
     console.log(

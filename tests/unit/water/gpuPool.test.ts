@@ -4,6 +4,9 @@ import { CpuFluidPool, type CoupledBodyState } from '../../../src/game/water/flu
 import { poolScenes } from '../../../src/game/water/poolScene';
 import { testGpu } from '../fluid/gpu/gpuContext';
 import { poolLevel } from './pools';
+import { boxInverseInertia } from '../../../src/game/water/coupling';
+import type { Quat } from '../../../src/core/quat';
+import type { Vec3 } from '../../../src/core/vec';
 
 /** These tests are about the coupling: spray, foam and bubbles would only cost SwiftShader time. */
 const NO_DIFFUSE = { diffuse: false } as const;
@@ -78,6 +81,51 @@ describe('GpuFluidPool', () => {
     expect(gpu.bodyForce(0).compensated).toBe(true);
     const [g, c] = offsets[offsets.length - 1];
     expect(c).toBeGreaterThan(0);
+    expect(Math.abs(g - c)).toBeLessThan(0.2 * Math.abs(c));
+  });
+
+  it("turns a box by its spin's in-flight offset as the CPU twin does: the torque Havok has not applied yet, on the GPU", async () => {
+    // A 1 × 0.4 × 1 m box tilted 15° about z, lowered into the water: its buoyancy's torque grows
+    // each tick and Havok gets it two ticks late, so the spin's offset grows. The ball stays away.
+    const [boxScene] = poolScenes(
+      poolLevel('wood', 5, {
+        spacing: 0.125,
+        extra: [{ type: 'pushBox', id: 'box', position: [0, 0, 0], size: [1, 0.4, 1], mass: 200 }],
+      }),
+    );
+    const gpu = await GpuFluidPool.create(await testGpu(), boxScene, undefined, NO_DIFFUSE);
+    pools.push(gpu);
+    const cpu = new CpuFluidPool(boxScene);
+    const tilt: Quat = [0, 0, Math.sin(Math.PI / 24), Math.cos(Math.PI / 24)];
+    const dynamics = [
+      { mass: 300, otherAcceleration: [0, -9.81, 0] as Vec3 },
+      {
+        mass: 200,
+        otherAcceleration: [0, -9.81, 0] as Vec3,
+        inverseInertia: boxInverseInertia([0.5, 0.2, 0.5], 200, tilt),
+      },
+    ];
+    const spins: [number, number][] = [];
+    // 40 ticks: the box's low corner is then 0.3 m in; later its splash makes the runs part ways.
+    for (let t = 0; t < 40; t++) {
+      const box: CoupledBodyState = {
+        ...restingBall(-0.3 - t / 240),
+        orientation: tilt,
+        velocity: [0, -0.5, 0],
+      };
+      await gpu.awaitForces();
+      gpu.tick([restingBall(5), box], dynamics);
+      cpu.tick([restingBall(5), box], dynamics);
+      if (t % 10 === 9) {
+        const [, g] = await gpu.solver.readBodyOffsets();
+        spins.push([g.spin[2], cpu.inFlightOffset(1).spin[2]]);
+      }
+    }
+    console.log(
+      `the box's spin offset about z (GPU / CPU) every 10 ticks, mrad/s: ${spins.map(([g, c]) => `${(g * 1e3).toFixed(3)}/${(c * 1e3).toFixed(3)}`).join(' ')}`,
+    );
+    const [g, c] = spins[spins.length - 1];
+    expect(Math.abs(c)).toBeGreaterThan(1e-4);
     expect(Math.abs(g - c)).toBeLessThan(0.2 * Math.abs(c));
   });
 
