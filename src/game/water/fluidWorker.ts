@@ -3,7 +3,6 @@ import { CpuFluidPool, type CoupledBodyState, type BodyDynamics, type PoolInfo }
 import type { BodyForce } from '../../fluid/bodies';
 import { FluidUnstableError } from '../../fluid/cpuSolver';
 import type { PoolScene } from './poolScene';
-import type { Vec3 } from '../../core/vec';
 
 /**
  * One pool on the CPU reference solver in a Web Worker (the WebGL2 fallback). The page posts each
