@@ -31,9 +31,12 @@ export const WATER_PARTICLE_BUDGET: Readonly<Record<Quality, number>> = {
 export const COARSEST_SPACING = 1;
 
 /**
- * Particles per pool in the worker. On the 2-core test machine (Node, one thread) a tick of
- * 2,048 particles took 17.5 ms (5.4 sub-steps): the water then runs at about 48% speed, with held
- * ticks between. 864 particles took 5.8 ms, faster than the 120 ticks a second real time needs.
+ * Particles per pool in the worker. Set when a tick of 2,048 particles took 17.5 ms (5.4 sub-steps,
+ * TypeScript kernels). `npm run bench -- --worker-budget` (2026-12-22, the 2-core machine, WASM
+ * kernels, level 3's largest pool with the ball in it): this budget's 1,792 particles take 2.0 ms a
+ * tick (2 sub-steps), 4,096's 3,530 take 5.9 ms (71% of a core for real time), 6,144's 9.9 ms (past
+ * the 8.3 ms real time allows). Raising it to 4,096 would re-record levels 6–12's SPH routes, each
+ * then 2–3× as long to check in CI; kept until CI has the room.
  * Here, not in app/waterSetup.ts, so Node tools (record.ts) import it without the browser's shaders.
  */
 export const WORKER_POOL_BUDGET = 2048;
