@@ -172,15 +172,12 @@ describe('SPH water in the game (GPU solver on Babylon’s device, SwiftShader)'
     const after = await page.evaluate(() => window.eoe!.loseGpuDevice());
     expect(after.ball!.position).toEqual(before.ball!.position);
     expect(after.ball!.velocity).toEqual(before.ball!.velocity);
-    // Re-seeded at rest around the floating ball: a new solver, no fluid time yet, and fewer particles
-    // by about the ball's submerged volume (at most its whole volume, 268 cells of 0.125³, and the cells it cuts).
+    // Re-seeded at rest around the floating ball, with the water it had: a new solver, no fluid
+    // time yet, as many particles as before (the ball's place taken out of the box, the water
+    // standing that much higher: scene fillTo).
     expect(after.water[0]).toMatchObject({ solver: 'gpu', simulatedSeconds: 0 });
-    const displaced = before.water[0].particles - after.water[0].particles;
-    console.log(
-      `re-seeded with ${after.water[0].particles} particles, ${displaced} fewer (the floating ball's place)`,
-    );
-    expect(displaced).toBeGreaterThan(0);
-    expect(displaced).toBeLessThan(2 * 268);
+    console.log(`re-seeded with ${after.water[0].particles} particles (had ${before.water[0].particles})`);
+    expect(after.water[0].particles).toBe(before.water[0].particles);
     const later = await stepWith(page, 90);
     console.log(
       `after the device loss: wood at y = ${later.ball!.position[1].toFixed(3)} m, ${JSON.stringify(later.water[0])}`,
