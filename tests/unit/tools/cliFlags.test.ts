@@ -12,6 +12,7 @@ const CLIS: [script: string, usage: string][] = [
   ['tools/bench/main.ts', 'usage: npm run bench'],
   ['tools/bench/drag.ts', 'usage: npm run bench:drag'],
   ['tools/bench/energyAudit.ts', 'usage: npm run bench:energy'],
+  ['tools/bench/planks.ts', 'usage: npm run bench:planks'],
   ['tools/screenshots/main.ts', 'usage: npm run screenshots'],
 ];
 
