@@ -119,10 +119,6 @@ function expandBox(b: Box, by: number): Box {
   };
 }
 
-function fillWanted(fillTo: number | undefined, count: number): boolean {
-  return fillTo !== undefined && count < fillTo;
-}
-
 /** Half-open in every axis, so a box n·d long holds exactly n lattice points wherever it sits. */
 function insideHalfOpen(p: Vec3, b: Box, tolerance: number): boolean {
   for (let a = 0; a < 3; a++) if (p[a] < b.min[a] - tolerance || p[a] >= b.max[a] - tolerance) return false;
@@ -253,17 +249,19 @@ export function buildScene(
       }
   // fillTo: layers over the boxes' footprint until the count is reached; the last one partly, its
   // points spread evenly over it so the water levels out where it stands.
-  for (let j = counts[1]; fillWanted(scene.fillTo, points.length / 4); j++) {
+  const fillTo = scene.fillTo ?? 0;
+  const overFootprint = (p: Vec3): boolean =>
+    scene.fluid.some((b) => insideHalfOpen([p[0], b.min[1], p[2]], b, tolerance));
+  for (let j = counts[1]; points.length / 4 < fillTo; j++) {
     if (origin[1] + (j + 1) * cell[1] > domain.max[1] + tolerance) break; // the domain's top
     const layer: [Vec3, number, number][] = [];
     for (let k = 0; k < counts[2]; k++)
       for (let i = 0; i < counts[0]; i++) {
         const p = latticePoint(i, j, k);
-        const under = (b: Box): boolean => insideHalfOpen([p[0], b.min[1], p[2]], b, tolerance);
-        if (scene.fluid.some(under) && free(p)) layer.push([p, i, k]);
+        if (overFootprint(p) && free(p)) layer.push([p, i, k]);
       }
     if (layer.length === 0) break; // solid all over
-    const need = Math.min(layer.length, scene.fillTo! - points.length / 4);
+    const need = Math.min(layer.length, fillTo - points.length / 4);
     for (let q = 0; q < need; q++) {
       const [p, i, k] = layer[Math.floor((q * layer.length) / need)];
       keep(p, i, j, k);

@@ -57,10 +57,11 @@ export class GpuFluidPool implements FluidPool {
   private readonly stepTicks = new Map<number, number>();
   private readonly forces: LaggedForces;
   private tickCount = 0;
-  /** When each tick still awaiting its read-back was submitted (performance.now()). */
-  private readonly submittedAt = new Map<number, number>();
-  /** Which bodies were in reach in each tick still awaiting its read-back (outOfReachDropped). */
-  private readonly presentAt = new Map<number, boolean[]>();
+  /**
+   * Each tick still awaiting its read-back: when it was submitted (performance.now()) and which
+   * bodies were in reach in it (outOfReachDropped).
+   */
+  private readonly pending = new Map<number, { submittedAt: number; present: boolean[] }>();
   fluidMs: number | null = null;
   private readonly watchdog: PoolWatchdog;
   /** The stats' step the watchdog last saw (one look per read-back). */
@@ -220,8 +221,7 @@ export class GpuFluidPool implements FluidPool {
         }),
         IN_FLIGHT_SECONDS,
       );
-    this.submittedAt.set(this.tickCount, performance.now());
-    this.presentAt.set(this.tickCount, present);
+    this.pending.set(this.tickCount, { submittedAt: performance.now(), present });
     this.lastSubSteps = runTick(s, bodies, this.slots, {
       beforeStep: (_dt, last) => {
         if (!last) return;
@@ -268,7 +268,8 @@ export class GpuFluidPool implements FluidPool {
     const tick = this.stepTicks.get(stats.step);
     if (tick === undefined || tick <= this.forces.newestTick) return;
     // The tick's mean force and torque (impulse over the tick's fluid time), as on the CPU.
-    const present = this.presentAt.get(tick) ?? stats.bodies.map(() => true);
+    const pending = this.pending.get(tick);
+    const present = pending?.present ?? stats.bodies.map(() => true);
     this.forces.record(
       tick,
       outOfReachDropped(
@@ -285,11 +286,9 @@ export class GpuFluidPool implements FluidPool {
       ),
     );
     this.ballContacts = present[BALL_BODY] ? stats.bodies[BALL_BODY].contacts : 0;
-    const submitted = this.submittedAt.get(tick);
-    if (submitted !== undefined) this.fluidMs = stats.landedAt - submitted;
+    if (pending) this.fluidMs = stats.landedAt - pending.submittedAt;
     for (const [step, t] of this.stepTicks) if (t <= tick) this.stepTicks.delete(step);
-    for (const t of this.submittedAt.keys()) if (t <= tick) this.submittedAt.delete(t);
-    for (const t of this.presentAt.keys()) if (t <= tick) this.presentAt.delete(t);
+    for (const t of this.pending.keys()) if (t <= tick) this.pending.delete(t);
   }
 
   bodyForce(k: number): Readonly<ArrivedForce> {

@@ -331,12 +331,11 @@ export class LevelWater {
 
   /**
    * Every pool's scene with its water seeded around bodies at `positions` (the pools' body order),
-   * pool k with at least keepParticles[k] particles where given (0: a pool that had none).
+   * pool k with at least keepParticles[k] particles where given (poolScenes).
    */
   private scenesAround(positions: readonly Vec3[], keepParticles: readonly number[] = []): PoolScene[] {
     const { level, waterBudget } = this.opts;
-    const keep = keepParticles.map((n) => (n > 0 ? n : undefined));
-    return poolScenes(level, this.resolution, positions, waterBudget, this.spacingScale, keep);
+    return poolScenes(level, this.resolution, positions, waterBudget, this.spacingScale, keepParticles);
   }
 
   /** One entry per water element: which solver runs it, its particles and fluid time. */

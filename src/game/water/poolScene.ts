@@ -268,7 +268,8 @@ export function poolScenes(
   spacingScale = 1,
   /**
    * Pool k holds at least keepParticles[k] particles (a rebuild at the same spacing: the water it
-   * had, standing higher around the bodies sunk in it, SceneDescription.fillTo).
+   * had, standing higher around the bodies sunk in it, SceneDescription.fillTo); absent or 0 (a
+   * pool that had no water), the boxes as they are.
    */
   keepParticles: readonly (number | undefined)[] = [],
 ): PoolScene[] {
