@@ -2,7 +2,7 @@ import { CpuSolver } from '../../src/fluid/cpuSolver';
 import type { KernelChoice } from '../../src/fluid/wasm/wasmKernels';
 import { buildScene, parseScene, type SceneDescription } from '../../src/fluid/scene';
 import { bruteForceNeighbours } from '../../testing/bruteForce';
-import { printTable } from './machine';
+import { mean, printTable } from './machine';
 
 /** A 0.5 × 0.8 × 0.5 m column in a 1 m box at the largest spacing that gives at least `target` particles. */
 export function columnScene(target: number): SceneDescription {
@@ -90,11 +90,8 @@ export function timeCpuSolvers(
     const medianMs = (times[(steps - 1) >> 1] + times[steps >> 1]) / 2;
     const { neighbourSearchMs, restMs } = solver.timings;
     solver.updateForces(); // for the neighbour count only, after the timed steps
-    const counts = solver.neighbourCounts();
-    let sum = 0;
-    for (let i = 0; i < counts.length; i++) sum += counts[i];
     const n = solver.count;
-    const meanNeighbours = sum / n;
+    const meanNeighbours = mean(solver.neighbourCounts());
     return {
       kernels: solver.kernelBackend,
       particles: n,

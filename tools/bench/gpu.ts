@@ -14,7 +14,7 @@ import { ADAPTER_CHOICES, createNodeGpu } from '../../src/fluid/gpu/node';
 import { GPU_BYTES_PER_PARTICLE } from '../../src/fluid/gpu/solverBuffers';
 import { BufferReader } from '../../src/fluid/gpu/readback';
 import { buildScene, type SceneDescription } from '../../src/fluid/scene';
-import { describeMachine, printTable } from './machine';
+import { describeMachine, mean, printTable } from './machine';
 import { poolScene } from './cpu';
 
 const SIZE_NAMES: Record<string, number> = {
@@ -67,7 +67,7 @@ async function measure(
   const solver = await GpuSolver.create(ctx, setup, { sort });
   try {
     const { counts } = await solver.readNeighbourCounts();
-    const meanNeighbours = counts.reduce((a, b) => a + b, 0) / counts.length;
+    const meanNeighbours = mean(counts);
     const dt = solver.stableTimeStep();
     solver.step(dt); // warm-up: first use of each pipeline
     await solver.finish();

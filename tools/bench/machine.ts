@@ -17,3 +17,10 @@ export function printTable(headers: string[], rows: (string | number)[][]): void
   console.log(widths.map((w) => '-'.repeat(w)).join('  '));
   for (const r of cells.slice(1)) console.log(line(r));
 }
+
+/** The mean of a list of counts (a solver's neighbour counts: the mean neighbour count beside every per-particle time). */
+export function mean(values: ArrayLike<number>): number {
+  let sum = 0;
+  for (let i = 0; i < values.length; i++) sum += values[i];
+  return sum / values.length;
+}

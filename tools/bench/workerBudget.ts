@@ -18,7 +18,7 @@ import { CpuFluidPool, POOL_RELAX_SECONDS, type CoupledBodyState } from '../../s
 import { WORKER_POOL_BUDGET } from '../../src/game/water/particleBudget';
 import { poolScenes } from '../../src/game/water/poolScene';
 import type { Vec3 } from '../../src/core/vec';
-import { printTable } from './machine';
+import { mean, printTable } from './machine';
 
 export interface WorkerBudgetOptions {
   budgets?: string;
@@ -48,12 +48,7 @@ export async function runWorkerBudgetBenchmark(options: WorkerBudgetOptions): Pr
       const ballAt = (t: number): CoupledBodyState => {
         const phase = (2 * Math.PI * t) / TICK_RATE;
         const [y, vy] = stirred ? [0.3 * Math.sin(phase), 0.3 * 2 * Math.PI * Math.cos(phase)] : [0, 0];
-        return {
-          position: [afloat[0], afloat[1] + y, afloat[2]],
-          orientation: [0, 0, 0, 1],
-          velocity: [0, vy, 0],
-          angularVelocity: [0, 0, 0],
-        };
+        return { ...stateAt([afloat[0], afloat[1] + y, afloat[2]]), velocity: [0, vy, 0] };
       };
       const parked = largest.parked.map(stateAt);
       const relax = (POOL_RELAX_SECONDS + 0.5) * TICK_RATE;
@@ -69,8 +64,7 @@ export async function runWorkerBudgetBenchmark(options: WorkerBudgetOptions): Pr
       }
       ms.sort((a, b) => a - b);
       const median = ms[Math.floor(ms.length / 2)];
-      const counts = pool.solver.neighbourCounts();
-      const neighbours = counts.reduce((sum, c) => sum + c, 0) / counts.length;
+      const neighbours = mean(pool.solver.neighbourCounts());
       const particles = pool.solver.count;
       const steps = subSteps / ticks;
       rows.push([
